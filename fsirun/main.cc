@@ -1,0 +1,2 @@
+// fsirun: placeholder entry point until the driver lands (issue 5).
+int main() { return 0; }
