@@ -1,0 +1,104 @@
+#include "common/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace hv {
+
+namespace {
+
+std::string dir_of(const std::string& path) {
+  auto p = path.find_last_of('/');
+  if (p == std::string::npos) return ".";
+  if (p == 0) return "/";
+  return path.substr(0, p);
+}
+
+void fsync_path(const std::string& path, int flags) {
+  int fd = ::open(path.c_str(), flags);
+  if (fd < 0) return;  // best effort for folders on file systems that refuse
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+struct AtomicFile::Impl {
+  std::string path, tmp;
+  std::ofstream out;
+  bool committed = false;
+};
+
+AtomicFile::AtomicFile(std::string path) : impl_(new Impl) {
+  impl_->path = std::move(path);
+  // Same folder, so the final rename cannot cross file systems; pid keeps writers apart.
+  impl_->tmp = impl_->path + ".tmp." + std::to_string(::getpid());
+  impl_->out.open(impl_->tmp, std::ios::binary | std::ios::trunc);
+  if (!impl_->out) {
+    std::string why = std::strerror(errno);
+    delete impl_;
+    impl_ = nullptr;
+    throw std::runtime_error("cannot create " + path + " (" + why + ")");
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!impl_) return;
+  if (!impl_->committed) {
+    impl_->out.close();
+    ::unlink(impl_->tmp.c_str());
+  }
+  delete impl_;
+}
+
+std::ostream& AtomicFile::stream() { return impl_->out; }
+
+void AtomicFile::commit() {
+  impl_->out.flush();
+  if (!impl_->out) throw std::runtime_error("write failed for " + impl_->path);
+  impl_->out.close();
+  fsync_path(impl_->tmp, O_RDONLY);
+  if (::rename(impl_->tmp.c_str(), impl_->path.c_str()) != 0) {
+    std::string why = std::strerror(errno);
+    ::unlink(impl_->tmp.c_str());
+    throw std::runtime_error("cannot rename " + impl_->tmp + " to " + impl_->path + " (" + why + ")");
+  }
+  impl_->committed = true;
+  fsync_path(dir_of(impl_->path), O_RDONLY | O_DIRECTORY);
+}
+
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& fill) {
+  AtomicFile f(path);
+  fill(f.stream());
+  f.commit();
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  write_file_atomic(path, [&](std::ostream& o) { o.write(content.data(), std::streamsize(content.size())); });
+}
+
+void make_directories(const std::string& dir) {
+  if (dir.empty()) return;
+  std::string cur;
+  std::stringstream ss(dir);
+  std::string part;
+  if (dir[0] == '/') cur = "/";
+  while (std::getline(ss, part, '/')) {
+    if (part.empty()) continue;
+    cur += part + "/";
+    if (::mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST)
+      throw std::runtime_error("cannot create folder " + cur + " (" + std::strerror(errno) + ")");
+  }
+  struct stat st{};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw std::runtime_error("not a folder: " + dir);
+}
+
+}  // namespace hv

@@ -1,0 +1,141 @@
+// Validated YAML parameters: every bad-input path gives one line naming file:line:column and
+// the key path, and the resolved configuration round-trips.
+#include "common/params.h"
+
+#include <gtest/gtest.h>
+
+#include "common/errors.h"
+
+namespace hv {
+namespace {
+
+// Runs f and returns the InputError message ("" if none was thrown).
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kCase =
+    "geometry:\n"
+    "  radius_cm: 1.25\n"
+    "  N: 96\n"
+    "solver:\n"
+    "  tolerance: 1.0e-3\n"
+    "  method: newton\n"
+    "  verbose: true\n"
+    "  pressures_mmHg: [0, -30, -60]\n";
+
+TEST(Params, ReadsTypedValuesAndDefaults) {
+  auto root = ParamMap::load_string(kCase, "case.yaml");
+  auto g = root.map("geometry");
+  EXPECT_DOUBLE_EQ(g.number("radius_cm", Range::positive()), 1.25);
+  EXPECT_EQ(g.integer("N", Range::at_least(12)), 96);
+  EXPECT_DOUBLE_EQ(g.number("height_cm", 1.75, Range::positive()), 1.75);  // default
+  g.done();
+  auto s = root.map("solver");
+  EXPECT_DOUBLE_EQ(s.number("tolerance", Range::positive()), 1e-3);
+  EXPECT_EQ(s.choice("method", {"newton", "ceres"}), "newton");
+  EXPECT_TRUE(s.boolean("verbose"));
+  auto p = s.numbers("pressures_mmHg", 0);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_DOUBLE_EQ(p[2], -60);
+  s.done();
+  root.done();
+}
+
+TEST(Params, ResolvedConfigurationRoundTrips) {
+  auto root = ParamMap::load_string(kCase, "case.yaml");
+  auto g = root.map("geometry");
+  g.number("radius_cm");
+  g.integer("N");
+  g.number("height_cm", 1.75);
+  std::string text = root.resolved_yaml();
+  auto again = ParamMap::load_string(text, "resolved.yaml");
+  auto g2 = again.map("geometry");
+  EXPECT_DOUBLE_EQ(g2.number("height_cm"), 1.75);
+  EXPECT_DOUBLE_EQ(g2.number("radius_cm"), 1.25);
+  EXPECT_EQ(g2.integer("N"), 96);
+  g2.done();
+  again.done();
+}
+
+TEST(Params, UnknownKeyNamesFileLineColumnAndPath) {
+  auto root = ParamMap::load_string("geometry:\n  radius_cm: 1.25\n  raduis: 2\n", "c.yaml");
+  auto g = root.map("geometry");
+  g.number("radius_cm");
+  std::string m = error_of([&] { g.done(); });
+  EXPECT_EQ(m, "c.yaml:3:3: geometry.raduis: unknown key (expected one of radius_cm)");
+}
+
+TEST(Params, WrongTypeIsReported) {
+  auto root = ParamMap::load_string("geometry:\n  radius_cm: wide\n", "c.yaml");
+  auto g = root.map("geometry");
+  std::string m = error_of([&] { g.number("radius_cm", Range::positive()); });
+  EXPECT_EQ(m, "c.yaml:2:14: geometry.radius_cm: 'wide' is not a number (expected a number > 0)");
+  auto r2 = ParamMap::load_string("geometry: 3\n", "c.yaml");
+  EXPECT_NE(error_of([&] { r2.map("geometry"); }).find("c.yaml:1:11: geometry: is a scalar (expected a mapping)"),
+            std::string::npos);
+  auto r3 = ParamMap::load_string("n: 2.5\nflag: maybe\nm: [1, 2]\n", "c.yaml");
+  EXPECT_NE(error_of([&] { r3.integer("n"); }).find("c.yaml:1:4: n: '2.5' is not an integer"), std::string::npos);
+  EXPECT_NE(error_of([&] { r3.boolean("flag"); }).find("c.yaml:2:7: flag: 'maybe' is not a boolean"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { r3.numbers("m", 3); }).find("c.yaml:3:4: m: has 2 entries (expected a sequence of 3"),
+            std::string::npos);
+}
+
+TEST(Params, OutOfRangeAndNonFinite) {
+  auto root = ParamMap::load_string("a: -1\nb: .nan\nc: 7\nd: euler\n", "c.yaml");
+  EXPECT_EQ(error_of([&] { root.number("a", Range::positive()); }),
+            "c.yaml:1:4: a: value -1 is out of range (expected a number > 0)");
+  EXPECT_NE(error_of([&] { root.number("b"); }).find("c.yaml:2:4: b: '.nan' is not finite"), std::string::npos);
+  EXPECT_EQ(error_of([&] { root.integer("c", Range::closed(1, 6)); }),
+            "c.yaml:3:4: c: value 7 is out of range (expected an integer, a number in [1, 6])");
+  EXPECT_EQ(error_of([&] { root.choice("d", {"ab2", "rk3"}); }),
+            "c.yaml:4:4: d: 'euler' is not a valid choice (expected one of ab2, rk3)");
+}
+
+TEST(Params, MissingRequiredKeyPointsAtItsMapping) {
+  auto root = ParamMap::load_string("solver:\n  method: newton\n", "c.yaml");
+  auto s = root.map("solver");
+  EXPECT_EQ(error_of([&] { s.number("tolerance", Range::positive()); }),
+            "c.yaml:2:3: solver.tolerance: required key is missing (expected a number > 0)");
+  EXPECT_NE(error_of([&] { root.map("geometry"); }).find("geometry: required section is missing"),
+            std::string::npos);
+}
+
+TEST(Params, MalformedYamlAndMissingFile) {
+  std::string m = error_of([] { ParamMap::load_string("a: [1, 2\nb: 3\n", "bad.yaml"); });
+  EXPECT_EQ(m.rfind("bad.yaml:", 0), 0u) << m;
+  EXPECT_NE(m.find("malformed YAML"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos);  // one line
+  std::string f = error_of([] { ParamMap::load_file("/nonexistent/case.yaml"); });
+  EXPECT_EQ(f, "/nonexistent/case.yaml: cannot open file (expected a readable YAML file)");
+  EXPECT_NE(error_of([] { ParamMap::load_string("- 1\n- 2\n", "l.yaml"); }).find("expected a mapping"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { ParamMap::load_string("", "e.yaml"); }).find("empty file"), std::string::npos);
+}
+
+TEST(Params, ListsOfMappingsCarryIndexInPath) {
+  auto root = ParamMap::load_string("structures:\n  - name: valve\n  - name: aorta\n    kernel: IB_7\n", "r.yaml");
+  auto l = root.list("structures");
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0].string("name"), "valve");
+  EXPECT_EQ(error_of([&] { l[1].choice("kernel", {"IB_4", "IB_5"}); }),
+            "r.yaml:4:13: structures[1].kernel: 'IB_7' is not a valid choice (expected one of IB_4, IB_5)");
+}
+
+TEST(Params, RangeDescriptions) {
+  EXPECT_EQ(Range::closed(0, 1).describe(), "a number in [0, 1]");
+  EXPECT_EQ(Range::non_negative().describe(), "a number >= 0");
+  EXPECT_TRUE(Range::positive().contains(1e-300));
+  EXPECT_FALSE(Range::positive().contains(0.0));
+  EXPECT_FALSE(Range::any().contains(std::nan("")));
+}
+
+}  // namespace
+}  // namespace hv
