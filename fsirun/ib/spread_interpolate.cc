@@ -1,0 +1,243 @@
+#include "fsirun/ib/spread_interpolate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hv::fsi::ib {
+
+GhostRules ghost_rules_of(const FluidInterface& fluid) {
+  GhostRules r;
+  for (int d = 0; d < 3; ++d)
+    for (int e = 0; e < 3; ++e)
+      for (int side = 0; side < 2; ++side) r[d][e][side] = fluid.ghost_rule(d, e, side);
+  return r;
+}
+
+SpreadInterpolate::SpreadInterpolate(const MacGrid& grid, const GhostRules& rules) : grid_(grid) {
+  for (int e = 0; e < 3; ++e) {
+    if (grid.n[e] < 1) throw std::invalid_argument("IB transfer: empty grid axis");
+    if (!grid.periodic[e] && grid.n[e] < 4)
+      throw std::invalid_argument("IB transfer: a bounded axis needs at least 4 cells");
+  }
+  if (!(grid.h > 0.0)) throw std::invalid_argument("IB transfer: grid spacing must be positive");
+  for (int d = 0; d < 3; ++d) {
+    const auto m = grid.face_dims(d);
+    for (int e = 0; e < 3; ++e) {
+      AxisRule& a = rule_[d][e];
+      a.m = m[e];
+      a.periodic = grid.periodic[e];
+      a.node = (e == d);
+      a.lo = rules[d][e][0];
+      a.hi = rules[d][e][1];
+      const bool lo_p = a.lo == GhostRule::kPeriodic, hi_p = a.hi == GhostRule::kPeriodic;
+      if (a.periodic != lo_p || a.periodic != hi_p)
+        throw std::invalid_argument("IB transfer: ghost rule of component " + std::to_string(d) +
+                                    " on axis " + std::to_string(e) +
+                                    " disagrees with the grid's periodicity");
+    }
+  }
+  // Slabs of >= 5 cells along z: markers of two slabs of one parity never share a face.
+  const int nz = grid.n[2];
+  n_slabs_ = std::max(1, nz / slab_width_);
+  if (grid.periodic[2] && n_slabs_ > 1 && n_slabs_ % 2 == 1) --n_slabs_;  // wrap: last slab odd
+  slab_of_z_.resize(nz);
+  for (int k = 0; k < nz; ++k) slab_of_z_[k] = std::min(k / slab_width_, n_slabs_ - 1);
+  column_count_.assign(size_t(grid.n[1]) * nz + 1, 0);
+  slab_begin_.assign(n_slabs_ + 1, 0);
+}
+
+void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
+                                const std::vector<Kernel>& kernel) {
+  const size_t n = X.size();
+  if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
+  if (stencils_.size() != n) {
+    stencils_.resize(n);
+    order_.resize(n);
+    column_of_.resize(n);
+  }
+  const double inv_h = 1.0 / grid_.h;
+  const auto hi = grid_.hi();
+  const int ny = grid_.n[1], nz = grid_.n[2];
+  // Stencils (the only place the kernel is evaluated) and the (z, y) column of each marker.
+  bool bad = false;
+  size_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(|| : bad)
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d& x = X[k];
+    int cell[3];
+    bool ok = true;
+    for (int e = 0; e < 3; ++e) {
+      if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e]))) {
+        ok = false;
+        break;
+      }
+      const double s = (x[e] - grid_.lo[e]) * inv_h;  // grid coordinate of the faces along e
+      stencil_weights(kernel[k], s - 0.5, stencils_[k].st[e][0]);  // cell centres
+      stencil_weights(kernel[k], s, stencils_[k].st[e][1]);        // faces
+      int c = int(std::floor(s));
+      if (grid_.periodic[e]) {
+        c %= grid_.n[e];
+        if (c < 0) c += grid_.n[e];
+      } else {
+        c = std::clamp(c, 0, grid_.n[e] - 1);
+      }
+      cell[e] = c;
+    }
+    if (!ok) {
+      bad = true;
+      column_of_[k] = 0;
+#pragma omp critical(hv_ib_first_bad)
+      first_bad = std::min(first_bad, k);
+      continue;
+    }
+    column_of_[k] = uint32_t(cell[2]) * uint32_t(ny) + uint32_t(cell[1]);
+  }
+  if (bad) {
+    std::ostringstream os;
+    os << "marker " << first_bad << " at (" << X[first_bad].transpose()
+       << ") is outside the fluid box or not finite";
+    throw std::out_of_range(os.str());
+  }
+  // Stable counting sort by column: order_ is sorted by (z, y), ties by marker index.
+  std::fill(column_count_.begin(), column_count_.end(), 0u);
+  for (size_t k = 0; k < n; ++k) ++column_count_[column_of_[k] + 1];
+  for (size_t c = 1; c < column_count_.size(); ++c) column_count_[c] += column_count_[c - 1];
+  for (int s = 0; s < n_slabs_; ++s) {
+    int z0 = s * slab_width_;
+    slab_begin_[s] = column_count_[size_t(z0) * ny];
+  }
+  slab_begin_[n_slabs_] = uint32_t(n);
+  (void)nz;
+  for (size_t k = 0; k < n; ++k) order_[column_count_[column_of_[k]]++] = uint32_t(k);
+}
+
+void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out) {
+  out.n = 0;
+  if (s.first >= 0 && s.first + s.width <= a.m) {  // interior: no ghost weight
+    for (int q = 0; q < s.width; ++q) {
+      out.idx[q] = s.first + q;
+      out.w[q] = s.w[q];
+    }
+    out.n = s.width;
+    return;
+  }
+  for (int q = 0; q < s.width; ++q) {
+    int i = s.first + q;
+    const double w = s.w[q];
+    if (a.periodic) {
+      i %= a.m;
+      if (i < 0) i += a.m;
+      out.idx[out.n] = i;
+      out.w[out.n++] = w;
+    } else if (i < 0 || i >= a.m) {
+      const bool lower = i < 0;
+      const GhostRule rule = lower ? a.lo : a.hi;
+      // Mirror about the boundary face: node DOFs reflect about DOF 0 (or m-1), cell DOFs
+      // about the face half a cell outside the first (last) centre.
+      const int mirror = a.node ? (lower ? -i : 2 * (a.m - 1) - i) : (lower ? -1 - i : 2 * a.m - 1 - i);
+      const double sign = rule == GhostRule::kEven ? 1.0 : -1.0;
+      out.idx[out.n] = mirror;
+      out.w[out.n++] = sign * w;
+      if (a.node && rule == GhostRule::kOdd) {  // u_ghost = 2 u_boundary - u_mirror
+        out.idx[out.n] = lower ? 0 : a.m - 1;
+        out.w[out.n++] = 2.0 * w;
+      }
+    } else {
+      out.idx[out.n] = i;
+      out.w[out.n++] = w;
+    }
+  }
+}
+
+void SpreadInterpolate::spread_marker(size_t k, const Eigen::Vector3d& F, FaceField& f) const {
+  const MarkerStencils& ms = stencils_[k];
+  const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
+  for (int d = 0; d < 3; ++d) {
+    const double Fd = F[d] * inv_h3;  // F delta_h = F prod phi / h^3
+    if (Fd == 0.0) continue;
+    Folded fx, fy, fz;
+    fold(ms.st[0][d == 0], rule_[d][0], fx);
+    fold(ms.st[1][d == 1], rule_[d][1], fy);
+    fold(ms.st[2][d == 2], rule_[d][2], fz);
+    const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
+    double* a = f.c[d].data();
+    for (int c = 0; c < fz.n; ++c) {
+      const double wz = Fd * fz.w[c];
+      const size_t oz = size_t(fz.idx[c]) * my;
+      for (int b = 0; b < fy.n; ++b) {
+        const double wzy = wz * fy.w[b];
+        double* row = a + (oz + size_t(fy.idx[b])) * mx;
+        for (int q = 0; q < fx.n; ++q) row[fx.idx[q]] += wzy * fx.w[q];
+      }
+    }
+  }
+}
+
+void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const {
+  if (F.size() != order_.size()) throw std::invalid_argument("IB spread: force count != markers");
+  // Two colours of slabs; within a slab the sorted order. No two slabs of one colour touch a
+  // common face, so each face is summed in the same order whatever the thread count.
+  for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int s = colour; s < n_slabs_; s += 2) {
+      for (uint32_t p = slab_begin_[s]; p < slab_begin_[s + 1]; ++p) {
+        const uint32_t k = order_[p];
+        spread_marker(k, F[k], f);
+      }
+    }
+  }
+}
+
+template <bool kTwo>
+void SpreadInterpolate::interpolate_impl(double a, const FaceField& u, double b, const FaceField* v,
+                                         std::vector<Eigen::Vector3d>& U) const {
+  const size_t n = order_.size();
+  if (U.size() != n) U.resize(n);
+#pragma omp parallel for schedule(static)
+  for (size_t p = 0; p < n; ++p) {
+    const uint32_t k = order_[p];
+    const MarkerStencils& ms = stencils_[k];
+    Eigen::Vector3d Uk;
+    for (int d = 0; d < 3; ++d) {
+      Folded fx, fy, fz;
+      fold(ms.st[0][d == 0], rule_[d][0], fx);
+      fold(ms.st[1][d == 1], rule_[d][1], fy);
+      fold(ms.st[2][d == 2], rule_[d][2], fz);
+      const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
+      const double* ud = u.c[d].data();
+      const double* vd = kTwo ? v->c[d].data() : nullptr;
+      double sum = 0.0;  // U_d = sum u phi phi phi  (h^3 delta_h = prod phi)
+      for (int c = 0; c < fz.n; ++c) {
+        const size_t oz = size_t(fz.idx[c]) * my;
+        double sz = 0.0;
+        for (int bb = 0; bb < fy.n; ++bb) {
+          const size_t row = (oz + size_t(fy.idx[bb])) * mx;
+          double sy = 0.0;
+          for (int q = 0; q < fx.n; ++q) {
+            const size_t i = row + size_t(fx.idx[q]);
+            const double val = kTwo ? a * ud[i] + b * vd[i] : ud[i];
+            sy += fx.w[q] * val;
+          }
+          sz += fy.w[bb] * sy;
+        }
+        sum += fz.w[c] * sz;
+      }
+      Uk[d] = kTwo ? sum : a * sum;
+    }
+    U[k] = Uk;
+  }
+}
+
+void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
+  interpolate_impl<false>(1.0, u, 0.0, nullptr, U);
+}
+
+void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b,
+                                                const FaceField& v,
+                                                std::vector<Eigen::Vector3d>& U) const {
+  interpolate_impl<true>(a, u, b, &v, U);
+}
+
+}  // namespace hv::fsi::ib

@@ -1,0 +1,108 @@
+// Spreading f = S F and interpolation U = J u between Lagrangian markers and the staggered
+// (MAC) velocity faces (fsi-spec.md §4.2, §4.4):
+//     f_d(x_ijk) += sum_k F_k,d delta_h(x_ijk - X_k)                (dyn -> dyn/cm^3)
+//     U_k,d       = sum_ijk u_d(x_ijk) delta_h(x_ijk - X_k) h^3
+// each component d on its own face positions (face coordinate along d, cell centres along
+// the other axes; fsirun/mac_grid.h), delta_h(x) = prod_e phi(x_e/h)/h^3.
+//
+// Physical boundaries: kernel weight that lands beyond a box face is folded back by the ghost
+// rule of that component and face (FluidInterface::ghost_rule):
+//   periodic  index wraps;
+//   odd       (Dirichlet) u_ghost = -u_mirror (+ 2 u_boundary for the normal component, whose
+//             boundary face is a DOF);
+//   even      (normal component on a traction face) u_ghost = +u_mirror.
+// Interpolation uses the ghost fill, spreading its transpose, so <J u, F> = <u, S F> h^3
+// holds to round-off for any u (boundary DOFs included).
+//
+// Determinism: prepare() buckets the markers by (z, y) cell column with a stable counting
+// sort and groups the z columns into slabs at least 5 cells thick. Markers of slabs of one
+// parity never touch the same face, so spread() runs the even slabs in parallel, then the odd
+// ones; within a slab markers are summed in sorted order. Each face value is thus summed in
+// one fixed order: the result is bit-identical for any thread count. Interpolation is one
+// independent sum per marker.
+//
+// Weights are computed once per marker in prepare() (two 1-D stencils per axis: the
+// cell-centred and the face positions); spread() and interpolate() reuse them. Nothing is
+// allocated after the first prepare() for a given marker count.
+#pragma once
+
+#include "fsirun/fluid_interface.h"
+#include "fsirun/ib/kernels.h"
+#include "fsirun/mac_grid.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace hv::fsi::ib {
+
+// Ghost rules of every component d, axis e, side (0 lower, 1 upper).
+using GhostRules = std::array<std::array<std::array<GhostRule, 2>, 3>, 3>;
+
+// Rules read from a fluid solver (periodic axes report kPeriodic).
+GhostRules ghost_rules_of(const FluidInterface& fluid);
+
+class SpreadInterpolate {
+ public:
+  // Throws std::invalid_argument when a bounded axis has fewer than 4 cells or a rule on a
+  // bounded axis is kPeriodic (or a periodic axis has a non-periodic rule).
+  SpreadInterpolate(const MacGrid& grid, const GhostRules& rules);
+
+  // Stencils and the bucket order of markers X[0..n) with kernel[k] per marker. Throws
+  // std::out_of_range naming the first marker outside the box (a bounded axis) or with a
+  // non-finite coordinate.
+  void prepare(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
+
+  // f += S F for the prepared markers (f must be sized for the grid).
+  void spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const;
+  // U = J u for the prepared markers (U resized to the marker count if needed).
+  void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
+  // U = J (a u + b v) (the half-step average without forming the field).
+  void interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,
+                               std::vector<Eigen::Vector3d>& U) const;
+
+  const MacGrid& grid() const { return grid_; }
+  int n_slabs() const { return n_slabs_; }
+  size_t n_markers() const { return order_.size(); }
+
+ private:
+  // 1-D stencils of one marker: st[e][0] at cell centres, st[e][1] at faces along axis e.
+  struct MarkerStencils {
+    Stencil1D st[3][2];
+  };
+  // Folding data of component d along axis e.
+  struct AxisRule {
+    int m = 0;          // DOFs along the axis
+    bool periodic = false;
+    bool node = false;  // e == d: DOFs on the faces (boundary faces are DOFs)
+    GhostRule lo = GhostRule::kOdd, hi = GhostRule::kOdd;
+  };
+  // A stencil after folding: up to 2 entries per kernel point.
+  struct Folded {
+    int n = 0;
+    int idx[2 * kMaxStencil];
+    double w[2 * kMaxStencil];
+  };
+  static void fold(const Stencil1D& s, const AxisRule& a, Folded& out);
+
+  void spread_marker(size_t k, const Eigen::Vector3d& F, FaceField& f) const;
+  template <bool kTwo>
+  void interpolate_impl(double a, const FaceField& u, double b, const FaceField* v,
+                        std::vector<Eigen::Vector3d>& U) const;
+
+  MacGrid grid_;
+  AxisRule rule_[3][3];  // [component d][axis e]
+  int slab_width_ = 5;
+  int n_slabs_ = 1;
+  std::vector<int> slab_of_z_;            // cell z index -> slab
+  std::vector<MarkerStencils> stencils_;  // per marker (original order)
+  std::vector<uint32_t> order_;           // markers sorted by (z, y) cell column
+  std::vector<uint32_t> slab_begin_;      // order_ range of slab s: [slab_begin_[s], slab_begin_[s+1])
+  std::vector<uint32_t> column_count_;    // counting-sort workspace, nz*ny + 1
+  std::vector<uint32_t> column_of_;       // per marker
+};
+
+}  // namespace hv::fsi::ib

@@ -1,0 +1,315 @@
+// Spreading / interpolation on the MAC grid: adjointness with every kind of box face, total
+// force and torque, OpenMP determinism (validation.md "Adjointness").
+#include "fsirun/ib/spread_interpolate.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+
+namespace hv::fsi::ib {
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+MacGrid make_grid(std::array<bool, 3> periodic) {
+  MacGrid g;
+  g.n = {12, 10, 21};
+  g.lo = {-0.3, 0.2, 1.0};
+  g.h = 0.05;
+  g.periodic = periodic;
+  return g;
+}
+
+// Wall (Dirichlet) everywhere except periodic axes; traction_axis >= 0 makes both faces of that
+// axis traction faces: even for its normal component, odd for the tangential ones.
+GhostRules make_rules(const MacGrid& g, int traction_axis) {
+  GhostRules r;
+  for (int d = 0; d < 3; ++d)
+    for (int e = 0; e < 3; ++e)
+      for (int s = 0; s < 2; ++s) {
+        if (g.periodic[e])
+          r[d][e][s] = GhostRule::kPeriodic;
+        else if (e == traction_axis && d == e)
+          r[d][e][s] = GhostRule::kEven;
+        else
+          r[d][e][s] = GhostRule::kOdd;
+      }
+  return r;
+}
+
+// Markers anywhere in the box, some exactly on faces and corners (the valve rings lie on faces).
+std::vector<Vec> random_markers(const MacGrid& g, size_t n, unsigned seed, double margin = 0.0) {
+  std::mt19937_64 rng(seed);
+  const auto hi = g.hi();
+  std::vector<Vec> X(n);
+  for (size_t k = 0; k < n; ++k)
+    for (int e = 0; e < 3; ++e) {
+      const double lo = g.lo[e] + margin, up = hi[e] - margin;
+      std::uniform_real_distribution<double> u(lo, up);
+      X[k][e] = u(rng);
+      if (margin == 0.0 && k % 17 == size_t(e)) X[k][e] = (k % 2) ? hi[e] : g.lo[e];
+    }
+  return X;
+}
+
+std::vector<Vec> random_vectors(size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> nd;
+  std::vector<Vec> F(n);
+  for (auto& f : F) f = Vec(nd(rng), nd(rng), nd(rng));
+  return F;
+}
+
+FaceField random_field(const MacGrid& g, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> nd;
+  FaceField u;
+  u.resize(g);
+  for (auto& a : u.c)
+    for (auto& v : a) v = nd(rng);
+  return u;
+}
+
+double dot(const FaceField& a, const FaceField& b) {
+  double s = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (size_t i = 0; i < a.c[d].size(); ++i) s += a.c[d][i] * b.c[d][i];
+  return s;
+}
+
+struct Case {
+  const char* name;
+  std::array<bool, 3> periodic;
+  int traction_axis;
+};
+
+class Adjoint : public ::testing::TestWithParam<std::tuple<Case, Kernel>> {};
+
+TEST_P(Adjoint, InterpolationIsTransposeOfSpreading) {
+  const auto [c, kernel] = GetParam();
+  const MacGrid g = make_grid(c.periodic);
+  SpreadInterpolate t(g, make_rules(g, c.traction_axis));
+  const size_t n = 2000;
+  auto X = random_markers(g, n, 7);
+  // periodic axes: let some markers sit outside the box (they wrap)
+  for (int e = 0; e < 3; ++e)
+    if (g.periodic[e]) X[5][e] += 3.3 * g.n[e] * g.h, X[6][e] -= 1.7 * g.n[e] * g.h;
+  t.prepare(X, std::vector<Kernel>(n, kernel));
+  const auto F = random_vectors(n, 11);
+  const FaceField u = random_field(g, 13);
+  FaceField f;
+  f.resize(g);
+  t.spread(F, f);
+  std::vector<Vec> U;
+  t.interpolate(u, U);
+  double lhs = 0.0, nU = 0.0, nF = 0.0;  // <J u, F>
+  for (size_t k = 0; k < n; ++k) lhs += U[k].dot(F[k]), nU += U[k].squaredNorm(), nF += F[k].squaredNorm();
+  const double rhs = dot(u, f) * g.h * g.h * g.h;  // <u, S F> h^3
+  const double rel = std::fabs(lhs - rhs) / std::sqrt(nU * nF);
+  std::printf("%s %s: <Ju,F> = %.15e, <u,SF>h^3 = %.15e, relative difference %.2e\n", c.name,
+              kernel_name(kernel).c_str(), lhs, rhs, rel);
+  EXPECT_LT(rel, 1e-13);
+}
+
+const Case kCases[] = {
+    {"periodic", {true, true, true}, -1},
+    {"walls", {false, false, false}, -1},
+    {"traction_z_walls_xy", {false, false, false}, 2},
+    {"traction_x_periodic_z", {false, false, true}, 0},
+    {"periodic_x_traction_y", {true, false, false}, 1},
+};
+
+INSTANTIATE_TEST_SUITE_P(AllFaces, Adjoint,
+                         ::testing::Combine(::testing::ValuesIn(kCases),
+                                            ::testing::Values(Kernel::kIB4, Kernel::kIB5)));
+
+TEST(Spread, PreservesTotalForcePeriodic) {
+  for (Kernel kernel : {Kernel::kIB4, Kernel::kIB5}) {
+    const MacGrid g = make_grid({true, true, true});
+    SpreadInterpolate t(g, make_rules(g, -1));
+    const size_t n = 500;
+    auto X = random_markers(g, n, 3);
+    t.prepare(X, std::vector<Kernel>(n, kernel));
+    const auto F = random_vectors(n, 5);
+    FaceField f;
+    f.resize(g);
+    t.spread(F, f);
+    Vec total_L = Vec::Zero(), total_E = Vec::Zero();
+    for (auto& Fk : F) total_L += Fk;
+    for (int d = 0; d < 3; ++d)
+      for (double v : f.c[d]) total_E[d] += v * g.h * g.h * g.h;
+    const double err = (total_E - total_L).norm() / total_L.norm();
+    std::printf("%s total force: relative error %.2e\n", kernel_name(kernel).c_str(), err);
+    EXPECT_LT(err, 1e-13);
+  }
+}
+
+TEST(Spread, PreservesTorqueAwayFromWalls) {
+  for (Kernel kernel : {Kernel::kIB4, Kernel::kIB5}) {
+    const MacGrid g = make_grid({false, false, false});
+    SpreadInterpolate t(g, make_rules(g, -1));
+    const size_t n = 400;
+    auto X = random_markers(g, n, 21, 3.01 * g.h);  // kernel support stays inside the box
+    t.prepare(X, std::vector<Kernel>(n, kernel));
+    const auto F = random_vectors(n, 23);
+    FaceField f;
+    f.resize(g);
+    t.spread(F, f);
+    Vec force_L = Vec::Zero(), torque_L = Vec::Zero(), force_E = Vec::Zero(), torque_E = Vec::Zero();
+    for (size_t k = 0; k < n; ++k) force_L += F[k], torque_L += X[k].cross(F[k]);
+    const double h3 = g.h * g.h * g.h;
+    for (int d = 0; d < 3; ++d) {
+      const auto m = g.face_dims(d);
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j)
+          for (int i = 0; i < m[0]; ++i) {
+            const double v = f.c[d][g.face_index(d, i, j, k)] * h3;
+            Vec fv = Vec::Zero();
+            fv[d] = v;
+            force_E += fv;
+            torque_E += g.face_position(d, i, j, k).cross(fv);
+          }
+    }
+    const double ef = (force_E - force_L).norm() / force_L.norm();
+    const double et = (torque_E - torque_L).norm() / torque_L.norm();
+    std::printf("%s walls, markers >= 3h inside: force error %.2e, torque error %.2e\n",
+                kernel_name(kernel).c_str(), ef, et);
+    EXPECT_LT(ef, 1e-13);
+    EXPECT_LT(et, 1e-12);
+  }
+}
+
+TEST(Interpolate, ReproducesLinearFieldsAwayFromWalls) {
+  // Zero first moment: J of a linear field is exact.
+  const MacGrid g = make_grid({false, false, false});
+  SpreadInterpolate t(g, make_rules(g, -1));
+  const size_t n = 300;
+  auto X = random_markers(g, n, 31, 3.01 * g.h);
+  t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+  FaceField u;
+  u.resize(g);
+  auto lin = [](int d, const Vec& x) { return 1.0 + d + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; };
+  for (int d = 0; d < 3; ++d) {
+    const auto m = g.face_dims(d);
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        for (int i = 0; i < m[0]; ++i) u.c[d][g.face_index(d, i, j, k)] = lin(d, g.face_position(d, i, j, k));
+  }
+  std::vector<Vec> U;
+  t.interpolate(u, U);
+  double e = 0;
+  for (size_t k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) e = std::max(e, std::fabs(U[k][d] - lin(d, X[k])));
+  EXPECT_LT(e, 1e-12);
+}
+
+// The folding itself (not only its adjointness): fields that obey the ghost rules and are
+// linear along each axis are interpolated exactly right next to the walls and in corners.
+//   odd, normal component (boundary DOF):  u_ghost = 2 u_0 - u_mirror: any linear profile;
+//   odd, tangential component:             u_ghost = -u_mirror: linear profiles vanishing on the wall;
+//   even (traction, normal component):     u_ghost = u_mirror: profiles constant along the axis.
+TEST(Interpolate, GhostRulesAreExactForCompatibleFieldsAtWallsAndCorners) {
+  const MacGrid g = make_grid({false, false, false});
+  const GhostRules rules = make_rules(g, 1);  // y faces traction, x and z walls
+  SpreadInterpolate t(g, rules);
+  const auto hi = g.hi();
+  for (int corner = 0; corner < 2; ++corner) {
+    auto factor = [&](int d, int e, double x) {
+      const GhostRule r = rules[d][e][corner];
+      const double dist = corner == 0 ? x - g.lo[e] : hi[e] - x;  // distance to the wall
+      if (r == GhostRule::kEven) return 1.0;
+      if (e == d) return 0.7 + 2.0 * dist;
+      return dist;
+    };
+    auto field = [&](int d, const Vec& x) {
+      return factor(d, 0, x[0]) * factor(d, 1, x[1]) * factor(d, 2, x[2]);
+    };
+    FaceField u;
+    u.resize(g);
+    for (int d = 0; d < 3; ++d) {
+      const auto m = g.face_dims(d);
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j)
+          for (int i = 0; i < m[0]; ++i)
+            u.c[d][g.face_index(d, i, j, k)] = field(d, g.face_position(d, i, j, k));
+    }
+    // markers within 2.9 h of the corner's three walls (far from the opposite walls)
+    std::mt19937_64 rng(100 + corner);
+    std::uniform_real_distribution<double> ud(0.0, 2.9 * g.h);
+    std::vector<Vec> X(400);
+    for (auto& x : X)
+      for (int e = 0; e < 3; ++e) x[e] = corner == 0 ? g.lo[e] + ud(rng) : hi[e] - ud(rng);
+    X[0] = corner == 0 ? Vec(g.lo[0], g.lo[1], g.lo[2]) : Vec(hi[0], hi[1], hi[2]);
+    for (Kernel kernel : {Kernel::kIB4, Kernel::kIB5}) {
+      t.prepare(X, std::vector<Kernel>(X.size(), kernel));
+      std::vector<Vec> U;
+      t.interpolate(u, U);
+      double e = 0;
+      for (size_t k = 0; k < X.size(); ++k)
+        for (int d = 0; d < 3; ++d) e = std::max(e, std::fabs(U[k][d] - field(d, X[k])));
+      EXPECT_LT(e, 1e-13) << kernel_name(kernel) << " corner " << corner;
+    }
+  }
+}
+
+TEST(Transfer, BitIdenticalAcrossRunsAndThreadCounts) {
+  const MacGrid g = make_grid({false, true, false});
+  SpreadInterpolate t(g, make_rules(g, 2));
+  ASSERT_GE(t.n_slabs(), 4);
+  const size_t n = 20000;
+  auto X = random_markers(g, n, 41);
+  t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+  const auto F = random_vectors(n, 43);
+  const FaceField u = random_field(g, 47);
+  auto run = [&](int threads, FaceField& f, std::vector<Vec>& U) {
+    omp_set_num_threads(threads);
+    f.resize(g);
+    t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+    t.spread(F, f);
+    t.interpolate(u, U);
+  };
+  FaceField f1, f2, f2b;
+  std::vector<Vec> U1, U2, U2b;
+  run(1, f1, U1);
+  run(2, f2, U2);
+  run(2, f2b, U2b);
+  omp_set_num_threads(2);
+  double max_diff = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (size_t i = 0; i < f1.c[d].size(); ++i) max_diff = std::max(max_diff, std::fabs(f1.c[d][i] - f2.c[d][i]));
+  std::printf("spread 1 vs 2 threads: max |difference| = %.3e\n", max_diff);
+  // The slab colouring fixes the summation order: identical for any thread count, and a fortiori
+  // for two runs with the same count.
+  EXPECT_EQ(f2.c, f2b.c);
+  EXPECT_EQ(f1.c, f2.c);
+  for (size_t k = 0; k < n; ++k) {
+    ASSERT_EQ(U2[k], U2b[k]);
+    ASSERT_EQ(U1[k], U2[k]);
+  }
+}
+
+TEST(Transfer, RejectsMarkersOutsideTheBox) {
+  const MacGrid g = make_grid({false, false, true});
+  SpreadInterpolate t(g, make_rules(g, -1));
+  std::vector<Vec> X = {Vec(0.0, 0.4, 1.5), Vec(0.0, 0.2 - 1e-9, 1.5)};
+  EXPECT_THROW(t.prepare(X, std::vector<Kernel>(2, Kernel::kIB4)), std::out_of_range);
+  X[1][1] = 0.3;
+  X[1][2] = 100.0;  // periodic axis: allowed
+  EXPECT_NO_THROW(t.prepare(X, std::vector<Kernel>(2, Kernel::kIB4)));
+  X[0][0] = std::nan("");
+  EXPECT_THROW(t.prepare(X, std::vector<Kernel>(2, Kernel::kIB4)), std::out_of_range);
+}
+
+TEST(Transfer, RejectsInconsistentRules) {
+  MacGrid g = make_grid({true, false, false});
+  GhostRules r = make_rules(g, -1);
+  r[1][0][0] = GhostRule::kOdd;  // periodic axis with a wall rule
+  EXPECT_THROW(SpreadInterpolate(g, r), std::invalid_argument);
+  g.n[1] = 3;
+  EXPECT_THROW(SpreadInterpolate(g, make_rules(g, -1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hv::fsi::ib
