@@ -88,13 +88,14 @@ NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X, cons
 
 ContinuationReport solve_with_continuation(NonlinearSystem& sys, std::vector<Vec3>& X,
                                            const ContinuationSettings& c, const NewtonSettings& st,
-                                           const std::string& label) {
+                                           const std::string& label,
+                                           const FixedPressureSolver& solver) {
   const double t0 = now_s();
   ContinuationReport rep;
   rep.p_reached = std::numeric_limits<double>::quiet_NaN();
   auto attempt = [&](double p, std::vector<Vec3>& Xs) {
     sys.set_pressure(p);
-    NewtonReport r = newton_solve(sys, Xs, st);
+    NewtonReport r = solver ? solver(sys, Xs) : newton_solve(sys, Xs, st);
     ++rep.solves;
     rep.iterations += r.iterations;
     rep.last_residual = r.residual;

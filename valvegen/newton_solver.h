@@ -10,6 +10,7 @@
 
 #include "valvegen/equilibrium.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,10 +50,14 @@ struct ContinuationReport {
   std::string why;
 };
 
+// One solve at the system's current pressure (Newton by default; Ceres via ceres_solver.h).
+using FixedPressureSolver = std::function<NewtonReport(const NonlinearSystem&, std::vector<Vec3>&)>;
+
 // On failure X holds the last converged state (or the input if none converged).
 ContinuationReport solve_with_continuation(NonlinearSystem& sys, std::vector<Vec3>& X,
                                            const ContinuationSettings& c, const NewtonSettings& s,
-                                           const std::string& label);
+                                           const std::string& label,
+                                           const FixedPressureSolver& solver = nullptr);
 
 double residual_norm(const NonlinearSystem& sys, const std::vector<Vec3>& X);
 

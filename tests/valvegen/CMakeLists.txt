@@ -1,3 +1,4 @@
 # valvegen tests (prefix valvegen_). Unit tests run in `make test`; label slow for N = 384.
 hv_add_gtest(valvegen_jacobian SOURCES jacobian_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_loaded_solve SOURCES loaded_solve_test.cc LIBS hv_valvegen LABELS unit valvegen)
+hv_add_gtest(valvegen_ceres SOURCES solver_compare_test.cc LIBS hv_valvegen LABELS unit valvegen)
