@@ -12,3 +12,4 @@ endif()
 
 hv_add_gtest(fsirun_ib_kernels SOURCES kernels_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
 hv_add_gtest(fsirun_ib_transfer SOURCES spread_interpolate_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_ib_forces SOURCES lagrangian_forces_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
