@@ -1,2 +1,237 @@
-// Placeholder translation unit; the solver lands here (issue 5).
-#include "fsirun/fluid_interface.h"
+#include "fsirun/navier_stokes.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/errors.h"
+#include "fsirun/convection.h"
+#include "fsirun/deterministic_sum.h"
+#include "fsirun/viscous.h"
+
+namespace hv::fsi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Max of |a[i]| with the deterministic chunking (max is order-independent anyway).
+double max_abs(const std::vector<double>& a) {
+  double m = 0.0;
+  const size_t n = a.size();
+#pragma omp parallel for schedule(static) reduction(max : m)
+  for (size_t i = 0; i < n; ++i) m = std::max(m, std::abs(a[i]));
+  return m;
+}
+
+}  // namespace
+
+NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props, PressureSolverOptions popt)
+    : g_(g), bc_(bc), props_(props), psolve_(g, bc, popt) {
+  s_.u.resize(g);
+  s_.n_prev.resize(g);
+  s_.p.assign(g.n_cells(), 0.0);
+  u_prev_.resize(g);
+  pad_.resize(g);
+  rhs_.assign(g.n_cells(), 0.0);
+  apply_velocity_conditions(s_.u);
+  u_prev_ = s_.u;
+}
+
+void NavierStokes::set_damping(int d, std::vector<double> kappa) {
+  if (!kappa.empty() && kappa.size() != g_.n_faces(d))
+    throw std::invalid_argument("damping array of component " + std::to_string(d) + " has the wrong size");
+  kappa_[d] = std::move(kappa);
+}
+
+GhostRule NavierStokes::ghost_rule(int component, int axis, int side) const {
+  if (g_.periodic[axis]) return GhostRule::kPeriodic;
+  if (component != axis) return GhostRule::kOdd;
+  const FaceKind k = bc_.kind(face_id(axis, side));
+  // A mixed face is even inside its openings and odd on its wall part; the structures that
+  // touch a mixed face (inlet/outlet rings) lie in the openings, so report the opening rule.
+  // The position-dependent rule is ghost_rule_at() in boundary_ghosts.h.
+  return (k == FaceKind::kTraction || k == FaceKind::kMixed) ? GhostRule::kEven : GhostRule::kOdd;
+}
+
+// u_n = g on velocity faces, u_n = 0 on the wall part of mixed faces.
+void NavierStokes::apply_velocity_conditions(FaceField& u) const {
+  for (int f = 0; f < 6; ++f) {
+    const FaceKind kind = bc_.kind(f);
+    if (kind != FaceKind::kVelocity && kind != FaceKind::kMixed) continue;
+    const int axis = f / 2, side = f % 2;
+    const auto ta = tangential_axes(axis);
+    const double gval = kind == FaceKind::kVelocity ? bc_.face(f).normal_velocity : 0.0;
+    const auto& cls = bc_.cell_class(f);
+    for (int b = 0; b < g_.n[ta[1]]; ++b)
+      for (int a = 0; a < g_.n[ta[0]]; ++a) {
+        if (kind == FaceKind::kMixed && cls[a + bc_.stride(f) * b] >= 0) continue;
+        std::array<int, 3> idx{};
+        idx[axis] = side ? g_.n[axis] : 0;
+        idx[ta[0]] = a;
+        idx[ta[1]] = b;
+        u.c[axis][g_.face_index(axis, idx[0], idx[1], idx[2])] = gval;
+      }
+  }
+}
+
+void NavierStokes::advance(double dt) {
+  if (zero_force_.c[0].empty()) {
+    zero_force_.c = {};  // empty components mean f = 0
+  }
+  advance(zero_force_, dt);
+}
+
+void NavierStokes::advance(const FaceField& body_force, double dt) {
+  const double nu_dt_h2 = props_.mu / props_.rho * dt / (g_.h * g_.h);
+  if (!(dt > 0.0) || nu_dt_h2 > 1.0 / 6.0)
+    throw hv::GuardError("explicit viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
+                         " > 1/6 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
+  std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
+
+  auto t0 = Clock::now();
+  fill_ghosts(g_, bc_, u_prev_, pad_);
+  times_.ghosts += since(t0);
+
+  t0 = Clock::now();
+  ConvectionArgs ca;
+  ca.rho = props_.rho;
+  ca.dt = dt;
+  ca.first_step = s_.step == 0;
+  ca.skip = props_.stokes;
+  ca.f_const = const_force_;
+  convection_and_explicit_terms(g_, pad_, body_force, s_.n_prev, s_.u, ca);
+  times_.convection += since(t0);
+
+  t0 = Clock::now();
+  viscous_and_damping(g_, pad_, kappa_, props_.rho, props_.mu, dt, s_.u);
+  apply_velocity_conditions(s_.u);
+  times_.viscous += since(t0);
+
+  project(dt);
+  s_.t += dt;
+  ++s_.step;
+  ++times_.steps;
+}
+
+void NavierStokes::divergence(const FaceField& u, CellField& div) const {
+  const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
+  const double ih = 1.0 / g_.h;
+  const auto m0 = g_.face_dims(0), m1 = g_.face_dims(1), m2 = g_.face_dims(2);
+  const bool px = g_.periodic[0], py = g_.periodic[1], pz = g_.periodic[2];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double* u0 = u.c[0].data() + (size_t(k) * m0[1] + j) * m0[0];
+      const int jp = (j + 1 == ny && py) ? 0 : j + 1;
+      const int kp = (k + 1 == nz && pz) ? 0 : k + 1;
+      const double* v0 = u.c[1].data() + (size_t(k) * m1[1] + j) * m1[0];
+      const double* v1 = u.c[1].data() + (size_t(k) * m1[1] + jp) * m1[0];
+      const double* w0 = u.c[2].data() + (size_t(k) * m2[1] + j) * m2[0];
+      const double* w1 = u.c[2].data() + (size_t(kp) * m2[1] + j) * m2[0];
+      double* out = div.data() + g_.cell_index(0, j, k);
+      for (int i = 0; i < nx - 1; ++i) out[i] = (u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih;
+      const int i = nx - 1;
+      const double ue = px ? u0[0] : u0[i + 1];
+      out[i] = (ue - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih;
+    }
+}
+
+void NavierStokes::project(double dt) {
+  auto t0 = Clock::now();
+  divergence(s_.u, rhs_);
+  const double rdt = props_.rho / dt;
+  const size_t nc = g_.n_cells();
+#pragma omp parallel for schedule(static)
+  for (size_t c = 0; c < nc; ++c) rhs_[c] *= rdt;  // L phi = (rho/dt) div u*
+  times_.divergence += since(t0);
+
+  t0 = Clock::now();
+  last_report_ = psolve_.solve(rhs_, s_.p, bc_);
+  times_.pressure += since(t0);
+  times_.pressure_iterations += last_report_.iterations;
+
+  // u^{n+1} = u* - (dt/rho) grad phi on every face whose velocity is not prescribed.
+  t0 = Clock::now();
+  const double c = dt / props_.rho / g_.h;
+  const CellField& phi = s_.p;
+  for (int d = 0; d < 3; ++d) {
+    const auto m = g_.face_dims(d);
+    const bool per = g_.periodic[d];
+    const int nd = g_.n[d];
+    const long cs = d == 0 ? 1 : d == 1 ? g_.n[0] : long(g_.n[0]) * g_.n[1];  // cell stride along d
+    double* ud = s_.u.c[d].data();
+    const int f_lo = face_id(d, 0), f_hi = face_id(d, 1);
+    const auto ta = tangential_axes(d);
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        for (int i = 0; i < m[0]; ++i) {
+          const int idx[3] = {i, j, k};
+          const int id = idx[d];
+          int cell[3] = {i, j, k};
+          double* q = ud + (size_t(k) * m[1] + j) * m[0] + i;
+          if (per) {
+            cell[d] = id;
+            const size_t cp = g_.cell_index(cell[0], cell[1], cell[2]);
+            const size_t cm = id == 0 ? cp + size_t(cs) * (nd - 1) : cp - cs;
+            *q -= c * (phi[cp] - phi[cm]);
+          } else if (id > 0 && id < nd) {
+            const size_t cp = g_.cell_index(cell[0], cell[1], cell[2]);
+            *q -= c * (phi[cp] - phi[cp - cs]);
+          } else {
+            // Boundary DOF: only where phi is Dirichlet (traction face / opening):
+            // grad phi = (phi_0 - p_b) / (h/2) at the lower face, (p_b - phi_{n-1}) / (h/2) at the upper.
+            const int a = idx[ta[0]], b = idx[ta[1]];
+            const int f = id == 0 ? f_lo : f_hi;
+            if (!bc_.pressure_dirichlet(f, a, b)) continue;
+            const double pb = bc_.boundary_pressure(f, a, b);
+            cell[d] = id == 0 ? 0 : nd - 1;
+            const double p0 = phi[g_.cell_index(cell[0], cell[1], cell[2])];
+            *q -= c * 2.0 * (id == 0 ? p0 - pb : pb - p0);
+          }
+        }
+  }
+  times_.projection += since(t0);
+}
+
+double NavierStokes::max_velocity() const {
+  return std::max({max_abs(s_.u.c[0]), max_abs(s_.u.c[1]), max_abs(s_.u.c[2])});
+}
+
+double NavierStokes::max_divergence() const {
+  CellField div(g_.n_cells());
+  divergence(s_.u, div);
+  return max_abs(div);
+}
+
+double NavierStokes::kinetic_energy() const {
+  double e = 0.0;
+  for (int d = 0; d < 3; ++d) e += deterministic_dot(s_.u.c[d].data(), s_.u.c[d].data(), s_.u.c[d].size());
+  return 0.5 * props_.rho * e * g_.h * g_.h * g_.h;
+}
+
+double NavierStokes::face_flux(int f, int opening) const {
+  const int axis = f / 2, side = f % 2;
+  if (g_.periodic[axis]) return 0.0;
+  const auto ta = tangential_axes(axis);
+  const auto& cls = bc_.cell_class(f);
+  double q = 0.0;
+  for (int b = 0; b < g_.n[ta[1]]; ++b)
+    for (int a = 0; a < g_.n[ta[0]]; ++a) {
+      if (opening >= 0 && cls[a + bc_.stride(f) * b] != opening) continue;
+      std::array<int, 3> idx{};
+      idx[axis] = side ? g_.n[axis] : 0;
+      idx[ta[0]] = a;
+      idx[ta[1]] = b;
+      q += s_.u.c[axis][g_.face_index(axis, idx[0], idx[1], idx[2])];
+    }
+  return (side ? 1.0 : -1.0) * q * g_.h * g_.h;  // outward normal +-e_axis
+}
+
+}  // namespace hv::fsi

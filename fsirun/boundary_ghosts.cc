@@ -1,0 +1,98 @@
+#include "fsirun/boundary_ghosts.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace hv::fsi {
+
+void PaddedField::resize(const MacGrid& g) {
+  for (int d = 0; d < 3; ++d) {
+    auto& pc = c[d];
+    pc.m = g.face_dims(d);
+    for (int a = 0; a < 3; ++a) pc.p[a] = pc.m[a] + 2 * kGhost;
+    pc.v.assign(size_t(pc.p[0]) * pc.p[1] * pc.p[2], 0.0);
+  }
+}
+
+GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a, int b) {
+  if (g.periodic[axis]) return GhostRule::kPeriodic;
+  if (d != axis) return GhostRule::kOdd;
+  const int f = face_id(axis, side);
+  switch (bc.kind(f)) {
+    case FaceKind::kTraction: return GhostRule::kEven;
+    case FaceKind::kMixed: {
+      const auto ta = tangential_axes(axis);
+      a = std::clamp(a, 0, g.n[ta[0]] - 1);
+      b = std::clamp(b, 0, g.n[ta[1]] - 1);
+      return bc.cell_class(f)[a + bc.stride(f) * b] >= 0 ? GhostRule::kEven : GhostRule::kOdd;
+    }
+    default: return GhostRule::kOdd;
+  }
+}
+
+namespace {
+
+// Fills the ghosts of one line q[-G..m+G-1] (stride s) along `axis` of component d.
+inline void fill_line(double* q, long s, int m, bool periodic, bool normal, GhostRule lo, GhostRule hi,
+                      double g_lo, double g_hi) {
+  if (periodic) {
+    for (int gg = 1; gg <= kGhost; ++gg) {
+      q[-gg * s] = q[(m - gg) * s];
+      q[(m - 1 + gg) * s] = q[(gg - 1) * s];
+    }
+    return;
+  }
+  if (!normal) {  // tangential: zero on the face halfway between cell -1 and 0
+    for (int gg = 1; gg <= kGhost; ++gg) {
+      q[-gg * s] = -q[(gg - 1) * s];
+      q[(m - 1 + gg) * s] = -q[(m - gg) * s];
+    }
+    return;
+  }
+  const int top = m - 1;  // boundary DOF index of the upper face
+  for (int gg = 1; gg <= kGhost; ++gg) {
+    q[-gg * s] = lo == GhostRule::kEven ? q[gg * s] : 2.0 * g_lo - q[gg * s];
+    q[(top + gg) * s] = hi == GhostRule::kEven ? q[(top - gg) * s] : 2.0 * g_hi - q[(top - gg) * s];
+  }
+}
+
+}  // namespace
+
+void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, PaddedField& pad) {
+  for (int d = 0; d < 3; ++d) {
+    PaddedComponent& pc = pad.c[d];
+    const auto m = pc.m;
+    const std::vector<double>& src = u.c[d];
+    double* base = pc.v.data();
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0], sizeof(double) * m[0]);
+    const long stride[3] = {1, pc.sy(), pc.sz()};
+    for (int axis = 0; axis < 3; ++axis) {
+      // The two other axes: earlier ones over the padded range, later ones over the interior.
+      int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
+      if (o1 > o2) std::swap(o1, o2);
+      const int lo1 = o1 < axis ? -kGhost : 0, hi1 = o1 < axis ? m[o1] + kGhost : m[o1];
+      const int lo2 = o2 < axis ? -kGhost : 0, hi2 = o2 < axis ? m[o2] + kGhost : m[o2];
+      const bool normal = d == axis;
+      const double g_lo = bc.kind(face_id(axis, 0)) == FaceKind::kVelocity ? bc.face(face_id(axis, 0)).normal_velocity : 0.0;
+      const double g_hi = bc.kind(face_id(axis, 1)) == FaceKind::kVelocity ? bc.face(face_id(axis, 1)).normal_velocity : 0.0;
+#pragma omp parallel for schedule(static)
+      for (int i2 = lo2; i2 < hi2; ++i2)
+        for (int i1 = lo1; i1 < hi1; ++i1) {
+          std::array<int, 3> idx{};
+          idx[axis] = 0;
+          idx[o1] = i1;
+          idx[o2] = i2;
+          double* q = base + pc.at(idx[0], idx[1], idx[2]);
+          // Tangential cell indices of this line, in the face's (ta[0], ta[1]) order = (o1, o2).
+          const GhostRule lo = ghost_rule_at(g, bc, d, axis, 0, i1, i2);
+          const GhostRule hi = ghost_rule_at(g, bc, d, axis, 1, i1, i2);
+          fill_line(q, stride[axis], m[axis], g.periodic[axis], normal, lo, hi, g_lo, g_hi);
+        }
+    }
+  }
+}
+
+}  // namespace hv::fsi

@@ -1,0 +1,46 @@
+// Ghost-padded copies of the face velocity (kGhost layers on every side), filled from the box
+// conditions so the convection and viscous stencils need no boundary branches
+// (fsi-spec.md §4.3):
+//   periodic axis                     wrap
+//   normal component, wall (u_n = g)  odd about the boundary DOF:  u_{-m} = 2 g - u_{m}
+//   normal component, traction        even (zero normal derivative, = div-free ghost cell):
+//                                      u_{-m} = u_{m}
+//   tangential component (all faces)  odd about the face:  u_{-1/2-m} = -u_{1/2+m}  (u_t = 0)
+// Axes are filled in order x, y, z, each over the already padded range of the earlier axes,
+// so edge and corner ghosts are consistent.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "fsirun/boundary_conditions.h"
+#include "fsirun/fluid_interface.h"
+#include "fsirun/mac_grid.h"
+
+namespace hv::fsi {
+
+inline constexpr int kGhost = 2;
+
+struct PaddedComponent {
+  std::array<int, 3> m{};  // unpadded extents (MacGrid::face_dims)
+  std::array<int, 3> p{};  // padded extents m + 2 kGhost
+  std::vector<double> v;
+  long sy() const { return p[0]; }
+  long sz() const { return long(p[0]) * p[1]; }
+  // Flat index of the unpadded (i, j, k); valid for -kGhost <= i < m + kGhost.
+  long at(int i, int j, int k) const { return (long(k + kGhost) * p[1] + (j + kGhost)) * p[0] + (i + kGhost); }
+};
+
+struct PaddedField {
+  std::array<PaddedComponent, 3> c;
+  void resize(const MacGrid& g);
+};
+
+// Ghost rule of component d beyond face (axis, side) at the boundary line whose tangential
+// cell indices are (a, b) (clamped into range), for mixed faces: kEven inside an opening.
+GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a, int b);
+
+// Copies u into the interior of pad and fills all ghosts.
+void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, PaddedField& pad);
+
+}  // namespace hv::fsi

@@ -1,0 +1,109 @@
+// Incompressible Navier-Stokes on a uniform MAC grid in a box (fsi-spec.md §4.1-4.3), one
+// projection per step, pressure-free form:
+//   1. ghosts of u^n from the box conditions                      (boundary_ghosts.h)
+//   2. rhs = (rho/dt) u^n + f - rho (3/2 N^n - 1/2 N^{n-1})        (convection.h; FE on step 0)
+//   3. (rho/dt + kappa) u* = rhs + mu L u^n                        (viscous.h; kappa implicit)
+//      u* = g on wall normal DOFs
+//   4. L phi = (rho/dt) div u*, phi = p_b on traction faces/openings, dphi/dn = 0 on walls
+//                                                                   (pressure_solver.h)
+//   5. u^{n+1} = u* - (dt/rho) grad phi,  p^{n+1/2} = phi           (projection)
+// The step state (u^n, N^{n-1}, p, t, step) is explicit so a checkpoint can serialise it.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fsirun/boundary_conditions.h"
+#include "fsirun/boundary_ghosts.h"
+#include "fsirun/fluid_interface.h"
+#include "fsirun/mac_grid.h"
+#include "fsirun/pressure_solver.h"
+
+namespace hv::fsi {
+
+struct FluidProperties {
+  double rho = 1.0;   // g/cm^3
+  double mu = 0.04;   // P = dyn s / cm^2
+  bool stokes = false;  // drop the convective term
+};
+
+// Wall-clock seconds spent per stage, summed over steps.
+struct StageTimes {
+  double ghosts = 0, convection = 0, viscous = 0, divergence = 0, pressure = 0, projection = 0;
+  long steps = 0;
+  long pressure_iterations = 0;
+  double total() const { return ghosts + convection + viscous + divergence + pressure + projection; }
+};
+
+// The explicit step state.
+struct FluidState {
+  FaceField u;       // u^n
+  FaceField n_prev;  // N^{n-1} (valid when step > 0)
+  CellField p;       // p^{n-1/2}, dyn/cm^2
+  double t = 0.0;
+  long step = 0;
+};
+
+class NavierStokes : public FluidInterface {
+ public:
+  NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props, PressureSolverOptions popt = {});
+
+  // FluidInterface
+  const MacGrid& grid() const override { return g_; }
+  const FaceField& velocity() const override { return s_.u; }
+  const FaceField& previous_velocity() const override { return u_prev_; }
+  void advance(const FaceField& body_force, double dt) override;
+  GhostRule ghost_rule(int component, int axis, int side) const override;
+  double time() const override { return s_.t; }
+
+  // Advance without an IB force (only the constant body force, if set).
+  void advance(double dt);
+
+  // Settable every step (the aortic case: P_LV at the inlet opening, P_Ao at the outlet).
+  BoxBoundary& boundary() { return bc_; }
+  const BoxBoundary& boundary() const { return bc_; }
+  // Brinkman damping coefficient kappa (g/(cm^3 s)) per face DOF of component d; empty = off.
+  void set_damping(int d, std::vector<double> kappa);
+  const std::array<std::vector<double>, 3>& damping() const { return kappa_; }
+  // A constant body force density (dyn/cm^3), added to any force given to advance().
+  void set_constant_force(std::array<double, 3> f) { const_force_ = f; }
+
+  FluidState& state() { return s_; }
+  const FluidState& state() const { return s_; }
+  const CellField& pressure() const { return s_.p; }
+  const FluidProperties& properties() const { return props_; }
+  // Enforces the prescribed normal velocity on wall DOFs (call after setting an initial u).
+  void apply_velocity_conditions(FaceField& u) const;
+
+  // Diagnostics.
+  double max_velocity() const;
+  double max_divergence() const;  // max |div u| over cells (1/s)
+  double kinetic_energy() const;  // 1/2 rho sum u^2 h^3 (erg), face-DOF quadrature
+  // Outward flux (ml/s) through face f, or through its opening o (o >= 0, mixed faces).
+  double face_flux(int f, int opening = -1) const;
+  const StageTimes& times() const { return times_; }
+  const PressureSolveReport& last_pressure_report() const { return last_report_; }
+  void divergence(const FaceField& u, CellField& div) const;
+
+ private:
+  void project(double dt);
+
+  MacGrid g_;
+  BoxBoundary bc_;
+  FluidProperties props_;
+  PressureSolver psolve_;
+  FluidState s_;
+  FaceField u_prev_;
+  FaceField zero_force_;
+  PaddedField pad_;
+  CellField rhs_;
+  std::array<std::vector<double>, 3> kappa_;
+  std::array<double, 3> const_force_{0, 0, 0};
+  FaceField force_buf_;
+  StageTimes times_;
+  PressureSolveReport last_report_;
+};
+
+}  // namespace hv::fsi

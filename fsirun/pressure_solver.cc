@@ -1,0 +1,188 @@
+#include "fsirun/pressure_solver.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "common/errors.h"
+#include "fsirun/deterministic_sum.h"
+
+namespace hv::fsi {
+
+namespace {
+
+// Cell index of the boundary cell (a, b) of face f (a, b along the tangential axes).
+inline size_t boundary_cell(const MacGrid& g, int f, int a, int b) {
+  const int axis = f / 2, side = f % 2;
+  const auto ta = tangential_axes(axis);
+  std::array<int, 3> idx{};
+  idx[axis] = side ? g.n[axis] - 1 : 0;
+  idx[ta[0]] = a;
+  idx[ta[1]] = b;
+  return g.cell_index(idx[0], idx[1], idx[2]);
+}
+
+AxisBc axis_bc(bool lo_dirichlet, bool hi_dirichlet) {
+  if (lo_dirichlet) return hi_dirichlet ? AxisBc::kDirichletDirichlet : AxisBc::kDirichletNeumann;
+  return hi_dirichlet ? AxisBc::kNeumannDirichlet : AxisBc::kNeumannNeumann;
+}
+
+}  // namespace
+
+PressureSolver::PressureSolver(const MacGrid& g, const BoxBoundary& bc, PressureSolverOptions opt)
+    : g_(g), opt_(opt) {
+  std::array<AxisBc, 3> pre{};
+  bool any_dirichlet_cell = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (g.periodic[axis]) {
+      pre[axis] = AxisBc::kPeriodic;
+      continue;
+    }
+    std::array<bool, 2> dir{};
+    for (int side = 0; side < 2; ++side) {
+      const int f = face_id(axis, side);
+      const FaceKind k = bc.kind(f);
+      if (k == FaceKind::kMixed) iterative_ = true;
+      dir[side] = k == FaceKind::kTraction || (k == FaceKind::kMixed && !opt.mixed_as_wall);
+      const auto& cls = bc.cell_class(f);
+      dirichlet_[f].resize(cls.size());
+      for (size_t c = 0; c < cls.size(); ++c) {
+        dirichlet_[f][c] = cls[c] >= 0;
+        any_dirichlet_cell = any_dirichlet_cell || cls[c] >= 0;
+      }
+    }
+    pre[axis] = axis_bc(dir[0], dir[1]);
+  }
+  singular_ = !any_dirichlet_cell;
+  precond_ = std::make_unique<TransformPoisson>(g.n, g.h, pre, /*regularize_zero_mode=*/iterative_,
+                                                opt.planner_measure);
+  const size_t n = g.n_cells();
+  b_.resize(n);
+  if (iterative_) {
+    res_.resize(n);
+    z_.resize(n);
+    dir_.resize(n);
+    q_.resize(n);
+  }
+}
+
+// y = A x = -L x: the 7-point stencil with a missing neighbour replaced by the centre value
+// (homogeneous Neumann), plus 2 x / h^2 at boundary cells where phi is Dirichlet
+// (ghost = -x_0 instead of +x_0).
+void PressureSolver::apply(const double* x, double* y) const {
+  const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
+  const double ih2 = 1.0 / (g_.h * g_.h);
+  const bool px = g_.periodic[0], py = g_.periodic[1], pz = g_.periodic[2];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k) {
+    const int km = k > 0 ? k - 1 : (pz ? nz - 1 : k), kp = k < nz - 1 ? k + 1 : (pz ? 0 : k);
+    for (int j = 0; j < ny; ++j) {
+      const int jm = j > 0 ? j - 1 : (py ? ny - 1 : j), jp = j < ny - 1 ? j + 1 : (py ? 0 : j);
+      const double* c = x + g_.cell_index(0, j, k);
+      const double* s = x + g_.cell_index(0, jm, k);
+      const double* n = x + g_.cell_index(0, jp, k);
+      const double* b = x + g_.cell_index(0, j, km);
+      const double* t = x + g_.cell_index(0, j, kp);
+      double* out = y + g_.cell_index(0, j, k);
+      if (nx == 1) {
+        out[0] = (4.0 * c[0] - s[0] - n[0] - b[0] - t[0]) * ih2;
+        continue;
+      }
+      {
+        const double w = px ? c[nx - 1] : c[0];
+        out[0] = (6.0 * c[0] - w - c[1] - s[0] - n[0] - b[0] - t[0]) * ih2;
+      }
+      for (int i = 1; i < nx - 1; ++i)
+        out[i] = (6.0 * c[i] - c[i - 1] - c[i + 1] - s[i] - n[i] - b[i] - t[i]) * ih2;
+      {
+        const int i = nx - 1;
+        const double e = px ? c[0] : c[i];
+        out[i] = (6.0 * c[i] - c[i - 1] - e - s[i] - n[i] - b[i] - t[i]) * ih2;
+      }
+    }
+  }
+  for (int f = 0; f < 6; ++f) {
+    if (dirichlet_[f].empty()) continue;
+    const auto ta = tangential_axes(f / 2);
+    const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
+    const unsigned char* d = dirichlet_[f].data();
+#pragma omp parallel for schedule(static)
+    for (int bb = 0; bb < nb; ++bb)
+      for (int a = 0; a < na; ++a)
+        if (d[a + na * bb]) {
+          const size_t c = boundary_cell(g_, f, a, bb);
+          y[c] += 2.0 * ih2 * x[c];
+        }
+  }
+}
+
+PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, const BoxBoundary& bc) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PressureSolveReport rep;
+  const size_t n = g_.n_cells();
+  const double ih2 = 1.0 / (g_.h * g_.h);
+  // b = -r + 2 p_b / h^2 at Dirichlet boundary cells (the inhomogeneous part of the ghost).
+#pragma omp parallel for schedule(static)
+  for (size_t c = 0; c < n; ++c) b_[c] = -r[c];
+  for (int f = 0; f < 6; ++f) {
+    if (dirichlet_[f].empty()) continue;
+    const auto ta = tangential_axes(f / 2);
+    const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
+    for (int bb = 0; bb < nb; ++bb)
+      for (int a = 0; a < na; ++a)
+        if (dirichlet_[f][a + na * bb]) b_[boundary_cell(g_, f, a, bb)] += 2.0 * ih2 * bc.boundary_pressure(f, a, bb);
+  }
+  if (singular_) {
+    // Compatibility: remove the mean (round-off of sum(div u*) = net boundary inflow = 0).
+    const double mean = deterministic_sum(b_.data(), n) / double(n);
+#pragma omp parallel for schedule(static)
+    for (size_t c = 0; c < n; ++c) b_[c] -= mean;
+  }
+  if (!iterative_) {
+    precond_->solve(b_.data(), phi.data());
+    rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return rep;
+  }
+  // PCG on A phi = b, M = transform solve.
+  const double bnorm = std::sqrt(deterministic_dot(b_.data(), b_.data(), n));
+  apply(phi.data(), q_.data());
+#pragma omp parallel for schedule(static)
+  for (size_t c = 0; c < n; ++c) res_[c] = b_[c] - q_[c];
+  double rnorm = std::sqrt(deterministic_dot(res_.data(), res_.data(), n));
+  const double target = opt_.rel_tolerance * bnorm;
+  if (bnorm == 0.0) {
+    std::fill(phi.begin(), phi.end(), 0.0);
+    rnorm = 0.0;
+  }
+  double rz = 0.0;
+  int it = 0;
+  while (rnorm > target && it < opt_.max_iterations) {
+    precond_->solve(res_.data(), z_.data());
+    const double rz_new = deterministic_dot(res_.data(), z_.data(), n);
+    const double beta = it == 0 ? 0.0 : rz_new / rz;
+    rz = rz_new;
+#pragma omp parallel for schedule(static)
+    for (size_t c = 0; c < n; ++c) dir_[c] = z_[c] + beta * dir_[c];
+    apply(dir_.data(), q_.data());
+    const double alpha = rz / deterministic_dot(dir_.data(), q_.data(), n);
+#pragma omp parallel for schedule(static)
+    for (size_t c = 0; c < n; ++c) {
+      phi[c] += alpha * dir_[c];
+      res_[c] -= alpha * q_[c];
+    }
+    rnorm = std::sqrt(deterministic_dot(res_.data(), res_.data(), n));
+    ++it;
+  }
+  rep.iterations = it;
+  rep.rel_residual = bnorm > 0 ? rnorm / bnorm : 0.0;
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (rnorm > target)
+    throw hv::ConvergenceError("pressure PCG: relative residual " + std::to_string(rep.rel_residual) + " after " +
+                               std::to_string(it) + " iterations (tolerance " +
+                               std::to_string(opt_.rel_tolerance) + ")");
+  return rep;
+}
+
+}  // namespace hv::fsi

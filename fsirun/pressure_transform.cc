@@ -1,0 +1,132 @@
+#include "fsirun/pressure_transform.h"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+
+namespace hv::fsi {
+
+namespace {
+
+std::mutex& planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+void init_fftw_threads() {
+  static bool done = false;
+  if (!done) {
+    fftw_init_threads();
+    done = true;
+  }
+}
+
+fftw_r2r_kind forward_kind(AxisBc b) {
+  switch (b) {
+    case AxisBc::kPeriodic: return FFTW_R2HC;
+    case AxisBc::kNeumannNeumann: return FFTW_REDFT10;
+    case AxisBc::kDirichletDirichlet: return FFTW_RODFT10;
+    case AxisBc::kNeumannDirichlet: return FFTW_REDFT11;
+    case AxisBc::kDirichletNeumann: return FFTW_RODFT11;
+  }
+  return FFTW_R2HC;
+}
+
+fftw_r2r_kind backward_kind(AxisBc b) {
+  switch (b) {
+    case AxisBc::kPeriodic: return FFTW_HC2R;
+    case AxisBc::kNeumannNeumann: return FFTW_REDFT01;
+    case AxisBc::kDirichletDirichlet: return FFTW_RODFT01;
+    case AxisBc::kNeumannDirichlet: return FFTW_REDFT11;
+    case AxisBc::kDirichletNeumann: return FFTW_RODFT11;
+  }
+  return FFTW_HC2R;
+}
+
+// theta_k of the 1-D transform basis, see the header.
+double theta(AxisBc b, int k, int n) {
+  const double pi = 3.14159265358979323846;
+  switch (b) {
+    case AxisBc::kPeriodic: {
+      const int f = k <= n / 2 ? k : n - k;
+      return 2.0 * pi * f / n;
+    }
+    case AxisBc::kNeumannNeumann: return pi * k / n;
+    case AxisBc::kDirichletDirichlet: return pi * (k + 1) / n;
+    default: return pi * (k + 0.5) / n;
+  }
+}
+
+}  // namespace
+
+TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc, bool regularize_zero_mode,
+                                   bool planner_measure)
+    : n_(n), bc_(bc) {
+  double norm = 1.0;
+  bool any_zero = true;
+  double lmin = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    lambda_[a].resize(n[a]);
+    for (int k = 0; k < n[a]; ++k) lambda_[a][k] = (2.0 - 2.0 * std::cos(theta(bc[a], k, n[a]))) / (h * h);
+    norm *= bc[a] == AxisBc::kPeriodic ? n[a] : 2.0 * n[a];
+    const bool zero_here = bc[a] == AxisBc::kPeriodic || bc[a] == AxisBc::kNeumannNeumann;
+    any_zero = any_zero && zero_here;
+    // The smallest nonzero 3-D eigenvalue is the smallest nonzero 1-D one (others at their 0).
+    if (n[a] > 1 || !zero_here) lmin = std::min(lmin, zero_here ? lambda_[a][n[a] > 1 ? 1 : 0] : lambda_[a][0]);
+  }
+  scale_ = 1.0 / norm;
+  singular_ = any_zero;
+  zero_mode_inverse_ = (singular_ && regularize_zero_mode && std::isfinite(lmin)) ? 1.0 / lmin : 0.0;
+
+  const size_t total = size_t(n[0]) * n[1] * n[2];
+  std::lock_guard<std::mutex> lock(planner_mutex());
+  init_fftw_threads();
+  fftw_plan_with_nthreads(omp_get_max_threads());
+  buf_ = fftw_alloc_real(total);
+  if (!buf_) throw std::bad_alloc();
+  const unsigned flags = planner_measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+  // FFTW is row-major: the last dimension is the fastest, so (nz, ny, nx) with kinds (z, y, x).
+  forward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, forward_kind(bc[2]), forward_kind(bc[1]),
+                              forward_kind(bc[0]), flags);
+  backward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, backward_kind(bc[2]), backward_kind(bc[1]),
+                               backward_kind(bc[0]), flags);
+  if (!forward_ || !backward_) throw std::runtime_error("FFTW could not plan the Poisson transforms");
+}
+
+TransformPoisson::~TransformPoisson() {
+  std::lock_guard<std::mutex> lock(planner_mutex());
+  if (forward_) fftw_destroy_plan(static_cast<fftw_plan>(forward_));
+  if (backward_) fftw_destroy_plan(static_cast<fftw_plan>(backward_));
+  fftw_free(buf_);
+}
+
+void TransformPoisson::solve(const double* b, double* x) {
+  const int nx = n_[0], ny = n_[1], nz = n_[2];
+  const size_t total = size_t(nx) * ny * nz;
+  if (b != buf_) std::memcpy(buf_, b, total * sizeof(double));
+  fftw_execute(static_cast<fftw_plan>(forward_));
+  // Divide by the eigenvalue of each mode: xhat = bhat / lambda.
+  const double* lx = lambda_[0].data();
+  const double* ly = lambda_[1].data();
+  const double* lz = lambda_[2].data();
+  const double s = scale_;
+  const double zero_mode = buf_[0];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      double* row = buf_ + (size_t(k) * ny + j) * nx;
+      const double lyz = ly[j] + lz[k];
+      for (int i = 0; i < nx; ++i) row[i] *= s / (lx[i] + lyz);
+    }
+  // The zero mode of a singular operator: 0 (mean-free x) or regularised by 1/lambda_min.
+  if (singular_) buf_[0] = zero_mode * s * zero_mode_inverse_;
+  fftw_execute(static_cast<fftw_plan>(backward_));
+  std::memcpy(x, buf_, total * sizeof(double));
+}
+
+}  // namespace hv::fsi

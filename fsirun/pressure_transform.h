@@ -1,0 +1,52 @@
+// Direct solve of the 7-point Poisson problem  A x = b,  A = -L_h (SPD or SPSD), on the cell
+// centres of a uniform box whose faces are each uniformly Neumann, Dirichlet or periodic
+// (homogeneous; the caller moves inhomogeneous Dirichlet values into b).
+//
+// Per axis the 1-D operator is diagonalised by an FFTW real-to-real transform (cell-centred
+// unknowns, the boundary halfway between the last cell centre and its ghost):
+//   periodic          R2HC / HC2R       theta_k = 2 pi f(k) / n (f = halfcomplex frequency)
+//   Neumann-Neumann   REDFT10 / REDFT01 theta_k = pi k / n
+//   Dirichlet-Dir.    RODFT10 / RODFT01 theta_k = pi (k + 1) / n
+//   Neumann-Dirichlet REDFT11 (self)    theta_k = pi (k + 1/2) / n
+//   Dirichlet-Neum.   RODFT11 (self)    theta_k = pi (k + 1/2) / n
+// and A has the exact eigenvalues  lambda = sum_axes (2 - 2 cos theta) / h^2.
+// A zero eigenvalue (no Dirichlet face) gets the zero mode set to 0 (mean-free solution), or,
+// with regularize_zero_mode, 1/lambda_min of the other modes, which keeps the inverse SPD for
+// use as a preconditioner.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace hv::fsi {
+
+enum class AxisBc { kPeriodic, kNeumannNeumann, kDirichletDirichlet, kNeumannDirichlet, kDirichletNeumann };
+
+class TransformPoisson {
+ public:
+  // planner_measure: FFTW_MEASURE (faster plans, chosen by timing, so not bit-reproducible
+  // from run to run) instead of FFTW_ESTIMATE (deterministic).
+  TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc, bool regularize_zero_mode = false,
+                   bool planner_measure = false);
+  ~TransformPoisson();
+  TransformPoisson(const TransformPoisson&) = delete;
+  TransformPoisson& operator=(const TransformPoisson&) = delete;
+
+  // x = A^{-1} b (x fastest layout); b and x may alias.
+  void solve(const double* b, double* x);
+  bool singular() const { return singular_; }
+  std::array<AxisBc, 3> bc() const { return bc_; }
+
+ private:
+  std::array<int, 3> n_;
+  std::array<AxisBc, 3> bc_;
+  std::array<std::vector<double>, 3> lambda_;  // 1-D eigenvalues (2 - 2 cos theta) / h^2
+  double scale_ = 1.0;                         // 1 / (product of the transform normalisations)
+  double zero_mode_inverse_ = 0.0;
+  bool singular_ = false;
+  double* buf_ = nullptr;
+  void* forward_ = nullptr;
+  void* backward_ = nullptr;
+};
+
+}  // namespace hv::fsi

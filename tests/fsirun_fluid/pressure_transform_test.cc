@@ -1,0 +1,86 @@
+// The transform solve inverts the 7-point operator exactly (to round-off) for every per-axis
+// condition, checked against an independent stencil application (PressureSolver::apply).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fluid_test_util.h"
+#include "fsirun/deterministic_sum.h"
+#include "fsirun/pressure_solver.h"
+#include "fsirun/pressure_transform.h"
+
+namespace hv::fsi {
+namespace {
+
+FaceCondition side(char c) {
+  return c == 'P' ? test::periodic() : c == 'N' ? test::wall() : test::traction(0.0);
+}
+
+// Solves A x = b with the transform and returns max |A x - b| / max |b|.
+double residual_for(const std::string& spec) {  // e.g. "PPNNDN": (-x,+x,-y,+y,-z,+z)
+  std::array<FaceCondition, 6> faces;
+  for (int f = 0; f < 6; ++f) faces[f] = side(spec[f]);
+  const MacGrid g = test::make_grid({12, 10, 8}, 0.1, {0, 0, 0}, faces);
+  BoxBoundary bc(g, faces);
+  PressureSolver ps(g, bc);
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> dist(-1, 1);
+  const size_t n = g.n_cells();
+  std::vector<double> b(n), x(n, 0.0), ax(n);
+  for (auto& v : b) v = dist(gen);
+  CellField r(n);
+  for (size_t c = 0; c < n; ++c) r[c] = -b[c];  // L phi = r  <=>  A phi = -r = b
+  const bool singular = spec.find('D') == std::string::npos;
+  if (singular) {
+    const double mean = deterministic_sum(b.data(), n) / n;
+    for (size_t c = 0; c < n; ++c) b[c] -= mean, r[c] = -b[c];
+  }
+  CellField phi(n, 0.0);
+  ps.solve(r, phi, bc);
+  ps.apply(phi.data(), ax.data());
+  double err = 0, bmax = 0;
+  for (size_t c = 0; c < n; ++c) {
+    err = std::max(err, std::abs(ax[c] - b[c]));
+    bmax = std::max(bmax, std::abs(b[c]));
+  }
+  return err / bmax;
+}
+
+TEST(FluidPressureTransform, InvertsEveryAxisCondition) {
+  for (const char* spec : {"PPPPPP", "NNNNNN", "DDDDDD", "NDNDND", "DNDNDN", "PPNNDD", "DDPPNN", "NDPPDN"}) {
+    const double r = residual_for(spec);
+    EXPECT_LT(r, 1e-12) << spec;
+    std::cout << "transform residual " << spec << ": " << r << "\n";
+  }
+}
+
+TEST(FluidPressureTransform, MixedFacePcgConvergesAndIsExact) {
+  for (bool as_wall : {true, false}) {
+    std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 0)}),
+                                       test::wall(), test::wall(), test::wall(), test::wall()};
+    const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
+    BoxBoundary bc(g, faces);
+    PressureSolverOptions opt;
+    opt.mixed_as_wall = as_wall;
+    PressureSolver ps(g, bc, opt);
+    ASSERT_TRUE(ps.iterative());
+    const size_t n = g.n_cells();
+    std::mt19937_64 gen(3);
+    std::uniform_real_distribution<double> dist(-1, 1);
+    CellField r(n), phi(n, 0.0);
+    std::vector<double> ax(n);
+    for (auto& v : r) v = dist(gen);
+    const auto rep = ps.solve(r, phi, bc);
+    ps.apply(phi.data(), ax.data());
+    double err = 0, rmax = 0;
+    for (size_t c = 0; c < n; ++c) err = std::max(err, std::abs(ax[c] + r[c])), rmax = std::max(rmax, std::abs(r[c]));
+    EXPECT_LT(err / rmax, 1e-11);
+    EXPECT_GT(rep.iterations, 0);
+    EXPECT_LT(rep.iterations, 60);
+    std::cout << "mixed-face PCG (" << (as_wall ? "wall" : "traction") << " preconditioner): " << rep.iterations
+              << " iterations, rel. residual " << rep.rel_residual << "\n";
+  }
+}
+
+}  // namespace
+}  // namespace hv::fsi
