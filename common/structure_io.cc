@@ -9,6 +9,7 @@
 #include "common/atomic_file.h"
 #include "common/errors.h"
 
+#include <fmt/printf.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -165,14 +166,10 @@ class LineReader {
   int last_line_ = 0;
 };
 
-// printf into a std::string (the reference generator's %.14f / tab layout).
+// printf layout into a std::string (the reference generator's %.14f / tab layout).
 template <class... A>
 std::string format(const char* fmt, A... a) {
-  const int n = std::snprintf(nullptr, 0, fmt, a...);
-  std::string s(size_t(n) + 1, '\0');
-  std::snprintf(s.data(), s.size(), fmt, a...);
-  s.resize(size_t(n));
-  return s;
+  return fmt::sprintf(fmt, a...);
 }
 
 void require_finite(double v, const std::string& path, const std::string& what) {
