@@ -13,3 +13,7 @@ endif()
 hv_add_gtest(fsirun_ib_kernels SOURCES kernels_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
 hv_add_gtest(fsirun_ib_transfer SOURCES spread_interpolate_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_ib_forces SOURCES lagrangian_forces_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
+# IBMethod reads valve manifests (hv::read_manifest); link it once common/ implements that.
+if(EXISTS ${HV_SOURCE_ROOT}/common/manifest.cc)
+  hv_add_gtest(fsirun_ib_method SOURCES ib_method_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 120)
+endif()

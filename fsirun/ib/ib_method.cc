@@ -1,0 +1,252 @@
+#include "fsirun/ib/ib_method.h"
+
+#include "common/errors.h"
+#include "common/manifest.h"
+#include "common/params.h"
+#include "common/structure_io.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace hv::fsi::ib {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string join_path(const std::string& base, const std::string& rel) {
+  namespace fs = std::filesystem;
+  fs::path p(rel);
+  if (p.is_absolute() || base.empty()) return p.string();
+  return (fs::path(base) / p).lexically_normal().string();
+}
+
+}  // namespace
+
+IBMethod::IBMethod(const MacGrid& grid, const GhostRules& rules) : grid_(grid), transfer_(grid, rules) {
+  f_.resize(grid_);
+}
+
+void IBMethod::add_structure(const hv::Structure& s, const StructureOptions& opt) {
+  for (const auto& r : structures_)
+    if (r.name == opt.name) throw std::invalid_argument("structure '" + opt.name + "' is listed twice");
+  StructureRange r;
+  r.name = opt.name;
+  r.begin = X_.size();
+  r.kernel = opt.kernel;
+  const uint32_t offset = uint32_t(r.begin);
+  for (const auto& v : s.vertices) X_.push_back(opt.transform.apply(v));
+  r.end = X_.size();
+  kernel_.resize(r.end, opt.kernel);
+  if (opt.enable_springs) {
+    forces_.add_springs(s.springs, offset, opt.b_circ, opt.b_rad, opt.name);
+    r.n_springs = s.springs.size();
+  }
+  if (opt.enable_targets) {
+    forces_.add_targets(s.targets, offset, X_);
+    r.n_targets = s.targets.size();
+  }
+  if (opt.enable_beams) {
+    forces_.add_beams(s.beams, offset);
+    r.n_beams = s.beams.size();
+  }
+  structures_.push_back(r);
+  U_.assign(X_.size(), Vec3::Zero());
+  initialized_ = false;
+}
+
+void IBMethod::add_structure_files(const StructureOptions& opt) {
+  add_structure(hv::read_structure(opt.dir, opt.name), opt);
+}
+
+void IBMethod::set_external_force(std::vector<Vec3> F) {
+  if (!F.empty() && F.size() != X_.size())
+    throw std::invalid_argument("external force: one vector per marker expected");
+  F_ext_ = std::move(F);
+}
+
+const StructureRange& IBMethod::structure(const std::string& name) const {
+  for (const auto& r : structures_)
+    if (r.name == name) return r;
+  throw std::out_of_range("no structure named '" + name + "'");
+}
+
+std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInterface& fluid,
+                                                const std::string& base_dir) {
+  auto ib = std::make_unique<IBMethod>(fluid.grid(), ghost_rules_of(fluid));
+  auto list = section.optional_list("structures");
+  if (!list) return ib;
+  std::set<std::string> names;
+  for (hv::ParamMap& item : *list) {
+    StructureOptions opt;
+    opt.name = item.string("name");
+    if (opt.name.empty()) item.fail("name", "must not be empty");
+    if (!names.insert(opt.name).second) item.fail("name", "structure '" + opt.name + "' is listed twice");
+    opt.dir = join_path(base_dir, item.string("dir", "."));
+    opt.kernel = kernel_from_name(item.choice("kernel", "IB_5", {"IB_4", "IB_5"}));
+    const bool has_b = item.has("b_circ") || item.has("b_rad");
+    if (item.has("manifest")) {
+      if (has_b) item.fail("manifest", "give either manifest or b_circ/b_rad, not both");
+      const hv::ValveManifest m = hv::read_manifest(join_path(base_dir, item.string("manifest")));
+      opt.b_circ = m.b_circ;
+      opt.b_rad = m.b_rad;
+    } else {
+      opt.b_circ = item.number("b_circ", 0.0, hv::Range::non_negative());
+      opt.b_rad = item.number("b_rad", 0.0, hv::Range::non_negative());
+    }
+    if (auto tr = item.optional_map("transform")) {
+      const auto t = tr->numbers("translation_cm", std::vector<double>{0, 0, 0});
+      if (t.size() != 3) tr->fail("translation_cm", "needs 3 numbers", "[x, y, z] in cm");
+      auto axis = tr->numbers("rotation_axis", std::vector<double>{0, 0, 1});
+      if (axis.size() != 3) tr->fail("rotation_axis", "needs 3 numbers", "[x, y, z]");
+      const Vec3 a(axis[0], axis[1], axis[2]);
+      if (!(a.norm() > 0.0)) tr->fail("rotation_axis", "must not be the zero vector");
+      const double deg = tr->number("rotation_deg", 0.0, hv::Range::closed(-360.0, 360.0));
+      tr->done();
+      opt.transform.R = hv::rotation_axis_angle(a.normalized(), deg * std::numbers::pi / 180.0);
+      opt.transform.t = Vec3(t[0], t[1], t[2]);
+    }
+    opt.enable_springs = item.boolean("enable_springs", true);
+    opt.enable_targets = item.boolean("enable_targets", true);
+    opt.enable_beams = item.boolean("enable_beams", true);
+    item.done();
+    const hv::Structure s = hv::read_structure(opt.dir, opt.name);  // InputError file:line
+    try {
+      ib->add_structure(s, opt);
+    } catch (const std::invalid_argument& e) {
+      item.fail("name", e.what());
+    }
+    // Every marker must start inside the box (bounded axes).
+    const auto& r = ib->structures().back();
+    const auto lo = ib->grid_.lo;
+    const auto hi = ib->grid_.hi();
+    for (size_t k = r.begin; k < r.end; ++k)
+      for (int e = 0; e < 3; ++e)
+        if (!std::isfinite(ib->X_[k][e]) ||
+            (!ib->grid_.periodic[e] && (ib->X_[k][e] < lo[e] || ib->X_[k][e] > hi[e]))) {
+          std::ostringstream os;
+          os << "vertex " << (k - r.begin) << " of structure '" << r.name << "' at ("
+             << ib->X_[k].transpose() << ") lies outside the fluid box";
+          item.fail("name", os.str());
+        }
+  }
+  return ib;
+}
+
+void IBMethod::prepare_stencils(const std::vector<Vec3>& X) {
+  const auto t0 = Clock::now();
+  try {
+    transfer_.prepare(X, kernel_);
+  } catch (const std::out_of_range& e) {
+    throw hv::GuardError(std::string("immersed boundary: ") + e.what());
+  }
+  times_.stencils += seconds_since(t0);
+}
+
+void IBMethod::initialize(const FluidInterface& fluid) {
+  prepare_stencils(X_);
+  const auto t0 = Clock::now();
+  transfer_.interpolate(fluid.velocity(), U_);  // U^n = J(X^n) u^n
+  times_.interpolation += seconds_since(t0);
+  X_half_.resize(X_.size());
+  U_half_.assign(X_.size(), Vec3::Zero());
+  F_.assign(X_.size(), Vec3::Zero());
+  initialized_ = true;
+}
+
+// X^{n+1/2} = X^n + dt/2 U^n
+void IBMethod::predict_markers(double dt) {
+  const auto t0 = Clock::now();
+  const size_t n = X_.size();
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < n; ++k) X_half_[k] = X_[k] + (0.5 * dt) * U_[k];
+  times_.predict += seconds_since(t0);
+}
+
+// F^{n+1/2} = F_springs + F_beams + F_targets(X^{n+1/2}, U^n) + F_external
+void IBMethod::compute_forces() {
+  const auto t0 = Clock::now();
+  forces_.compute(X_half_, U_, F_);
+  if (!F_ext_.empty())
+    for (size_t k = 0; k < F_.size(); ++k) F_[k] += F_ext_[k];
+  times_.forces += seconds_since(t0);
+}
+
+// f^{n+1/2} = S(X^{n+1/2}) F^{n+1/2}
+void IBMethod::spread_forces(const FluidInterface& fluid) {
+  (void)fluid;
+  prepare_stencils(X_half_);
+  const auto t0 = Clock::now();
+  for (auto& a : f_.c) std::fill(a.begin(), a.end(), 0.0);
+  transfer_.spread(F_, f_);
+  times_.spreading += seconds_since(t0);
+}
+
+// U^{n+1/2} = J(X^{n+1/2}) (u^n + u^{n+1}) / 2   (stencils of X^{n+1/2} still prepared)
+void IBMethod::interpolate_half_step(const FluidInterface& fluid) {
+  const auto t0 = Clock::now();
+  transfer_.interpolate_combination(0.5, fluid.previous_velocity(), 0.5, fluid.velocity(), U_half_);
+  times_.interpolation += seconds_since(t0);
+}
+
+// X^{n+1} = X^n + dt U^{n+1/2}
+void IBMethod::correct_markers(double dt) {
+  const auto t0 = Clock::now();
+  const size_t n = X_.size();
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < n; ++k) X_[k] += dt * U_half_[k];
+  times_.correct += seconds_since(t0);
+}
+
+void IBMethod::step(FluidInterface& fluid, double dt) {
+  if (X_.empty()) {  // no structure: plain fluid step
+    for (auto& a : f_.c) std::fill(a.begin(), a.end(), 0.0);
+    fluid.advance(f_, dt);
+    ++times_.steps;
+    return;
+  }
+  if (!initialized_) initialize(fluid);
+  predict_markers(dt);
+  compute_forces();
+  spread_forces(fluid);
+  {
+    const auto t0 = Clock::now();
+    fluid.advance(f_, dt);  // u^n -> u^{n+1}
+    times_.fluid += seconds_since(t0);
+  }
+  interpolate_half_step(fluid);
+  correct_markers(dt);
+  // U^{n+1} = J(X^{n+1}) u^{n+1} for the next predictor.
+  prepare_stencils(X_);
+  const auto t0 = Clock::now();
+  transfer_.interpolate(fluid.velocity(), U_);
+  times_.interpolation += seconds_since(t0);
+  ++times_.steps;
+}
+
+std::string IBMethod::timing_table() const {
+  const double ms = double(std::max<long>(1, times_.steps)) * double(std::max<size_t>(1, X_.size()));
+  auto row = [&](const char* name, double s) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %-14s %10.3f s %12.1f ns/marker-step %9.3f ms/step\n", name, s,
+                  s * 1e9 / ms, s * 1e3 / double(std::max<long>(1, times_.steps)));
+    return std::string(buf);
+  };
+  std::ostringstream os;
+  os << "IB stages (" << times_.steps << " steps, " << X_.size() << " markers):\n";
+  os << row("stencils", times_.stencils) << row("forces", times_.forces)
+     << row("spreading", times_.spreading) << row("interpolation", times_.interpolation)
+     << row("predict+corr", times_.predict + times_.correct) << row("fluid", times_.fluid);
+  return os.str();
+}
+
+}  // namespace hv::fsi::ib
