@@ -2,3 +2,4 @@
 hv_add_gtest(valvegen_jacobian SOURCES jacobian_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_loaded_solve SOURCES loaded_solve_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_ceres SOURCES solver_compare_test.cc LIBS hv_valvegen LABELS unit valvegen)
+hv_add_gtest(valvegen_free_edge SOURCES free_edge_test.cc LIBS hv_valvegen LABELS unit valvegen)

@@ -6,6 +6,7 @@
 #include "valvegen/newton_solver.h"
 #include "valvegen/valve_mesh.h"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct PaperCase {
   double c_circ_dec, c_rad_dec, c_circ_dec_annulus, a_min;  // a_min < 0: no clamp
   double title_free_edge_cm, title_radial_height_cm;
 };
+
+inline void PrintTo(const PaperCase& c, std::ostream* os) { *os << c.name; }
 
 inline const std::vector<PaperCase>& paper_cases() {
   static const std::vector<PaperCase> cases = {

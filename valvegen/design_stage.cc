@@ -1,0 +1,65 @@
+#include "valvegen/design_stage.h"
+
+#include "common/errors.h"
+#include "valvegen/ceres_solver.h"
+#include "valvegen/design_law.h"
+#include "valvegen/equilibrium.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+namespace hv::valvegen {
+
+NewtonSettings newton_settings(const ValveCase& c) {
+  NewtonSettings s;
+  s.tol = c.solver.tol_dyn;
+  s.max_iterations = c.solver.max_iterations;
+  s.max_halvings = c.solver.max_halvings;
+  s.extra_iterations = c.solver.extra_iterations;
+  return s;
+}
+
+FixedPressureSolver make_solver(const ValveCase& c, const NonlinearSystem& sys) {
+  if (c.solver.method != "ceres") return nullptr;  // Newton
+  CeresSettings cs;
+  cs.tol = c.solver.tol_dyn;
+  cs.max_iterations = c.solver.max_iterations;
+  if (auto* d = dynamic_cast<const Equilibrium<DecreasingTension>*>(&sys))
+    return [d, cs](const NonlinearSystem&, std::vector<Vec3>& X) { return ceres_solve(*d, X, cs); };
+  if (auto* e = dynamic_cast<const Equilibrium<ExponentialLaw>*>(&sys))
+    return [e, cs](const NonlinearSystem&, std::vector<Vec3>& X) { return ceres_solve(*e, X, cs); };
+  return nullptr;
+}
+
+DesignResult solve_design(const ValveCase& c) {
+  DesignResult r;
+  r.mesh = std::make_unique<ValveMesh>(c.N, c.n_leaflets, c.skeleton);
+  ValveMesh& m = *r.mesh;
+  m.build_initial_guess();
+  const auto links = build_links(m);
+  Equilibrium<DecreasingTension> sys(m, links, design_laws(m, links, c.design), 0.0);
+  ContinuationSettings cs;
+  cs.p_easy = 0.0;
+  cs.p_goal = -c.design.p_physical;
+  cs.goal_first = false;
+  cs.max_continuations = c.solver.max_continuations;
+  spdlog::info("loaded design solve: N = {}, {} unknowns, method {}", c.N, 3 * m.interior().size(),
+               c.solver.method);
+  r.report = solve_with_continuation(sys, m.X, cs, newton_settings(c), "loaded", make_solver(c, sys));
+  if (!r.report.converged)
+    throw ConvergenceError(fmt::format(
+        "loaded design solve did not converge ({}): last residual {:.3e} dyn, pressure reached {} "
+        "mmHg of {} mmHg",
+        r.report.why, r.report.last_residual,
+        std::isnan(r.report.p_reached) ? std::string("none") : fmt::format("{:.4g}", r.report.p_reached / 1333.22368),
+        cs.p_goal / 1333.22368));
+  sys.set_pressure(cs.p_goal);
+  r.residual = residual_norm(sys, m.X);
+  r.ref = build_reference(m, m.X, c.design, c.reference);
+  r.summary = summarize(m, m.X, r.ref, 0);
+  spdlog::info("loaded solve done: {} solves, {} Newton its, |F| = {:.3e} dyn, {:.2f} s", r.report.solves,
+               r.report.iterations, r.residual, r.report.seconds);
+  return r;
+}
+
+}  // namespace hv::valvegen

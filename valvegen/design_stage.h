@@ -1,0 +1,31 @@
+// Stage 1-3 of the pipeline (valvegen-spec.md §0): initial guess, loaded design solve with
+// pressure continuation, reference lengths/stiffness, §7 summary.
+#pragma once
+
+#include "valvegen/newton_solver.h"
+#include "valvegen/reference_config.h"
+#include "valvegen/valve_case.h"
+#include "valvegen/valve_mesh.h"
+
+#include <functional>
+#include <memory>
+
+namespace hv::valvegen {
+
+struct DesignResult {
+  std::unique_ptr<ValveMesh> mesh;    // bc set of the loaded problem; mesh->X = loaded state
+  ReferenceConfig ref;
+  DesignSummary summary;              // leaflet 0
+  ContinuationReport report;
+  double residual = 0.0;              // ||F||_2 at p_0, dyn
+};
+
+// p_0 = -pressure (the cross-product normal points to the aortic side, §2.2).
+// Throws hv::ConvergenceError (last residual, pressure reached) when the solve fails.
+DesignResult solve_design(const ValveCase& c);
+
+// A fixed-pressure solver for the method named in the case (newton | ceres).
+FixedPressureSolver make_solver(const ValveCase& c, const NonlinearSystem& sys);
+NewtonSettings newton_settings(const ValveCase& c);
+
+}  // namespace hv::valvegen

@@ -1,0 +1,102 @@
+#include "valvegen/valve_case.h"
+
+#include "common/errors.h"
+#include "common/geometry.h"
+#include "common/params.h"
+#include "common/units.h"
+
+#include <filesystem>
+
+namespace hv::valvegen {
+
+ValveCase load_valve_case(const std::string& path, int N_override) {
+  ValveCase c;
+  c.file = path;
+  ParamMap root = ParamMap::load_file(path);
+  c.case_name = root.string("name", std::filesystem::path(path).stem().string());
+  c.N = int(root.integer("N", 384, Range::closed(12, 4096)));
+  if (c.N % 12 != 0) root.fail("N", "must be a multiple of 12", "a multiple of 12, e.g. 96, 192, 384");
+  if (N_override > 0) {
+    if (N_override % 12 != 0)
+      throw InputError("--N: " + std::to_string(N_override) + " is not a multiple of 12");
+    c.N = N_override;
+  }
+  c.n_leaflets = int(root.integer("n_leaflets", 2, Range::closed(2, 2)));
+
+  ParamMap g = root.map("geometry");
+  c.skeleton.r = g.number("radius_cm", 1.25, Range::positive());
+  c.skeleton.h1 = c.skeleton.r * g.number("commissure_height_over_r", 0.9, Range::positive());
+  c.skeleton.hc = c.skeleton.r * g.number("commissure_tip_over_r", 0.5, Range::positive());
+  g.done();
+
+  c.design.p_physical = units::mmhg_to_cgs(root.number("pressure_mmHg", 60.0, Range::positive()));
+
+  ParamMap t = root.map("tension");
+  c.design.pressure_tension_ratio = t.number("pressure_tension_ratio", 0.00477, Range::positive());
+  c.design.alpha_rel = t.number("alpha", 1.6, Range::positive());
+  c.design.beta_rel = t.number("beta", 0.055, Range::positive());
+  c.design.dec_base = t.number("dec_tension_coeff_base", 20.0, Range::positive());
+  c.design.c_circ_dec = t.number("c_circ_dec", Range::positive());
+  c.design.c_rad_dec = t.number("c_rad_dec", Range::positive());
+  c.design.c_circ_dec_annulus = t.number("c_circ_dec_annulus", c.design.c_circ_dec, Range::positive());
+  t.done();
+
+  ParamMap r = root.map("reference");
+  c.reference.strain_circ = r.number("strain_circ", 0.15, Range::positive());
+  c.reference.strain_rad = r.number("strain_rad", 0.54, Range::positive());
+  c.reference.b_circ = r.number("b_circ", 57.456509400487398, Range::positive());
+  c.reference.b_rad = r.number("b_rad", 22.397200094241359, Range::positive());
+  r.done();
+
+  if (auto fe = root.optional_map("free_edge")) {
+    if (fe->has("a_min_cm")) c.free_edge.a_min_cm = fe->number("a_min_cm", Range::non_negative());
+    c.free_edge.respacing_iterations =
+        int(fe->integer("respacing_iterations", 2000, Range::closed(1, 1e7)));
+    c.free_edge.respacing_tol = fe->number("respacing_tol", 1e-10, Range::positive());
+    fe->done();
+  }
+
+  if (auto s = root.optional_map("solver")) {
+    c.solver.method = s->choice("method", "newton", {"newton", "ceres"});
+    c.solver.tol_dyn = s->number("tol_dyn", 1e-3, Range::positive());
+    c.solver.max_iterations = int(s->integer("max_iterations", 200, Range::closed(1, 1e6)));
+    c.solver.max_halvings = int(s->integer("max_halvings", 20, Range::closed(0, 60)));
+    c.solver.extra_iterations = int(s->integer("extra_iterations", 2, Range::closed(0, 10)));
+    c.solver.max_continuations = int(s->integer("max_continuations", 100, Range::closed(0, 1e6)));
+    c.solver.max_continuations_relaxed =
+        int(s->integer("max_continuations_relaxed", 6, Range::closed(0, 1e6)));
+    s->done();
+  }
+
+  if (auto o = root.optional_map("output")) {
+    c.output.name = o->string("name", "");
+    c.output.layers = int(o->integer("layers", 3, Range::closed(2, 16)));
+    c.output.thickness_cm = o->number("thickness_cm", 0.044, Range::positive());
+    c.output.scaffold_thickness_cm = o->number("scaffold_thickness_cm", 0.15, Range::positive());
+    o->done();
+    for (char ch : c.output.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        throw InputError(path + ": output.name: '" + c.output.name +
+                         "' has characters other than letters, digits, '_', '-', '.'");
+  }
+  if (c.output.name.empty()) c.output.name = "aortic_no_partition_" + std::to_string(c.N);
+
+  if (auto p = root.optional_map("placement")) {
+    const auto tr = p->numbers("translation_cm", std::vector<double>{0, 0, 0});
+    if (tr.size() != 3) p->fail("translation_cm", "needs 3 numbers", "[x, y, z]");
+    const auto ax = p->numbers("rotation_axis", std::vector<double>{0, 0, 1});
+    if (ax.size() != 3) p->fail("rotation_axis", "needs 3 numbers", "[x, y, z]");
+    const Eigen::Vector3d axis(ax[0], ax[1], ax[2]);
+    if (!(axis.norm() > 0)) p->fail("rotation_axis", "is the zero vector", "a nonzero axis");
+    const double deg = p->number("rotation_deg", 0.0);
+    p->done();
+    c.placement.R = rotation_axis_angle(axis.normalized(), deg * units::kPi / 180.0);
+    c.placement.t = Eigen::Vector3d(tr[0], tr[1], tr[2]);
+    c.placement.identity = deg == 0.0 && c.placement.t.isZero(0.0);
+  }
+  root.done();
+  c.resolved_yaml = root.resolved_yaml();
+  return c;
+}
+
+}  // namespace hv::valvegen
