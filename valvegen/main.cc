@@ -1,0 +1,57 @@
+// valvegen CASE.yaml -o DIR [--N n] [--print-config] [--export stl,ply,obj] [--overwrite]
+//
+// Generates one valve directory (architecture.md "Valve directory"). Everything is validated
+// before any work; the directory is assembled under DIR.tmp-<pid> and renamed to DIR at the end,
+// so a failed run (bad input: exit 2, no convergence: exit 3) leaves nothing behind.
+#include "common/cli.h"
+#include "common/errors.h"
+#include "valvegen/pipeline.h"
+#include "valvegen/valve_case.h"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  return hv::run_guarded("valvegen", [&]() -> int {
+    CLI::App app{"valvegen: true-bicuspid aortic valve generator (valvegen-spec.md)"};
+    std::string case_file, out_dir, exports;
+    int N = 0;
+    bool print_config = false, overwrite = false;
+    app.add_option("case", case_file, "valve case YAML (params/valves/*.yaml)")->required();
+    app.add_option("-o,--output", out_dir, "output valve directory");
+    app.add_option("--N", N, "mesh size N (multiple of 12), overrides the file");
+    app.add_flag("--print-config", print_config, "print the resolved configuration and exit");
+    app.add_option("--export", exports, "inspection meshes through assimp: any of stl,ply,obj");
+    app.add_flag("--overwrite", overwrite, "replace DIR if it exists");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      throw hv::InputError(std::string("command line: ") + e.what());
+    }
+    hv::valvegen::ValveCase vc = hv::valvegen::load_valve_case(case_file, N);
+    const auto formats = hv::valvegen::parse_export_formats(exports);
+    if (print_config) {
+      std::printf("# %s\n%s\n", hv::version_string(), vc.resolved_yaml.c_str());
+      return 0;
+    }
+    if (out_dir.empty()) throw hv::InputError("command line: -o DIR is required");
+    if (fs::exists(out_dir) && !overwrite)
+      throw hv::InputError("command line: -o " + out_dir + ": exists (use --overwrite to replace it)");
+    if (fs::exists(out_dir) && !fs::is_directory(out_dir))
+      throw hv::InputError("command line: -o " + out_dir + ": exists and is not a directory");
+
+    std::printf("valvegen %s\n# resolved configuration of %s\n%s\n", hv::version_string(),
+                case_file.c_str(), vc.resolved_yaml.c_str());
+    std::fflush(stdout);
+    hv::valvegen::run_pipeline(vc, out_dir, formats, overwrite);
+    return 0;
+  });
+}
