@@ -10,12 +10,18 @@ namespace {
 const double kK5 = (38.0 - std::sqrt(69.0)) / 60.0;
 
 // psi(s) of IB_5 (even in s).
+// The radicand 3123 - 6840K + 3600K^2 + (-12440 + 25680K - 12600K^2) s^2 + (8080 - 8400K) s^4
+// - 1400 s^6, with its K-dependent coefficients evaluated once.
+const double kD0 = 3123.0 - 6840.0 * kK5 + 3600.0 * kK5 * kK5;
+const double kD2 = -12440.0 + 25680.0 * kK5 - 12600.0 * kK5 * kK5;
+const double kD4 = 8080.0 - 8400.0 * kK5;
+
 inline double psi5(double s) {
   const double K = kK5;
-  const double s2 = s * s, s4 = s2 * s2, s6 = s4 * s2;
-  const double disc = 3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * s2 + 25680.0 * K * s2 -
-                      12600.0 * K * K * s2 + 8080.0 * s4 - 8400.0 * K * s4 - 1400.0 * s6;
-  return (136.0 - 40.0 * K - 40.0 * s2 + std::sqrt(2.0) * std::sqrt(disc)) / 280.0;
+  const double s2 = s * s;
+  const double disc = kD0 + s2 * (kD2 + s2 * (kD4 - 1400.0 * s2));
+  constexpr double kSqrt2 = 1.4142135623730951;
+  return (136.0 - 40.0 * K - 40.0 * s2 + kSqrt2 * std::sqrt(disc)) * (1.0 / 280.0);
 }
 
 }  // namespace
@@ -67,10 +73,10 @@ void stencil_weights(Kernel k, double s, Stencil1D& out) {
     const double q = std::sqrt(1.0 + 4.0 * r - 4.0 * r * r);
     out.first = int(f) - 1;
     out.width = 4;
-    out.w[0] = (3.0 - 2.0 * r - q) / 8.0;  // phi(1 + r)
-    out.w[1] = (3.0 - 2.0 * r + q) / 8.0;  // phi(r)
-    out.w[2] = (1.0 + 2.0 * r + q) / 8.0;  // phi(1 - r)
-    out.w[3] = (1.0 + 2.0 * r - q) / 8.0;  // phi(2 - r)
+    out.w[0] = (3.0 - 2.0 * r - q) * 0.125;  // phi(1 + r)
+    out.w[1] = (3.0 - 2.0 * r + q) * 0.125;  // phi(r)
+    out.w[2] = (1.0 + 2.0 * r + q) * 0.125;  // phi(1 - r)
+    out.w[3] = (1.0 + 2.0 * r - q) * 0.125;  // phi(2 - r)
     out.w[4] = 0.0;
     return;
   }
@@ -83,11 +89,11 @@ void stencil_weights(Kernel k, double s, Stencil1D& out) {
   const double p = psi5(r);
   // phi at distance 1 + t with s' = t:  (4 - 4p - K - 4t + 3Kt - t^2 + t^3) / 6
   auto inner = [&](double t) {
-    return (4.0 - 4.0 * p - K - 4.0 * t + 3.0 * K * t - t * t + t * t * t) / 6.0;
+    return (4.0 - 4.0 * p - K - 4.0 * t + 3.0 * K * t - t * t + t * t * t) * (1.0 / 6.0);
   };
   // phi at distance 2 + t with s' = t: (-2 + 2p + 2K + t - 3Kt + 2t^2 - t^3) / 12
   auto outer = [&](double t) {
-    return (-2.0 + 2.0 * p + 2.0 * K + t - 3.0 * K * t + 2.0 * t * t - t * t * t) / 12.0;
+    return (-2.0 + 2.0 * p + 2.0 * K + t - 3.0 * K * t + 2.0 * t * t - t * t * t) * (1.0 / 12.0);
   };
   out.first = int(c) - 2;
   out.width = 5;

@@ -151,12 +151,64 @@ void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out)
   }
 }
 
+namespace {
+
+inline bool inside(const Stencil1D& s, int m) { return s.first >= 0 && s.first + s.width <= m; }
+
+// f[z][y][x] += F wz wy wx over a W^3 block with no ghost point (the common case).
+template <int W>
+inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
+                         const Stencil1D& sz, double Fd) {
+  for (int c = 0; c < W; ++c) {
+    const double wz = Fd * sz.w[c];
+    const size_t oz = size_t(sz.first + c) * my;
+    for (int b = 0; b < W; ++b) {
+      const double wzy = wz * sy.w[b];
+      double* row = a + (oz + size_t(sy.first + b)) * mx + sx.first;
+      for (int q = 0; q < W; ++q) row[q] += wzy * sx.w[q];
+    }
+  }
+}
+
+// sum u wz wy wx over a W^3 block (optionally of a u + b v).
+template <int W, bool kTwo>
+inline double interpolate_block(const double* u, const double* v, double a, double b, size_t mx,
+                                size_t my, const Stencil1D& sx, const Stencil1D& sy,
+                                const Stencil1D& sz) {
+  double sum = 0.0;
+  for (int c = 0; c < W; ++c) {
+    const size_t oz = size_t(sz.first + c) * my;
+    double s_z = 0.0;
+    for (int bb = 0; bb < W; ++bb) {
+      const size_t row = (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
+      double s_y = 0.0;
+      for (int q = 0; q < W; ++q) s_y += sx.w[q] * (kTwo ? a * u[row + q] + b * v[row + q] : u[row + q]);
+      s_z += sy.w[bb] * s_y;
+    }
+    sum += sz.w[c] * s_z;
+  }
+  return sum;
+}
+
+}  // namespace
+
 void SpreadInterpolate::spread_marker(size_t k, const Eigen::Vector3d& F, FaceField& f) const {
   const MarkerStencils& ms = stencils_[k];
   const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
   for (int d = 0; d < 3; ++d) {
     const double Fd = F[d] * inv_h3;  // F delta_h = F prod phi / h^3
     if (Fd == 0.0) continue;
+    const Stencil1D& sx = ms.st[0][d == 0];
+    const Stencil1D& sy = ms.st[1][d == 1];
+    const Stencil1D& sz = ms.st[2][d == 2];
+    if (inside(sx, rule_[d][0].m) && inside(sy, rule_[d][1].m) && inside(sz, rule_[d][2].m)) {
+      const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
+      if (sx.width == 5)
+        spread_block<5>(f.c[d].data(), mx, my, sx, sy, sz, Fd);
+      else
+        spread_block<4>(f.c[d].data(), mx, my, sx, sy, sz, Fd);
+      continue;
+    }
     Folded fx, fy, fz;
     fold(ms.st[0][d == 0], rule_[d][0], fx);
     fold(ms.st[1][d == 1], rule_[d][1], fy);
@@ -201,6 +253,18 @@ void SpreadInterpolate::interpolate_impl(double a, const FaceField& u, double b,
     const MarkerStencils& ms = stencils_[k];
     Eigen::Vector3d Uk;
     for (int d = 0; d < 3; ++d) {
+      const Stencil1D& sx = ms.st[0][d == 0];
+      const Stencil1D& sy = ms.st[1][d == 1];
+      const Stencil1D& sz = ms.st[2][d == 2];
+      if (inside(sx, rule_[d][0].m) && inside(sy, rule_[d][1].m) && inside(sz, rule_[d][2].m)) {
+        const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
+        const double* ud = u.c[d].data();
+        const double* vd = kTwo ? v->c[d].data() : nullptr;
+        const double sum = sx.width == 5 ? interpolate_block<5, kTwo>(ud, vd, a, b, mx, my, sx, sy, sz)
+                                         : interpolate_block<4, kTwo>(ud, vd, a, b, mx, my, sx, sy, sz);
+        Uk[d] = kTwo ? sum : a * sum;
+        continue;
+      }
       Folded fx, fy, fz;
       fold(ms.st[0][d == 0], rule_[d][0], fx);
       fold(ms.st[1][d == 1], rule_[d][1], fy);

@@ -100,9 +100,10 @@ TEST(Kernels, StencilWeightsMatchPointValues) {
         sum += st.w[q];
       }
       EXPECT_NEAR(sum, 1.0, 2e-15);
-      // no weight outside the stencil
-      EXPECT_EQ(phi(k, s - (st.first - 1)), 0.0);
-      EXPECT_EQ(phi(k, s - (st.first + st.width)), 0.0);
+      // no weight outside the stencil (a point exactly at the support edge has phi = 0 up to
+      // round-off)
+      EXPECT_NEAR(phi(k, s - (st.first - 1)), 0.0, 1e-15);
+      EXPECT_NEAR(phi(k, s - (st.first + st.width)), 0.0, 1e-15);
     }
     EXPECT_LT(e, 1e-15) << kernel_name(k);
   }
