@@ -1,0 +1,255 @@
+#include "fsirun/aortic/vessel.h"
+
+#include "common/errors.h"
+#include "common/geometry.h"
+#include "common/params.h"
+#include "common/structure_io.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+
+namespace hv::fsi::aortic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string resolve(const std::string& dir, const std::string& f) {
+  if (f.empty() || fs::path(f).is_absolute()) return f;
+  return (fs::path(dir) / f).lexically_normal().string();
+}
+
+Vector3d vec3(hv::ParamMap& m, const std::string& key) {
+  const auto v = m.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+PlaneSpec plane(hv::ParamMap& parent, const std::string& key) {
+  auto m = parent.map(key);
+  PlaneSpec p;
+  p.origin = vec3(m, "origin_cm");
+  p.normal = vec3(m, "normal");
+  if (p.normal.norm() == 0) m.fail("normal", "must not be zero");
+  p.normal.normalize();
+  m.done();
+  return p;
+}
+
+}  // namespace
+
+VesselManifest read_vessel_manifest(const std::string& path) {
+  auto m = hv::ParamMap::load_file(path);
+  VesselManifest v;
+  v.dir = m.file_dir();
+  m.integer("format_version", Range::closed(1, 1));
+  v.units = m.choice("units", "cm", {"cm", "mm"});
+  v.surface = resolve(v.dir, m.string("surface"));
+  v.capped_surface = resolve(v.dir, m.string("capped_surface", ""));
+  v.inlet_ring = resolve(v.dir, m.string("inlet_ring"));
+  v.outlet_ring = resolve(v.dir, m.string("outlet_ring"));
+  const std::vector<std::string> faces = {"+x", "-x", "+y", "-y", "+z", "-z", "none"};
+  v.inlet_face = m.choice("inlet_face", "none", faces);
+  v.outlet_face = m.choice("outlet_face", "none", faces);
+  v.annulus_diameter_cm = m.number("annulus_diameter_cm", 2.5, Range::positive());
+  if (m.has("annulus_frame")) {
+    auto f = m.map("annulus_frame");
+    v.annulus_frame.origin = vec3(f, "centre_cm");
+    v.annulus_frame.normal = vec3(f, "normal").normalized();
+    v.annulus_reference = vec3(f, "reference").normalized();
+    f.done();
+  }
+  v.lvot_plane = plane(m, "lvot_plane");
+  v.stj_plane = plane(m, "stj_plane");
+  // informational blocks written by aortagen
+  for (const char* k : {"inlet_plane", "outlet_plane"})
+    if (m.has(k)) plane(m, k);
+  if (auto b = m.optional_map("bounds_cm")) {
+    b->numbers("lo", 3);
+    b->numbers("hi", 3);
+    b->done();
+  }
+  if (auto me = m.optional_map("mesh")) {
+    me->integer("vertices", Range::non_negative());
+    me->integer("triangles", Range::non_negative());
+    me->integer("ring_points", Range::non_negative());
+    me->number("spacing_cm", Range::positive());
+    me->number("centreline_length_cm", Range::positive());
+    me->done();
+  }
+  if (auto pr = m.optional_map("provenance")) {
+    pr->string("program", "");
+    pr->string("parameter_file", "");
+    pr->string("parameter_sha256", "");
+    pr->done();
+  }
+  m.done();
+  return v;
+}
+
+VesselParams VesselParams::from_params(hv::ParamMap& m) {
+  VesselParams p;
+  p.manifest = resolve(m.file_dir(), m.string("manifest"));
+  p.mask = m.choice("mask", p.mask, {"flood_fill", "none"});
+  p.damp_outside = m.boolean("damp_outside", p.damp_outside);
+  p.wall = m.choice("wall", p.wall, {"damping", "targets"});
+  if (auto t = m.optional_map("targets")) {
+    p.target_layers = int(t->integer("layers", p.target_layers, Range::closed(1, 8)));
+    p.target_layer_spacing_cm = t->number("layer_spacing_cm", p.target_layer_spacing_cm, Range::positive());
+    p.target_kappa = t->number("kappa_dyn_per_cm", p.target_kappa, Range::non_negative());
+    p.target_eta = t->number("eta_dyn_s_per_cm", p.target_eta, Range::non_negative());
+    t->done();
+  }
+  if (p.damp_outside && p.mask == "none") m.fail("damp_outside", "needs a mask (mask: flood_fill)");
+  return p;
+}
+
+bool RingOpening::contains(double a, double b) const { return point_in_polygon_2d(a, b, polygon); }
+
+RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g, const std::string& label) {
+  if (ring.size() < 3) throw InputError(label + ": a ring needs at least 3 points");
+  Vector3d lo = ring[0], hi = ring[0];
+  for (const auto& p : ring) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  int axis = -1;
+  for (int d = 0; d < 3; ++d)
+    if (hi[d] - lo[d] <= 1e-2 && (axis < 0 || hi[d] - lo[d] < hi[axis] - lo[axis])) axis = d;
+  if (axis < 0) throw InputError(label + ": ring points do not share one coordinate (within 1e-2 cm)");
+  RingOpening o;
+  o.axis = axis;
+  const double c = 0.5 * (lo[axis] + hi[axis]);
+  const double box_lo = g.lo[axis], box_hi = g.hi()[axis];
+  o.side = std::abs(c - box_hi) <= std::abs(c - box_lo) ? 1 : 0;
+  o.offset_cm = c - (o.side ? box_hi : box_lo);
+  if (std::abs(o.offset_cm) > g.h)
+    throw InputError(label + ": ring lies " + std::to_string(o.offset_cm) + " cm from the nearest box face (" +
+                     (o.side ? "+" : "-") + "xyz"[axis] + "); it must lie on a face (within one cell)");
+  const int t0 = axis == 0 ? 1 : 0, t1 = axis == 2 ? 1 : 2;  // increasing order
+  for (const auto& p : ring) o.polygon.push_back({p[t0], p[t1]});
+  o.centroid = centroid(ring);
+  o.area_cm2 = polygon_area(ring);
+  return o;
+}
+
+bool LatticeMask::outside_at(const Vector3d& x) const {
+  int idx[3];
+  for (int d = 0; d < 3; ++d) {
+    idx[d] = int(std::floor((x[d] - lo[d]) / dx));
+    if (idx[d] < 0 || idx[d] >= n[d]) return true;
+  }
+  return outside[index(idx[0], idx[1], idx[2])] != 0;
+}
+
+long LatticeMask::count_outside() const { return long(std::count(outside.begin(), outside.end(), 1)); }
+
+LatticeMask flood_fill_mask(const TriangleMesh& wall, const Vector3d& seed, const MacGrid& g) {
+  LatticeMask m;
+  m.dx = g.h;
+  const auto hi = g.hi();
+  for (int d = 0; d < 3; ++d) {
+    m.lo[d] = g.lo[d];
+    m.n[d] = int((hi[d] - g.lo[d]) / g.h + 1e-9) + 1;
+  }
+  const size_t total = size_t(m.n[0]) * m.n[1] * m.n[2];
+  m.marked.assign(total, 0);
+  // 1. mark the 8 corner nodes of every lattice cell holding a surface sample; triangles
+  //    sampled on a barycentric grid with spacing <= dx/2
+  auto mark = [&](const Vector3d& p) {
+    int c[3];
+    for (int d = 0; d < 3; ++d) {
+      c[d] = int(std::floor((p[d] - m.lo[d]) / m.dx));
+      if (c[d] < -1 || c[d] > m.n[d] - 1) return;  // off the lattice
+    }
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+          if (i >= 0 && j >= 0 && k >= 0 && i < m.n[0] && j < m.n[1] && k < m.n[2]) m.marked[m.index(i, j, k)] = 1;
+        }
+  };
+  for (const auto& t : wall.triangles) {
+    const Vector3d &a = wall.vertices[t[0]], &b = wall.vertices[t[1]], &c = wall.vertices[t[2]];
+    const double e = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
+    const int s = std::max(1, int(std::ceil(e / (0.5 * m.dx))));
+    for (int i = 0; i <= s; ++i)
+      for (int j = 0; i + j <= s; ++j) mark(a + (double(i) / s) * (b - a) + (double(j) / s) * (c - a));
+  }
+  // 2. 26-connected flood fill of unmarked nodes from the seed
+  int sd[3];
+  for (int d = 0; d < 3; ++d) sd[d] = std::clamp(int(std::floor((seed[d] - m.lo[d]) / m.dx)), 0, m.n[d] - 1);
+  const size_t s0 = m.index(sd[0], sd[1], sd[2]);
+  if (m.marked[s0])
+    throw InputError("vessel: the flood-fill seed (outlet ring centroid) lies on the marked wall shell");
+  std::vector<uint8_t> reached(total, 0);
+  std::deque<size_t> q{s0};
+  reached[s0] = 1;
+  while (!q.empty()) {
+    const size_t id = q.front();
+    q.pop_front();
+    const int i = int(id % m.n[0]), j = int((id / m.n[0]) % m.n[1]), k = int(id / (size_t(m.n[0]) * m.n[1]));
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj, c = k + dk;
+          if (a < 0 || b < 0 || c < 0 || a >= m.n[0] || b >= m.n[1] || c >= m.n[2]) continue;
+          const size_t nb = m.index(a, b, c);
+          if (reached[nb] || m.marked[nb]) continue;
+          reached[nb] = 1;
+          q.push_back(nb);
+        }
+  }
+  // 3. unreached nodes (the shell included) are outside
+  m.outside.resize(total);
+  for (size_t i = 0; i < total; ++i) m.outside[i] = reached[i] ? 0 : 1;
+  return m;
+}
+
+std::vector<uint8_t> lumen_cells(const LatticeMask& m, const MacGrid& g) {
+  std::vector<uint8_t> l(g.n_cells(), 1);
+  if (m.outside.empty()) return l;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) l[g.cell_index(i, j, k)] = m.outside_at(g.cell_centre(i, j, k)) ? 0 : 1;
+  return l;
+}
+
+hv::Structure wall_targets(const TriangleMesh& wall, const VesselParams& p, const std::string& name) {
+  // area-weighted vertex normals (the triangles are oriented outward)
+  std::vector<Vector3d> nrm(wall.vertices.size(), Vector3d::Zero());
+  for (const auto& t : wall.triangles) {
+    const Vector3d a = wall.vertices[t[1]] - wall.vertices[t[0]], b = wall.vertices[t[2]] - wall.vertices[t[0]];
+    const Vector3d n2 = a.cross(b);  // |n2| = 2 area
+    for (int c = 0; c < 3; ++c) nrm[t[c]] += n2;
+  }
+  hv::Structure s;
+  s.name = name;
+  for (int layer = 0; layer < p.target_layers; ++layer)
+    for (size_t i = 0; i < wall.vertices.size(); ++i) {
+      const double len = nrm[i].norm();
+      const Vector3d n = len > 0 ? Vector3d(nrm[i] / len) : Vector3d::Zero();
+      s.vertices.push_back(wall.vertices[i] + layer * p.target_layer_spacing_cm * n);
+      s.targets.push_back({int(s.vertices.size() - 1), p.target_kappa, p.target_eta});
+    }
+  return s;
+}
+
+Vessel load_vessel(const VesselParams& p, const MacGrid& g) {
+  Vessel v;
+  v.manifest = read_vessel_manifest(p.manifest);
+  v.wall = read_surface(v.manifest.surface);
+  if (v.manifest.units == "mm")
+    for (auto& x : v.wall.vertices) x *= 0.1;
+  v.inlet_ring = read_vertex_file(v.manifest.inlet_ring);
+  v.outlet_ring = read_vertex_file(v.manifest.outlet_ring);
+  v.inlet = ring_opening(v.inlet_ring, g, v.manifest.inlet_ring);
+  v.outlet = ring_opening(v.outlet_ring, g, v.manifest.outlet_ring);
+  if (p.mask == "flood_fill") {
+    const auto t0 = std::chrono::steady_clock::now();
+    v.mask = flood_fill_mask(v.wall, v.outlet.centroid, g);
+    v.mask_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return v;
+}
+
+}  // namespace hv::fsi::aortic

@@ -1,0 +1,114 @@
+// The vessel of the aortic case: surface, openings on box faces, the inside/outside mask for
+// the damping outside the vessel, and (optionally) layered wall target points.
+//
+// (a) Mask: the reference's flood fill (fsi-spec.md §2.5 (3)). A node lattice x_lo + i dx
+//     (N_d = int((hi - lo)/dx) + 1 nodes per axis, linear index i + j N_x + k N_x N_y);
+//     every lattice cell containing a surface point is marked with its 8 corner nodes (the
+//     2x2x2 block); a 26-connected flood fill from the outlet ring's centroid fills the
+//     unmarked nodes it reaches (the lumen); the rest is "outside". A position X is
+//     outside if the node floor((X - lo)/dx) is. The reference marks the surface VERTICES
+//     (0.25 mm apart on a 0.5 mm lattice); here every triangle is sampled at <= dx/2 so a
+//     coarse user mesh cannot leave holes in the marked shell.
+// (b) Openings: a ring whose points share one coordinate (within 1e-2 cm) lying within one
+//     grid spacing of a box face becomes a polygon on that face, in the face's tangential
+//     coordinates in increasing axis order ((y, z) on x faces, (x, y) on z faces), as the
+//     fluid solver's hv::fsi::Opening expects.
+// (c) Wall targets: the surface vertices plus layers offset outward along the area-weighted
+//     vertex normals, every point a target (kappa, eta) — the reference's wall model.
+#pragma once
+
+#include "fsirun/aortic/surface_mesh.h"
+#include "fsirun/mac_grid.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hv {
+class ParamMap;
+struct Structure;
+}  // namespace hv
+
+namespace hv::fsi::aortic {
+
+using Eigen::Vector3d;
+
+struct PlaneSpec {
+  Vector3d origin = Vector3d::Zero();
+  Vector3d normal = Vector3d::UnitZ();
+};
+
+// vessel.yaml written by tools/aortagen (or by hand for a patient surface).
+struct VesselManifest {
+  std::string dir;                     // folder of vessel.yaml; file names are relative to it
+  std::string units = "cm";            // of the surface (rings are always cm)
+  std::string surface, capped_surface, inlet_ring, outlet_ring;
+  std::string inlet_face, outlet_face; // "+x", ... or "none"
+  double annulus_diameter_cm = 2.5;
+  PlaneSpec annulus_frame;             // centre + axis (ventricle -> aorta)
+  Vector3d annulus_reference = Vector3d::UnitX();
+  PlaneSpec lvot_plane, stj_plane;
+};
+VesselManifest read_vessel_manifest(const std::string& path);
+
+// The `vessel:` section of a run file.
+struct VesselParams {
+  std::string manifest;                // path to vessel.yaml (resolved against the run file)
+  std::string mask = "flood_fill";     // flood_fill | none
+  bool damp_outside = true;
+  std::string wall = "damping";        // damping (mask only) | targets (+ layered targets)
+  int target_layers = 3;
+  double target_layer_spacing_cm = 0.025;
+  double target_kappa = 116459.09;     // dyn/cm per point (2 x 58229.54577, fsi-spec §3.3)
+  double target_eta = 0.0;
+  static VesselParams from_params(hv::ParamMap& m);
+};
+
+struct RingOpening {
+  int axis = 0, side = 1;                          // box face
+  double offset_cm = 0;                            // ring coordinate minus the face coordinate
+  std::vector<std::array<double, 2>> polygon;      // tangential coordinates, increasing axis order
+  Vector3d centroid = Vector3d::Zero();
+  double area_cm2 = 0;
+  bool contains(double a, double b) const;
+};
+// Throws hv::InputError (label names the ring file) if the ring is not on a box face.
+RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g, const std::string& label);
+
+struct LatticeMask {
+  std::array<int, 3> n{0, 0, 0};  // nodes per axis
+  std::array<double, 3> lo{0, 0, 0};
+  double dx = 1;
+  std::vector<uint8_t> outside;   // 1 outside the vessel, 0 lumen or wall shell... see below
+  std::vector<uint8_t> marked;    // the surface shell (outside == 0 there only if reached)
+  size_t index(int i, int j, int k) const { return size_t(i) + size_t(n[0]) * (size_t(j) + size_t(n[1]) * k); }
+  // 1 where the node floor((x - lo)/dx) is outside; positions off the lattice count as
+  // outside (the reference gives such DOFs mask 0 only beyond the linear index range).
+  bool outside_at(const Vector3d& x) const;
+  long count_outside() const;
+};
+
+// The flood-fill mask on the grid's lattice (dx = h, lo = the box corner).
+LatticeMask flood_fill_mask(const TriangleMesh& wall_cm, const Vector3d& seed, const MacGrid& g);
+
+// Cell-centred lumen flag (1 inside, 0 outside) for the "lumen" output field.
+std::vector<uint8_t> lumen_cells(const LatticeMask& m, const MacGrid& g);
+
+// Layered wall targets (model (c)); the structure is named `name`.
+hv::Structure wall_targets(const TriangleMesh& wall_cm, const VesselParams& p, const std::string& name);
+
+// Everything the run needs, loaded and checked against the grid.
+struct Vessel {
+  VesselManifest manifest;
+  TriangleMesh wall;                   // cm, box coordinates
+  std::vector<Vector3d> inlet_ring, outlet_ring;
+  RingOpening inlet, outlet;
+  LatticeMask mask;                    // empty (n = 0) when mask: none
+  double mask_seconds = 0;             // wall time of the mask construction
+};
+Vessel load_vessel(const VesselParams& p, const MacGrid& g);
+
+}  // namespace hv::fsi::aortic
