@@ -3,6 +3,7 @@
 #include "fsirun/ib/ib_method.h"
 
 #include "common/errors.h"
+#include "common/manifest.h"
 #include "common/params.h"
 #include "common/structure_io.h"
 
@@ -193,6 +194,24 @@ TEST_F(StructuresYaml, ReadsStructuresWithKernelRatesAndTransform) {
   // vertex 0 (0.7, 0.5, 0.5) rotated by 90 deg about z, then shifted by 0.1 in x
   EXPECT_LT((ib->positions()[0] - Vec3(-0.5 + 0.1, 0.7, 0.5)).norm(), 1e-12);
   ASSERT_EQ(ib->lagrangian_forces().spring_groups().size(), 2u);
+}
+
+TEST_F(StructuresYaml, ExponentialRatesFromTheValveManifest) {
+  hv::ValveManifest m;
+  m.name = "ring";
+  m.N = 8;
+  m.j_max = 8;
+  m.k_max = 1;
+  m.layers = 1;
+  m.layer_offset = {0};
+  m.n_vertices = 8;
+  m.b_circ = 57.456509400487398;
+  m.b_rad = 22.397200094241359;
+  hv::write_manifest((dir_ / "files" / "valve.yaml").string(), m);
+  auto ib = build("structures:\n  - name: ring\n    dir: files\n    manifest: files/valve.yaml\n");
+  const auto& groups = ib->lagrangian_forces().spring_groups();
+  ASSERT_EQ(groups.size(), 2u);
+  for (const auto& g : groups) EXPECT_EQ(g.b, g.fn == 2 ? m.b_circ : m.b_rad);
 }
 
 TEST_F(StructuresYaml, BadInputsNameFileLineAndKey) {
