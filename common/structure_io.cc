@@ -20,7 +20,6 @@
 #include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -59,9 +58,15 @@ class LineReader {
         l.comment = trim(text.substr(hash + 1));
         text.resize(hash);
       }
-      std::istringstream ts(text);
-      std::string t;
-      while (ts >> t) l.tok.push_back(t);
+      // Split on blanks (space, tab, CR).
+      for (size_t b = 0;;) {
+        b = text.find_first_not_of(" \t\r\f\v", b);
+        if (b == std::string::npos) break;
+        size_t e = text.find_first_of(" \t\r\f\v", b);
+        if (e == std::string::npos) e = text.size();
+        l.tok.emplace_back(text, b, e - b);
+        b = e;
+      }
       if (!l.tok.empty()) lines_.push_back(std::move(l));
     }
     if (in.bad()) throw InputError(path_ + ": read error");
