@@ -38,8 +38,8 @@ struct LvWaveformParams {
   std::string table_csv;                // a user table instead of the knots (informational)
 
   static std::vector<std::pair<double, double>> reference_knots();
-  // Reads section `lv_pressure:` (keys documented in params/fsi/*.yaml); a `table_csv:` key
-  // loads the knots from that CSV (relative to the YAML file's folder).
+  // Reads section `lv_pressure:` (keys: circulation_params.h); `table_csv` is resolved
+  // against the YAML file's folder and loaded by CirculationParams::from_params.
   static LvWaveformParams from_params(hv::ParamMap& m);
 };
 
