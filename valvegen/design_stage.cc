@@ -49,9 +49,10 @@ DesignResult solve_design(const ValveCase& c) {
   if (!r.report.converged)
     throw ConvergenceError(fmt::format(
         "loaded design solve did not converge ({}): last residual {:.3e} dyn, pressure reached {} "
-        "mmHg of {} mmHg",
+        "(goal {:.4g} mmHg)",
         r.report.why, r.report.last_residual,
-        std::isnan(r.report.p_reached) ? std::string("none") : fmt::format("{:.4g}", r.report.p_reached / 1333.22368),
+        std::isnan(r.report.p_reached) ? std::string("none")
+                                       : fmt::format("{:.4g} mmHg", r.report.p_reached / 1333.22368),
         cs.p_goal / 1333.22368));
   sys.set_pressure(cs.p_goal);
   r.residual = residual_norm(sys, m.X);

@@ -1,0 +1,121 @@
+// Bad-input and non-convergence paths of the valvegen executable: one-line message naming the
+// file (and line:col, key) or the flag, exit code 2 (bad input) or 3 (no convergence), and
+// nothing written.
+#include "tests/valvegen/run_exe.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace hv::valvegen::testing;
+
+namespace {
+
+std::string good_case_text() {
+  std::ifstream in(source_root() + "/params/valves/bicuspid_1.57d.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string replace(std::string s, const std::string& a, const std::string& b) {
+  const auto p = s.find(a);
+  EXPECT_NE(p, std::string::npos) << a;
+  return s.replace(p, a.size(), b);
+}
+
+struct Bad {
+  std::string what, from, to, expect;
+};
+
+TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
+  const std::string dir = scratch_dir("cli_bad");
+  const std::vector<Bad> bads = {
+      {"unknown key", "  c_rad_dec: 1.3\n", "  c_rad_dec: 1.3\n  c_rad_decc: 1.0\n", "tension.c_rad_decc"},
+      {"negative coefficient", "c_circ_dec: 2.9", "c_circ_dec: -2.9", "tension.c_circ_dec"},
+      {"not a number", "pressure_mmHg: 60 ", "pressure_mmHg: sixty ", "pressure_mmHg"},
+      {"N not a multiple of 12", "N: 384 ", "N: 100 ", "N"},
+      {"bad solver method", "method: newton ", "method: bfgs ", "solver.method"},
+      {"missing required key", "  c_rad_dec: 1.3\n", "", "c_rad_dec"},
+      {"malformed YAML", "tension:\n", "tension: [\n", "malformed"},
+  };
+  int i = 0;
+  for (const Bad& b : bads) {
+    const std::string file = dir + "/case" + std::to_string(i++) + ".yaml";
+    write_text(file, replace(good_case_text(), b.from, b.to));
+    const std::string out = dir + "/out" + std::to_string(i);
+    const ExeResult r = run_valvegen(file + " -o " + out + " --N 96", dir + "/log.txt");
+    EXPECT_EQ(r.rc, 2) << b.what << ": " << r.out;
+    EXPECT_NE(r.out.find(file + ":"), std::string::npos) << b.what << ": " << r.out;
+    EXPECT_NE(r.out.find(b.expect), std::string::npos) << b.what << ": " << r.out;
+    EXPECT_FALSE(fs::exists(out)) << b.what;
+    // file:line:col (the line number is a positive integer)
+    const auto p = r.out.find(file + ":");
+    if (p != std::string::npos) EXPECT_TRUE(std::isdigit(r.out[p + file.size() + 1])) << r.out;
+  }
+  // Nothing else appeared next to the outputs (no temporary directories left).
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(ValvegenCli, BadFlagsExitTwo) {
+  const std::string dir = scratch_dir("cli_flags");
+  const std::string good = source_root() + "/params/valves/bicuspid_1.57d.yaml";
+  struct F { std::string args, expect; };
+  const std::vector<F> flags = {
+      {good + " -o " + dir + "/o1 --N 100", "--N"},
+      {good + " -o " + dir + "/o2 --N 96 --export stl,gif", "--export"},
+      {good + " --N 96", "-o"},
+      {dir + "/missing.yaml -o " + dir + "/o3", "missing.yaml"},
+      {good + " -o " + dir + "/o4 --bogus", "bogus"},
+  };
+  for (const F& f : flags) {
+    const ExeResult r = run_valvegen(f.args, dir + "/log.txt");
+    EXPECT_EQ(r.rc, 2) << f.args << ": " << r.out;
+    EXPECT_NE(r.out.find(f.expect), std::string::npos) << r.out;
+  }
+  for (const char* o : {"o1", "o2", "o3", "o4"}) EXPECT_FALSE(fs::exists(dir + "/" + o));
+  // An existing output directory is refused and left untouched.
+  fs::create_directories(dir + "/exists");
+  write_text(dir + "/exists/keep.txt", "x");
+  const ExeResult r = run_valvegen(good + " -o " + dir + "/exists --N 96", dir + "/log.txt");
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_TRUE(fs::exists(dir + "/exists/keep.txt"));
+  fs::remove_all(dir);
+}
+
+TEST(ValvegenCli, NonConvergenceExitsThreeWithResidualAndPressureAndWritesNothing) {
+  const std::string dir = scratch_dir("cli_noconv");
+  // Two Newton iterations per pressure and no increment reductions: the p = 0 solve cannot reach
+  // 1e-3 dyn from the initial guess (it needs 7 iterations at N = 96).
+  std::string text = replace(good_case_text(), "  tol_dyn: 1.0e-3\n",
+                             "  tol_dyn: 1.0e-3\n  max_iterations: 2\n  max_continuations: 0\n");
+  const std::string file = dir + "/noconv.yaml";
+  write_text(file, text);
+  const ExeResult r = run_valvegen(file + " -o " + dir + "/out --N 96", dir + "/log.txt");
+  EXPECT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("did not converge"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("last residual"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pressure reached"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) (void)e, ++n;
+  EXPECT_EQ(n, 2u);  // the case file and the log only
+  fs::remove_all(dir);
+}
+
+TEST(ValvegenCli, PrintConfigEchoesResolvedValuesAndVersion) {
+  const std::string dir = scratch_dir("cli_print");
+  const ExeResult r = run_valvegen(source_root() + "/params/valves/bicuspid_1.8d.yaml --print-config --N 96",
+                                   dir + "/log.txt");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("c_circ_dec: 2.98"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("heartvalve"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("max_halvings: 20"), std::string::npos) << r.out;  // defaults resolved
+  fs::remove_all(dir);
+}
+
+}  // namespace
