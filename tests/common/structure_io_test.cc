@@ -234,6 +234,26 @@ TEST_F(StructureIo, StructureRoundTripAndOptionalFiles) {
       hv::InputError);
 }
 
+TEST_F(StructureIo, CrlfLineEndingsAndTrailingComments) {
+  const auto f = write("crlf.vertex", "2\r\n0 0.5 1 # first\r\n\t-1\t2\t3\r\n");
+  const auto x = hv::read_vertex_file(f);
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_EQ(x[0], Vec3(0, 0.5, 1));
+  EXPECT_EQ(x[1], Vec3(-1, 2, 3));
+}
+
+TEST_F(StructureIo, WritesReplaceAtomicallyWithoutLeftovers) {
+  hv::write_target_file(path("t.target"), {{1, 2.0, 0.0}});
+  hv::write_target_file(path("t.target"), {{3, 4.0, 0.0}, {5, 6.0, 0.0}});
+  EXPECT_EQ(hv::read_target_file(path("t.target")).size(), 2u);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    ++files;
+    EXPECT_EQ(e.path().filename(), "t.target");
+  }
+  EXPECT_EQ(files, 1);
+}
+
 // ------------------------------------------------------------------------------ bad input
 
 TEST_F(StructureIo, MissingFileNamesTheFile) {
