@@ -4,20 +4,27 @@ namespace hv::fsi {
 
 namespace {
 
-// Upwind-biased derivative of q (stride s) times advecting velocity c.
+// c dq/dx with the scheme's difference (q at the DOF, stride s along the axis).
+template <ConvectionScheme S>
 inline double upwind(double c, const double* q, long s, double inv6h) {
-  const double dp = 2.0 * q[s] + 3.0 * q[0] - 6.0 * q[-s] + q[-2 * s];
-  const double dm = -2.0 * q[-s] - 3.0 * q[0] + 6.0 * q[s] - q[2 * s];
-  return c * (c > 0.0 ? dp : dm) * inv6h;
+  if constexpr (S == ConvectionScheme::kUpwindBiased3) {
+    const double dp = 2.0 * q[s] + 3.0 * q[0] - 6.0 * q[-s] + q[-2 * s];
+    const double dm = -2.0 * q[-s] - 3.0 * q[0] + 6.0 * q[s] - q[2 * s];
+    return c * (c > 0.0 ? dp : dm) * inv6h;
+  } else if constexpr (S == ConvectionScheme::kUpwind2) {
+    const double dp = 3.0 * q[0] - 4.0 * q[-s] + q[-2 * s];
+    const double dm = -3.0 * q[0] + 4.0 * q[s] - q[2 * s];
+    return c * (c > 0.0 ? dp : dm) * (3.0 * inv6h);
+  } else {
+    return c * (q[s] - q[-s]) * (3.0 * inv6h);
+  }
 }
 
 }  // namespace
 
-void convection_and_explicit_terms(const MacGrid& g, const PaddedField& pad, const FaceField& f, FaceField& n_old,
-                                   FaceField& rhs, const ConvectionArgs& a) {
+template <ConvectionScheme S>
+void convective_term_t(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out_field) {
   const double inv6h = 1.0 / (6.0 * g.h);
-  const double rdt = a.rho / a.dt;
-  const double c_new = a.first_step ? 1.0 : 1.5, c_old = a.first_step ? 0.0 : -0.5;
   for (int d = 0; d < 3; ++d) {
     const PaddedComponent& q = pad.c[d];
     const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
@@ -27,33 +34,33 @@ void convection_and_explicit_terms(const MacGrid& g, const PaddedField& pad, con
     const long s1[3] = {1, q1.sy(), q1.sz()};
     const long s2[3] = {1, q2.sy(), q2.sz()};
     const auto m = q.m;
-    const double* fd = f.c[d].empty() ? nullptr : f.c[d].data();
-    const double fc = a.f_const[d];
-    double* nd = n_old.c[d].data();
-    double* out = rhs.c[d].data();
+    double* out = out_field.c[d].data();
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         const double* qc = q.v.data() + q.at(0, j, k);
-        // u_e1 at (d-cell -1, e1-face 0) relative to the DOF; +e_d steps to the d-cell 0,
-        // +e_e1 to the e1-face +1.
+        // u_e at (d-cell -1, e-face 0) relative to the DOF; +e_d steps to d-cell 0, +e_e to e-face +1.
         const double* p1 = q1.v.data() + q1.at(0, j, k) - s1[d];
         const double* p2 = q2.v.data() + q2.at(0, j, k) - s2[d];
-        const size_t row = (size_t(k) * m[1] + j) * m[0];
+        double* o = out + (size_t(k) * m[1] + j) * m[0];
         for (int i = 0; i < m[0]; ++i) {
           const double* c0 = qc + i;
           const double* a1 = p1 + i;
           const double* a2 = p2 + i;
           const double u1 = 0.25 * (a1[0] + a1[s1[d]] + a1[s1[e1]] + a1[s1[d] + s1[e1]]);
           const double u2 = 0.25 * (a2[0] + a2[s2[d]] + a2[s2[e2]] + a2[s2[d] + s2[e2]]);
-          double nn = 0.0;
-          if (!a.skip)  // N_d = u_d dq/dx_d + u_e1 dq/dx_e1 + u_e2 dq/dx_e2
-            nn = upwind(c0[0], c0, s[d], inv6h) + upwind(u1, c0, s[e1], inv6h) + upwind(u2, c0, s[e2], inv6h);
-          const size_t id = row + i;
-          out[id] = rdt * c0[0] + fc + (fd ? fd[id] : 0.0) - a.rho * (c_new * nn + c_old * nd[id]);
-          nd[id] = nn;
+          // N_d = u_d dq/dx_d + u_e1 dq/dx_e1 + u_e2 dq/dx_e2
+          o[i] = -rho * (upwind<S>(c0[0], c0, s[d], inv6h) + upwind<S>(u1, c0, s[e1], inv6h) + upwind<S>(u2, c0, s[e2], inv6h));
         }
       }
+  }
+}
+
+void convective_term(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out, ConvectionScheme scheme) {
+  switch (scheme) {
+    case ConvectionScheme::kUpwindBiased3: convective_term_t<ConvectionScheme::kUpwindBiased3>(g, pad, rho, out); break;
+    case ConvectionScheme::kUpwind2: convective_term_t<ConvectionScheme::kUpwind2>(g, pad, rho, out); break;
+    case ConvectionScheme::kCentred2: convective_term_t<ConvectionScheme::kCentred2>(g, pad, rho, out); break;
   }
 }
 

@@ -34,7 +34,7 @@ double max_abs(const std::vector<double>& a) {
 NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props, PressureSolverOptions popt)
     : g_(g), bc_(bc), props_(props), psolve_(g, bc, popt) {
   s_.u.resize(g);
-  s_.n_prev.resize(g);
+  s_.h_prev.resize(g);
   s_.p.assign(g.n_cells(), 0.0);
   u_prev_.resize(g);
   pad_.resize(g);
@@ -89,9 +89,9 @@ void NavierStokes::advance(double dt) {
 
 void NavierStokes::advance(const FaceField& body_force, double dt) {
   const double nu_dt_h2 = props_.mu / props_.rho * dt / (g_.h * g_.h);
-  if (!(dt > 0.0) || nu_dt_h2 > 1.0 / 6.0)
-    throw hv::GuardError("explicit viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
-                         " > 1/6 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
+  if (!(dt > 0.0) || nu_dt_h2 > kMaxViscousNumber)
+    throw hv::GuardError("explicit (AB2) viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
+                         " > 1/12 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
   std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
 
   auto t0 = Clock::now();
@@ -99,17 +99,21 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   times_.ghosts += since(t0);
 
   t0 = Clock::now();
-  ConvectionArgs ca;
-  ca.rho = props_.rho;
-  ca.dt = dt;
-  ca.first_step = s_.step == 0;
-  ca.skip = props_.stokes;
-  ca.f_const = const_force_;
-  convection_and_explicit_terms(g_, pad_, body_force, s_.n_prev, s_.u, ca);
+  if (props_.stokes) {
+    for (auto& c : s_.u.c) std::fill(c.begin(), c.end(), 0.0);
+  } else {
+    convective_term(g_, pad_, props_.rho, s_.u, props_.convection);  // s_.u = -rho N^n
+  }
   times_.convection += since(t0);
 
   t0 = Clock::now();
-  viscous_and_damping(g_, pad_, kappa_, props_.rho, props_.mu, dt, s_.u);
+  MomentumArgs ma;
+  ma.rho = props_.rho;
+  ma.mu = props_.mu;
+  ma.dt = dt;
+  ma.first_step = s_.step == 0;
+  ma.f_const = const_force_;
+  viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u);
   apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);
 

@@ -1,13 +1,14 @@
 // Incompressible Navier-Stokes on a uniform MAC grid in a box (fsi-spec.md §4.1-4.3), one
 // projection per step, pressure-free form:
 //   1. ghosts of u^n from the box conditions                      (boundary_ghosts.h)
-//   2. rhs = (rho/dt) u^n + f - rho (3/2 N^n - 1/2 N^{n-1})        (convection.h; FE on step 0)
-//   3. (rho/dt + kappa) u* = rhs + mu L u^n                        (viscous.h; kappa implicit)
-//      u* = g on wall normal DOFs
+//   2. H^n = -rho N^n + mu L u^n                                   (convection.h, viscous.h)
+//   3. (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1}  (AB2; FE on step 0;
+//      kappa implicit), u* = g on wall normal DOFs
 //   4. L phi = (rho/dt) div u*, phi = p_b on traction faces/openings, dphi/dn = 0 on walls
 //                                                                   (pressure_solver.h)
 //   5. u^{n+1} = u* - (dt/rho) grad phi,  p^{n+1/2} = phi           (projection)
-// The step state (u^n, N^{n-1}, p, t, step) is explicit so a checkpoint can serialise it.
+// Explicit terms by AB2 need nu dt / h^2 <= 1/12 (refused above, kMaxViscousNumber).
+// The step state (u^n, H^{n-1}, p, t, step) is explicit so a checkpoint can serialise it.
 #pragma once
 
 #include <array>
@@ -17,16 +18,21 @@
 
 #include "fsirun/boundary_conditions.h"
 #include "fsirun/boundary_ghosts.h"
+#include "fsirun/convection.h"
 #include "fsirun/fluid_interface.h"
 #include "fsirun/mac_grid.h"
 #include "fsirun/pressure_solver.h"
 
 namespace hv::fsi {
 
+// Stability bound of the AB2 explicit viscous term (7-point Laplacian, 3-D).
+inline constexpr double kMaxViscousNumber = 1.0 / 12.0;
+
 struct FluidProperties {
   double rho = 1.0;   // g/cm^3
   double mu = 0.04;   // P = dyn s / cm^2
   bool stokes = false;  // drop the convective term
+  ConvectionScheme convection = ConvectionScheme::kUpwindBiased3;
 };
 
 // Wall-clock seconds spent per stage, summed over steps.
@@ -40,7 +46,7 @@ struct StageTimes {
 // The explicit step state.
 struct FluidState {
   FaceField u;       // u^n
-  FaceField n_prev;  // N^{n-1} (valid when step > 0)
+  FaceField h_prev;  // H^{n-1} = -rho N^{n-1} + mu L u^{n-1} (valid when step > 0)
   CellField p;       // p^{n-1/2}, dyn/cm^2
   double t = 0.0;
   long step = 0;

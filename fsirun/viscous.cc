@@ -2,33 +2,36 @@
 
 namespace hv::fsi {
 
-void viscous_and_damping(const MacGrid& g, const PaddedField& pad, const std::array<std::vector<double>, 3>& kappa,
-                         double rho, double mu, double dt, FaceField& u) {
-  const double mu_h2 = mu / (g.h * g.h);
-  const double rdt = rho / dt, inv_rdt = dt / rho;
+void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
+                             const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
+                             FaceField& work) {
+  const double mu_h2 = a.mu / (g.h * g.h);
+  const double rdt = a.rho / a.dt;
+  const double c_new = a.first_step ? 1.0 : 1.5, c_old = a.first_step ? 0.0 : -0.5;
   for (int d = 0; d < 3; ++d) {
     const PaddedComponent& q = pad.c[d];
     const long sy = q.sy(), sz = q.sz();
     const auto m = q.m;
     const double* kd = kappa[d].empty() ? nullptr : kappa[d].data();
-    double* out = u.c[d].data();
+    const double* fd = f.c[d].empty() ? nullptr : f.c[d].data();
+    const double fc = a.f_const[d];
+    double* hd = h_old.c[d].data();
+    double* out = work.c[d].data();
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         const double* c = q.v.data() + q.at(0, j, k);
         const size_t row = (size_t(k) * m[1] + j) * m[0];
         double* o = out + row;
-        if (kd) {
-          const double* kr = kd + row;
-          for (int i = 0; i < m[0]; ++i) {
-            const double lap = c[i - 1] + c[i + 1] + c[i - sy] + c[i + sy] + c[i - sz] + c[i + sz] - 6.0 * c[i];
-            o[i] = (o[i] + mu_h2 * lap) / (rdt + kr[i]);
-          }
-        } else {
-          for (int i = 0; i < m[0]; ++i) {
-            const double lap = c[i - 1] + c[i + 1] + c[i - sy] + c[i + sy] + c[i - sz] + c[i + sz] - 6.0 * c[i];
-            o[i] = (o[i] + mu_h2 * lap) * inv_rdt;
-          }
+        double* ho = hd + row;
+        const double* fr = fd ? fd + row : nullptr;
+        const double* kr = kd ? kd + row : nullptr;
+        for (int i = 0; i < m[0]; ++i) {
+          const double lap = c[i - 1] + c[i + 1] + c[i - sy] + c[i + sy] + c[i - sz] + c[i + sz] - 6.0 * c[i];
+          const double hn = o[i] + mu_h2 * lap;  // H^n
+          const double rhs = rdt * c[i] + fc + (fr ? fr[i] : 0.0) + c_new * hn + c_old * ho[i];
+          ho[i] = hn;
+          o[i] = rhs / (rdt + (kr ? kr[i] : 0.0));
         }
       }
   }

@@ -167,7 +167,7 @@ void IBMethod::initialize(const FluidInterface& fluid) {
 void IBMethod::predict_markers(double dt) {
   const auto t0 = Clock::now();
   const size_t n = X_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 200000)
   for (size_t k = 0; k < n; ++k) X_half_[k] = X_[k] + (0.5 * dt) * U_[k];
   times_.predict += seconds_since(t0);
 }
@@ -202,7 +202,7 @@ void IBMethod::interpolate_half_step(const FluidInterface& fluid) {
 void IBMethod::correct_markers(double dt) {
   const auto t0 = Clock::now();
   const size_t n = X_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 200000)
   for (size_t k = 0; k < n; ++k) X_[k] += dt * U_half_[k];
   times_.correct += seconds_since(t0);
 }

@@ -31,7 +31,7 @@ void spring_terms(const SpringGroup& g, const std::vector<Vec3>& X, Vec3* out) {
   const double* kap = g.kappa.data();
   const double* L0 = g.rest.data();
   const double b = g.b;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 20000)
   for (size_t q = 0; q < n; ++q) {
     const Vec3 D = X[s[q]] - X[m[q]];  // D = X_s - X_m
     const double R = D.norm();
@@ -158,7 +158,7 @@ void LagrangianForces::compute(const std::vector<Vec3>& X, const std::vector<Vec
   }
   // Beams: G = K (X_q + X_p - 2 X_m - c); F_m += 2G, F_p -= G, F_q -= G.
   const size_t nb = beams_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb > 20000)
   for (size_t q = 0; q < nb; ++q)
     beam_buffer_[q] = beams_.bend[q] * (X[beams_.next[q]] + X[beams_.prev[q]] -
                                         2.0 * X[beams_.master[q]] - beams_.curvature[q]);

@@ -7,6 +7,12 @@
 
 namespace hv::fsi::ib {
 
+namespace {
+// Below this many markers a parallel region costs more than it saves (~100-200 ns of kernel
+// work per marker against microseconds per fork/join on a loaded machine).
+constexpr size_t kParallelMin = 4096;
+}  // namespace
+
 GhostRules ghost_rules_of(const FluidInterface& fluid) {
   GhostRules r;
   for (int d = 0; d < 3; ++d)
@@ -63,7 +69,7 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   // Stencils (the only place the kernel is evaluated) and the (z, y) column of each marker.
   bool bad = false;
   size_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(|| : bad)
+#pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d& x = X[k];
     int cell[3];
@@ -232,7 +238,7 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
   // Two colours of slabs; within a slab the sorted order. No two slabs of one colour touch a
   // common face, so each face is summed in the same order whatever the thread count.
   for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (order_.size() > kParallelMin)
     for (int s = colour; s < n_slabs_; s += 2) {
       for (uint32_t p = slab_begin_[s]; p < slab_begin_[s + 1]; ++p) {
         const uint32_t k = order_[p];
@@ -247,7 +253,7 @@ void SpreadInterpolate::interpolate_impl(double a, const FaceField& u, double b,
                                          std::vector<Eigen::Vector3d>& U) const {
   const size_t n = order_.size();
   if (U.size() != n) U.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t p = 0; p < n; ++p) {
     const uint32_t k = order_[p];
     const MarkerStencils& ms = stencils_[k];

@@ -1,0 +1,26 @@
+// Brinkman damping fields (fsi-spec.md §2.5): a coefficient kappa >= 0 (g/(cm^3 s)) per face
+// DOF of each velocity component, applied implicitly, (rho/dt + kappa) u* = ..., so a damped
+// region is held still without limiting dt. The reference uses kappa = 0.25 rho / dt.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "fsirun/mac_grid.h"
+
+namespace hv::fsi {
+
+using DampingField = std::array<std::vector<double>, 3>;
+
+inline double reference_kappa(double rho, double dt) { return 0.25 * rho / dt; }
+
+// kappa * mask(x) at every face DOF position x of every component (mask(x) in [0, 1]).
+DampingField damping_from_mask(const MacGrid& g, double kappa, const std::function<double(const Eigen::Vector3d&)>& mask);
+
+// kappa outside the infinite cylinder of radius R about the line through `centre` along
+// `axis` (a rigid pipe wall for a fluid-only Hagen-Poiseuille problem).
+DampingField damping_outside_cylinder(const MacGrid& g, int axis, const Eigen::Vector3d& centre, double radius,
+                                      double kappa);
+
+}  // namespace hv::fsi
