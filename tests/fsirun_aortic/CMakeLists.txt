@@ -16,4 +16,5 @@ file(GLOB hv_aortic_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.c
 foreach(src ${hv_aortic_tests})
   get_filename_component(stem ${src} NAME_WE)
   hv_add_gtest(fsirun_aortic_${stem} SOURCES ${src} LIBS hv_fsirun_aortic LABELS unit fsirun_aortic)
+  target_compile_definitions(fsirun_aortic_${stem} PRIVATE HV_SOURCE_ROOT_FALLBACK="${HV_SOURCE_ROOT}")
 endforeach()

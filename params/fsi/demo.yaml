@@ -1,0 +1,95 @@
+# Aortic case, demo workload (performance.md): 32 x 32 x 64 cells, h = 2 mm, dt = 5e-5 s,
+# the first 0.25 s of the cycle (5,000 steps: the pressure start-up of fsi-spec.md §2.3);
+# minutes on 2 cores. A straight vessel in a narrow box: inlet opening on the -z face,
+# outlet opening on the +z face (the fluid solver takes openings on any face), the other
+# faces as the reference's (lower faces zero traction, upper faces walls), everything outside
+# the vessel damped (§2.5).
+#
+#   aortagen params/vessels/idealized_straight.yaml -o out/vessels/idealized_straight
+#   valvegen params/valves/bicuspid_1.57d.yaml --N 96 -o out/valves/bicuspid_1.57d_N96
+#   fsirun params/fsi/demo.yaml -o out/runs/demo_1.57d
+#
+# Sections `grid`, `fluid`, `time`, `boundaries`, `output`, `checkpoint`, `guards` and
+# `structures` are read by the driver's run_config / the IB method (fsirun/run_config.*,
+# fsirun/ib/); the keys below are the proposal of the aortic case and must follow whatever
+# run_config settles on. Sections `circulation`, `vessel` and `valve` are read by
+# fsirun/aortic/ (CirculationParams, VesselParams, ValveParams ::from_params), which validate
+# every key (unknown keys are errors, messages name file:line:col and key).
+
+grid:
+  n: [32, 32, 64]                  # cells
+  lo_cm: [0.0, 0.0, 0.0]           # box 6.4 x 6.4 x 12.8 cm
+  h_cm: 0.2
+
+fluid:
+  rho_g_per_cm3: 1.0
+  mu_poise: 0.04
+
+time:
+  dt_s: 5.0e-5
+  end_time_s: 0.25                 # instead of cycles: a fraction of a cycle
+
+boundaries:                        # fsi-spec.md §2.1
+  lower_faces: traction            # -x, -y: zero normal traction (open), as the reference;
+                                   # -z carries the inlet (traction inside, wall elsewhere)
+  upper_faces: wall                # +x, +y, +z: no penetration, except the openings:
+  inlet:  {face: "-z", ring: vessel, pressure: lv}         # traction -P_LV(t) inside the ring
+  outlet: {face: "+z", ring: vessel, pressure: windkessel} # traction -P_Ao(t) inside the ring
+
+output:
+  fields_interval_steps: 100       # every 5 ms: about 600 frames per second
+  lagrangian_interval_steps: 100
+  fields: [p, u, lumen]            # RUN DIRECTORY CONTRACT: CELL data, Float32
+
+checkpoint:
+  interval_steps: 1000             # plus on SIGINT/SIGTERM; out/runs/<case>/checkpoints/
+  keep: 3
+
+guards:
+  cfl_max: 0.5                     # stop (exit 4) when u dt/h exceeds this
+
+structures:                        # the IB method's list (fsirun/ib/ib_method.h)
+  - name: bicuspid_1.57d           # the manifest's name; its transform comes from `valve:`
+                                   # below (fsirun/aortic/valve_mount.h)
+    dir: ../../out/valves/bicuspid_1.57d_N96
+    manifest: ../../out/valves/bicuspid_1.57d_N96/valve.yaml
+    kernel: IB_5
+  - name: bicuspid_1.57d_scaffold
+    dir: ../../out/valves/bicuspid_1.57d_N96
+    kernel: IB_5
+
+circulation:                       # fsirun/aortic/circulation_params.h
+  cycle_s: 0.8
+  series_interval_steps: 1         # series.csv: one row per step, like the reference's bc_data
+  lv_pressure:                     # P_LV(t) at the inlet, fsi-spec.md §2.2
+    source: reference              # reference knots | knots (knots_t_s, knots_P_mmHg) | table (table_csv)
+    sample_dt_s: 5.0e-6            # quadrature step of the Fourier coefficients
+    smoothing_radius_s: 0.05       # cos^2 bump
+    n_coefficients: 600            # the file's n; n - 1 = 599 harmonics used
+    reference_lag: true            # the Matlab convolution's one-sample lag
+  windkessel:                      # outlet RCR, fsi-spec.md §2.3 (cgs)
+    R_p_cgs: 83.6698220729         # dyn s/cm^5
+    C_cgs: 0.00167055364456        # cm^5/dyn
+    R_d_cgs: 1287.64596307         # dyn s/cm^5
+    P_wk0_mmHg: 94
+    equal_pressure_until_s: 0.02   # P_Ao = P_LV before this
+    rcr_on_time_s: 0.2             # linear ramp + (R_p + R_d) Q until this, then the RCR
+    ramp_start_lv_time_s: 0.1      # ramp starts from P_LV(0.1 s)
+    initial_equal_to_ventricle: true
+
+vessel:                            # fsirun/aortic/vessel.h
+  manifest: ../../out/vessels/idealized_straight/vessel.yaml   # written by aortagen
+  mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3))
+  damp_outside: true               # F = -kappa u outside the vessel, kappa = 0.25 rho/dt
+  wall: damping                    # damping | targets (layered target points, the reference)
+  targets:                         # used when wall: targets
+    layers: 3
+    layer_spacing_cm: 0.1          # h/2
+    kappa_dyn_per_cm: 116459.09    # 2 x 58229.54577 per point (fsi-spec.md §3.3)
+    eta_dyn_s_per_cm: 0
+
+valve:                             # fsirun/aortic/valve_mount.h
+  dir: ../../out/valves/bicuspid_1.57d_N96
+  manifest: valve.yaml             # relative to dir
+  rotation_deg: 0                  # turn about the annulus axis (commissure orientation)
+  # frame: {centre_cm: [..], normal: [..], reference: [..]}  # default: the vessel's annulus frame
