@@ -7,17 +7,11 @@
 
 namespace hv {
 
-Mat3 rotation_x(double angle) {
-  return Eigen::AngleAxisd(angle, Vec3::UnitX()).toRotationMatrix();
-}
+Mat3 rotation_x(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitX()).toRotationMatrix(); }
 
-Mat3 rotation_y(double angle) {
-  return Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix();
-}
+Mat3 rotation_y(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix(); }
 
-Mat3 rotation_z(double angle) {
-  return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
-}
+Mat3 rotation_z(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix(); }
 
 Mat3 rotation_axis_angle(const Vec3& axis, double angle) {
   const double n = axis.norm();
@@ -29,7 +23,8 @@ Mat3 rotation_axis_angle(const Vec3& axis, double angle) {
 // any unit vector orthogonal to a and the angle pi (R = 2 u u^T - I).
 Mat3 rotation_between(const Vec3& a_in, const Vec3& b_in) {
   const double na = a_in.norm(), nb = b_in.norm();
-  if (!(na > 0.0) || !(nb > 0.0)) throw std::invalid_argument("rotation_between: zero-length vector");
+  if (!(na > 0.0) || !(nb > 0.0))
+    throw std::invalid_argument("rotation_between: zero-length vector");
   const Vec3 a = a_in / na, b = b_in / nb;
   const Vec3 axis = a.cross(b);
   const double s = axis.norm();

@@ -8,18 +8,18 @@
 // ParamMap, which keeps the located messages for them too.
 #include "common/manifest.h"
 
-#include "common/atomic_file.h"
-#include "common/errors.h"
-#include "common/params.h"
-
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/params.h"
 
 namespace hv {
 
@@ -29,8 +29,7 @@ namespace {
 std::string exact(double v) { return fmt::format("{}", v); }
 
 void emit_vec3(YAML::Emitter& e, const Eigen::Vector3d& v) {
-  e << YAML::Flow << YAML::BeginSeq << exact(v.x()) << exact(v.y()) << exact(v.z())
-    << YAML::EndSeq;
+  e << YAML::Flow << YAML::BeginSeq << exact(v.x()) << exact(v.y()) << exact(v.z()) << YAML::EndSeq;
 }
 
 // Consistency of the index map, shared by the reader (as a located InputError) and the writer
@@ -41,11 +40,11 @@ struct Problem {
 
 Problem check(const ValveManifest& m) {
   if (m.layer_offset.size() != size_t(m.layers))
-    return {"layer_offset", "has " + std::to_string(m.layer_offset.size()) + " entries but layers = " +
-                                std::to_string(m.layers)};
+    return {"layer_offset", "has " + std::to_string(m.layer_offset.size()) +
+                                " entries but layers = " + std::to_string(m.layers)};
   if (m.j_max % m.n_leaflets != 0)
-    return {"j_max", "j_max = " + std::to_string(m.j_max) + " is not a multiple of n_leaflets = " +
-                         std::to_string(m.n_leaflets)};
+    return {"j_max", "j_max = " + std::to_string(m.j_max) +
+                         " is not a multiple of n_leaflets = " + std::to_string(m.n_leaflets)};
   const long block = long(m.j_max) * m.k_max;  // vertices per layer
   for (int l = 0; l < m.layers; ++l) {
     if (m.layer_offset[l] < 0 || m.layer_offset[l] + block > m.n_vertices)
@@ -95,11 +94,11 @@ ValveManifest read_manifest(const std::string& path) {
   m.j_max = int(root.integer("j_max", Range::at_least(1)));
   m.k_max = int(root.integer("k_max", Range::at_least(1)));
   m.layers = int(root.integer("layers", Range::at_least(1)));
-  const std::vector<double> offsets = root.numbers("layer_offset", size_t(m.layers),
-                                                   Range::non_negative());
+  const std::vector<double> offsets =
+      root.numbers("layer_offset", size_t(m.layers), Range::non_negative());
   for (double o : offsets) {
-    if (std::floor(o) != o) root.fail("layer_offset", "entry " + exact(o) + " is not an integer",
-                                      "vertex indices");
+    if (std::floor(o) != o)
+      root.fail("layer_offset", "entry " + exact(o) + " is not an integer", "vertex indices");
     m.layer_offset.push_back(long(o));
   }
   m.ring_offset = root.integer("ring_offset", Range::non_negative());
@@ -114,7 +113,8 @@ ValveManifest read_manifest(const std::string& path) {
   m.frame.centre = Eigen::Vector3d(c[0], c[1], c[2]);
   m.frame.normal = Eigen::Vector3d(n[0], n[1], n[2]);
   m.frame.reference = Eigen::Vector3d(r[0], r[1], r[2]);
-  if (auto what = unit(m.frame.normal); !what.empty()) frame.fail("normal", what, "a non-zero vector");
+  if (auto what = unit(m.frame.normal); !what.empty())
+    frame.fail("normal", what, "a non-zero vector");
   if (auto what = unit(m.frame.reference); !what.empty())
     frame.fail("reference", what, "a non-zero vector");
   if (m.frame.normal.cross(m.frame.reference).norm() < 1e-9)
@@ -132,7 +132,8 @@ ValveManifest read_manifest(const std::string& path) {
     auto sub = root.optional_map(key);
     if (!sub) return;
     for (const auto& kv : raw[key]) {
-      if (!kv.first.IsScalar()) sub->fail("", "has a key that is not a name", "name: value entries");
+      if (!kv.first.IsScalar())
+        sub->fail("", "has a key that is not a name", "name: value entries");
       read_value(*sub, kv.first.Scalar());
     }
     sub->done();
@@ -158,7 +159,8 @@ void write_manifest(const std::string& path, const ValveManifest& m) {
     bad("N/n_leaflets/j_max/k_max/layers", "must be >= 1");
   if (m.ring_offset < 0 || m.ring_count < 0 || m.n_vertices < 1)
     bad("ring_offset/ring_count/n_vertices", "out of range");
-  if (!(m.thickness_cm > 0) || !(m.annulus_diameter_cm > 0)) bad("thickness/diameter", "must be > 0");
+  if (!(m.thickness_cm > 0) || !(m.annulus_diameter_cm > 0))
+    bad("thickness/diameter", "must be > 0");
   if (!(m.b_circ >= 0) || !(m.b_rad >= 0) || !std::isfinite(m.b_circ) || !std::isfinite(m.b_rad))
     bad("law", "b_circ and b_rad must be finite and >= 0");
   if (!m.frame.centre.allFinite() || !m.frame.normal.allFinite() || !m.frame.reference.allFinite())
@@ -171,8 +173,9 @@ void write_manifest(const std::string& path, const ValveManifest& m) {
   if (const Problem p = check(m); !p.key.empty()) bad(p.key, p.what);
 
   YAML::Emitter e;
-  e << YAML::Comment("valve manifest (architecture.md): leaflet vertex of layer l, column j, row k is "
-                     "layer_offset[l] + k*j_max + j");
+  e << YAML::Comment(
+      "valve manifest (architecture.md): leaflet vertex of layer l, column j, row k is "
+      "layer_offset[l] + k*j_max + j");
   e << YAML::BeginMap;
   e << YAML::Key << "format_version" << YAML::Value << m.format_version;
   e << YAML::Key << "name" << YAML::Value << m.name;

@@ -93,7 +93,8 @@ void Progress::finish(const std::string& status) {
   std::string s = label_ + " done";
   if (last_done_ > 0) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, " (%.6g%s)", last_done_, unit_.empty() ? "" : (" " + unit_).c_str());
+    std::snprintf(buf, sizeof buf, " (%.6g%s)", last_done_,
+                  unit_.empty() ? "" : (" " + unit_).c_str());
     s += buf;
   }
   s += " in " + format_duration(elapsed);

@@ -6,9 +6,6 @@
 // finite, indices in range, and each failure is an InputError "file:line: what".
 #include "common/structure_io.h"
 
-#include "common/atomic_file.h"
-#include "common/errors.h"
-
 #include <fmt/printf.h>
 #include <spdlog/spdlog.h>
 
@@ -23,13 +20,16 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
+
 namespace hv {
 
 namespace {
 
 // One non-blank line of a structure file, split into whitespace-separated tokens.
 struct Line {
-  int number = 0;               // 1-based line number in the file
+  int number = 0;                // 1-based line number in the file
   std::vector<std::string> tok;  // tokens before any '#'
   std::string comment;           // text after the first '#', trimmed
 };
@@ -79,7 +79,8 @@ class LineReader {
   // The next non-blank line; `what` names the expected content if the file ends early.
   const Line& next(const std::string& what) {
     if (at_end())
-      throw InputError(located(path_, std::max(1, last_line_), "file ends early: expected " + what));
+      throw InputError(
+          located(path_, std::max(1, last_line_), "file ends early: expected " + what));
     return lines_[next_++];
   }
 
@@ -106,10 +107,10 @@ class LineReader {
     out.reserve(size_t(n));
     for (long k = 0; k < n; ++k) {
       if (at_end())
-        throw InputError(located(path_, count_line,
-                                 "count line says " + std::to_string(n) + " " + what +
-                                     " but only " + std::to_string(k) + " follow (file ends at line " +
-                                     std::to_string(last_line_) + ")"));
+        throw InputError(located(
+            path_, count_line,
+            "count line says " + std::to_string(n) + " " + what + " but only " + std::to_string(k) +
+                " follow (file ends at line " + std::to_string(last_line_) + ")"));
       out.push_back(&lines_[next_++]);
     }
     if (must_end && !at_end())
@@ -296,8 +297,8 @@ Instruments read_inst_file(const std::string& path, long n_vertices) {
   const long n_meters = r.count("meters");
   Instruments inst;
   for (const Line* l : r.data_lines(n_meters, "meter names", false)) {
-    if (l->tok.size() != 1) r.fail(*l, "a meter name is one word, found " +
-                                           std::to_string(l->tok.size()) + " fields");
+    if (l->tok.size() != 1)
+      r.fail(*l, "a meter name is one word, found " + std::to_string(l->tok.size()) + " fields");
     inst.meter_names.push_back(l->tok[0]);
   }
   const long n_points = r.count("meter points");
@@ -344,8 +345,8 @@ void write_spring_file(const std::string& path, const std::vector<Spring>& sprin
     os << springs.size() << "\n";
     for (const Spring& s : springs) {
       // "i\t j\t kappa\t rest\t fn[\t params...][\t # comment]", smaller index first.
-      os << format("%d\t %d\t %.14f\t %.14f\t %d", std::min(s.i, s.j), std::max(s.i, s.j),
-                   s.kappa, s.rest, s.fn);
+      os << format("%d\t %d\t %.14f\t %.14f\t %d", std::min(s.i, s.j), std::max(s.i, s.j), s.kappa,
+                   s.rest, s.fn);
       for (double e : s.extra) os << format("\t %.14f", e);
       const std::string c = one_line(s.comment);
       if (!c.empty()) os << "\t # " << c;
@@ -389,8 +390,7 @@ void write_beam_file(const std::string& path, const std::vector<Beam>& beams) {
     for (const Beam& b : beams) {
       os << format("%d\t %d\t %d\t %.14f", b.prev, b.master, b.next, b.bend);
       if (b.has_curvature)
-        os << format("\t %.14f\t %.14f\t %.14f", b.curvature.x(), b.curvature.y(),
-                     b.curvature.z());
+        os << format("\t %.14f\t %.14f\t %.14f", b.curvature.x(), b.curvature.y(), b.curvature.z());
       os << "\n";
     }
   });
@@ -401,7 +401,8 @@ void write_beam_file(const std::string& path, const std::vector<Beam>& beams) {
 void write_inst_file(const std::string& path, const Instruments& inst) {
   for (const std::string& name : inst.meter_names)
     if (name.empty() || name.find_first_of(" \t\r\n#") != std::string::npos)
-      throw std::invalid_argument(path + ": meter name '" + name + "' must be one word without '#'");
+      throw std::invalid_argument(path + ": meter name '" + name +
+                                  "' must be one word without '#'");
   for (const InstPoint& p : inst.points) {
     require_index(p.vertex, path, "meter point vertex");
     require_index(p.node, path, "meter point node");
@@ -413,7 +414,8 @@ void write_inst_file(const std::string& path, const Instruments& inst) {
     os << inst.meter_names.size() << "   # num meters in file\n";
     for (const std::string& name : inst.meter_names) os << name << "   # name\n";
     os << inst.points.size() << "  # number of meter points\n";
-    for (const InstPoint& p : inst.points) os << format("%d \t%d \t %d\n", p.vertex, p.meter, p.node);
+    for (const InstPoint& p : inst.points)
+      os << format("%d \t%d \t %d\n", p.vertex, p.meter, p.node);
   });
 }
 
@@ -449,8 +451,10 @@ void write_structure(const std::string& dir, const Structure& s) {
     }
   };
   write_vertex_file(base + ".vertex", s.vertices);
-  optional(".spring", !s.springs.empty(), [&](const std::string& p) { write_spring_file(p, s.springs); });
-  optional(".target", !s.targets.empty(), [&](const std::string& p) { write_target_file(p, s.targets); });
+  optional(".spring", !s.springs.empty(),
+           [&](const std::string& p) { write_spring_file(p, s.springs); });
+  optional(".target", !s.targets.empty(),
+           [&](const std::string& p) { write_target_file(p, s.targets); });
   optional(".beam", !s.beams.empty(), [&](const std::string& p) { write_beam_file(p, s.beams); });
   optional(".inst", !s.instruments.meter_names.empty(),
            [&](const std::string& p) { write_inst_file(p, s.instruments); });

@@ -5,14 +5,14 @@
 // DataArray's `offset` is the position of its byte count relative to the byte after '_'.
 #include "common/vtk_xml.h"
 
-#include "common/atomic_file.h"
-
 #include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+
+#include "common/atomic_file.h"
 
 namespace hv::vtk {
 
@@ -27,11 +27,20 @@ std::string xml_attr(const std::string& s) {
   r.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      default:
+        r += c;
     }
   }
   return r;
@@ -49,9 +58,9 @@ struct Array {
   std::string type;  // "Float64", "Float32", "Int64"
   std::string name;  // empty: no Name attribute
   int components = 1;
-  const double* dvals = nullptr;  // Float64 / Float32 source
-  const int64_t* ivals = nullptr; // Int64 source
-  size_t count = 0;               // number of scalar values
+  const double* dvals = nullptr;   // Float64 / Float32 source
+  const int64_t* ivals = nullptr;  // Int64 source
+  size_t count = 0;                // number of scalar values
   size_t bytes() const { return count * (type == "Float32" ? 4 : 8); }
 };
 
@@ -124,8 +133,8 @@ void check_array(const DataArray& d, size_t tuples, const std::string& where) {
   if (d.components < 1)
     throw std::invalid_argument(where + " array '" + d.name + "': components must be >= 1");
   if (d.values.size() != tuples * size_t(d.components))
-    throw std::invalid_argument(where + " array '" + d.name + "': " +
-                                std::to_string(d.values.size()) + " values, expected " +
+    throw std::invalid_argument(where + " array '" + d.name +
+                                "': " + std::to_string(d.values.size()) + " values, expected " +
                                 std::to_string(tuples) + " tuples x " +
                                 std::to_string(d.components) + " components");
 }
@@ -140,8 +149,8 @@ Array view(const DataArray& d) {
   return a;
 }
 
-void data_section(Writer& w, std::ostream& os, const char* tag, const std::vector<DataArray>& arrays,
-                  const std::string& indent) {
+void data_section(Writer& w, std::ostream& os, const char* tag,
+                  const std::vector<DataArray>& arrays, const std::string& indent) {
   if (arrays.empty()) return;
   os << indent << "<" << tag << ">\n";
   for (const DataArray& d : arrays) w.data_array(view(d), indent + "  ");
@@ -198,9 +207,9 @@ void write_vtp(const std::string& path, const PolyData& pd, Encoding enc) {
   write_file_atomic(path, [&](std::ostream& os) {
     header(os, "PolyData");
     Writer w(os, enc);
-    os << "  <PolyData>\n    <Piece NumberOfPoints=\"" << np << "\" NumberOfVerts=\"0\" NumberOfLines=\""
-       << pd.lines.size() << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << pd.polys.size()
-       << "\">\n";
+    os << "  <PolyData>\n    <Piece NumberOfPoints=\"" << np
+       << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << pd.lines.size()
+       << "\" NumberOfStrips=\"0\" NumberOfPolys=\"" << pd.polys.size() << "\">\n";
     data_section(w, os, "PointData", pd.point_data, "      ");
     data_section(w, os, "CellData", pd.cell_data, "      ");
     os << "      <Points>\n";

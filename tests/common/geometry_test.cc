@@ -64,8 +64,8 @@ TEST(Geometry, RotationBetweenIncludingAntiparallel) {
     // Smallest rotation: the axis a x b is left fixed, angle = acos(a.b).
     const Vec3 n = a.cross(b).normalized();
     expect_vec_near(R * n, n, 1e-12);
-    EXPECT_NEAR(std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0)),
-                std::acos(a.dot(b)), 1e-7);
+    EXPECT_NEAR(std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0)), std::acos(a.dot(b)),
+                1e-7);
   }
   // Parallel: identity.
   EXPECT_LT((hv::rotation_between(Vec3::UnitY(), 3 * Vec3::UnitY()) - Mat3::Identity()).norm(),

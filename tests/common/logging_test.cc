@@ -41,9 +41,8 @@ TEST_F(Logging, FileSinkGetsTimestampedLevelledLines) {
   spdlog::warn("careful");
   spdlog::debug("hidden");
   const std::string text = slurp(log);
-  const std::regex line(
-      R"(\[\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2}\.\d{3}\] \[info\] hello 42\n)"
-      R"(\[\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2}\.\d{3}\] \[warning\] careful\n)");
+  const std::regex line(R"(\[\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2}\.\d{3}\] \[info\] hello 42\n)"
+                        R"(\[\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2}\.\d{3}\] \[warning\] careful\n)");
   EXPECT_TRUE(std::regex_match(text, line)) << text;
 }
 

@@ -1,8 +1,6 @@
 // valve.yaml: exact round trip, normalisation, and located errors for bad manifests.
 #include "common/manifest.h"
 
-#include "common/errors.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +11,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+
+#include "common/errors.h"
 
 namespace {
 
@@ -200,7 +200,8 @@ TEST_F(Manifest, LayerOffsetMustHaveLayersEntries) {
 
 TEST_F(Manifest, NonPositiveSizesRejected) {
   auto f = variant("\nN: 384", "\nN: 0");
-  expect_located([&] { hv::read_manifest(f); }, f, line_of(f, "N: 0"), "N: value 0 is out of range");
+  expect_located([&] { hv::read_manifest(f); }, f, line_of(f, "N: 0"),
+                 "N: value 0 is out of range");
   f = variant("k_max: 65", "k_max: -1");
   expect_located([&] { hv::read_manifest(f); }, f, line_of(f, "k_max:"), "k_max");
   f = variant("j_max: 384", "j_max: 12.5");

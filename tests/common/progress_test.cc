@@ -8,8 +8,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -61,8 +61,9 @@ TEST(Progress, LineRateAndEtaFollowElapsedTime) {
   EXPECT_EQ(l.substr(l.size() - tail.size()), tail) << l;
 
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(l, m, std::regex(", ([0-9.eE+]+) steps/s, elapsed ([0-9.]+) s, "
-                                                 "ETA ([0-9.]+) s")))
+  ASSERT_TRUE(std::regex_search(l, m,
+                                std::regex(", ([0-9.eE+]+) steps/s, elapsed ([0-9.]+) s, "
+                                           "ETA ([0-9.]+) s")))
       << l;
   const double rate = std::stod(m[1]), elapsed = std::stod(m[2]), eta = std::stod(m[3]);
   const double lo = std::chrono::duration<double>(t1 - t0).count() - 1e-3;
@@ -106,7 +107,8 @@ TEST(Progress, UpdateThrottlesPlainLinesWithoutTerminal) {
   }
   const std::string loud = out.str();
   spdlog::set_default_logger(previous);
-  EXPECT_TRUE(std::regex_match(quiet, std::regex(R"(loop done \(100 items\) in 0\.[0-9] s \| all good\n)")))
+  EXPECT_TRUE(
+      std::regex_match(quiet, std::regex(R"(loop done \(100 items\) in 0\.[0-9] s \| all good\n)")))
       << quiet;
   std::istringstream ls(loud);
   std::string l;

@@ -2,8 +2,6 @@
 // bad-input path of the readers (each message must name the file and the line).
 #include "common/structure_io.h"
 
-#include "common/errors.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +12,8 @@
 #include <random>
 #include <sstream>
 #include <string>
+
+#include "common/errors.h"
 
 namespace {
 
@@ -87,9 +87,9 @@ TEST_F(StructureIo, VertexRoundTrip) {
 
 TEST_F(StructureIo, SpringRoundTripAndExactLineLayout) {
   std::vector<hv::Spring> s(3);
-  s[0] = {5, 2, 1234.5, 0.0125, 0, {}, "1"};          // written smaller index first
+  s[0] = {5, 2, 1234.5, 0.0125, 0, {}, "1"};  // written smaller index first
   s[1] = {0, 7, 3.25e4, 0.03333333333333, 2, {57.6, 0.5}, "0"};
-  s[2] = {3, 4, 0.0, 1.0, 3, {}, ""};                 // no comment
+  s[2] = {3, 4, 0.0, 1.0, 3, {}, ""};  // no comment
   hv::write_spring_file(path("a.spring"), s);
   const std::string text = slurp(path("a.spring"));
   std::istringstream is(text);
@@ -99,8 +99,9 @@ TEST_F(StructureIo, SpringRoundTripAndExactLineLayout) {
   std::getline(is, line);
   EXPECT_EQ(line, "2\t 5\t 1234.50000000000000\t 0.01250000000000\t 0\t # 1");
   std::getline(is, line);
-  EXPECT_EQ(line, "0\t 7\t 32500.00000000000000\t 0.03333333333333\t 2\t 57.60000000000000\t "
-                  "0.50000000000000\t # 0");
+  EXPECT_EQ(line,
+            "0\t 7\t 32500.00000000000000\t 0.03333333333333\t 2\t 57.60000000000000\t "
+            "0.50000000000000\t # 0");
   std::getline(is, line);
   EXPECT_EQ(line, "3\t 4\t 0.00000000000000\t 1.00000000000000\t 3");
 
@@ -295,7 +296,8 @@ TEST_F(StructureIo, BadCountLine) {
 
 TEST_F(StructureIo, IndexOutOfRange) {
   const auto f = write("r.spring", "2\n0 1 1 1\n1 5 1 1\n");
-  expect_error_at([&] { hv::read_spring_file(f, 5); }, f, 3, "spring vertex j 5 out of range [0, 5)");
+  expect_error_at([&] { hv::read_spring_file(f, 5); }, f, 3,
+                  "spring vertex j 5 out of range [0, 5)");
   EXPECT_NO_THROW(hv::read_spring_file(f, 6));
   EXPECT_NO_THROW(hv::read_spring_file(f));  // range unchecked without a vertex count
   const auto g = write("r2.spring", "1\n-1 1 1 1\n");

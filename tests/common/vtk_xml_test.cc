@@ -113,8 +113,8 @@ Dump vtk_dump(const TempDir& tmp, const std::string& path) {
     std::istringstream ls(line);
     std::string key, tok;
     ls >> key;
-    const bool known = key == "class" || key.find('.') != std::string::npos ||
-                       key == "points" || key == "extent" || key == "origin" || key == "spacing";
+    const bool known = key == "class" || key.find('.') != std::string::npos || key == "points" ||
+                       key == "extent" || key == "origin" || key == "spacing";
     if (!known || d.count(key)) {
       d["!junk"].push_back(line);
       continue;
@@ -166,7 +166,8 @@ DataArray random_array(std::mt19937& rng, const std::string& name, int comps, si
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> e(-30, 30);
   DataArray a{name, comps, {}, f32};
-  for (size_t i = 0; i < size_t(comps) * tuples; ++i) a.values.push_back(std::ldexp(u(rng), e(rng)));
+  for (size_t i = 0; i < size_t(comps) * tuples; ++i)
+    a.values.push_back(std::ldexp(u(rng), e(rng)));
   return a;
 }
 
@@ -237,8 +238,7 @@ void check_image(const Dump& d, const hv::vtk::ImageData& im, const std::string&
             (std::vector<double>{0, double(im.cells[0]), 0, double(im.cells[1]), 0,
                                  double(im.cells[2])}));
   EXPECT_EQ(numbers(d, pre + "origin"), std::vector<double>(im.origin.begin(), im.origin.end()));
-  EXPECT_EQ(numbers(d, pre + "spacing"),
-            std::vector<double>(im.spacing.begin(), im.spacing.end()));
+  EXPECT_EQ(numbers(d, pre + "spacing"), std::vector<double>(im.spacing.begin(), im.spacing.end()));
   const size_t nc = size_t(im.cells[0]) * im.cells[1] * im.cells[2];
   const size_t np = size_t(im.cells[0] + 1) * (im.cells[1] + 1) * (im.cells[2] + 1);
   for (const auto& a : im.point_data) {
@@ -354,8 +354,8 @@ TEST(VtkXml, CollectionListsFramesVtkCanLoad) {
   for (size_t i = 0; i < times.size(); ++i) {
     frames.push_back(random_polydata(rng));
     const std::string rel = "lagrangian/frame_" + std::to_string(i) + ".vtp";
-    hv::vtk::write_vtp(tmp.file(rel), frames.back(), i % 2 ? Encoding::kAscii
-                                                           : Encoding::kAppendedRaw);
+    hv::vtk::write_vtp(tmp.file(rel), frames.back(),
+                       i % 2 ? Encoding::kAscii : Encoding::kAppendedRaw);
     c.add(times[i], rel);
     c.write(tmp.file("lagrangian.pvd"));  // rewritten after every frame
   }
