@@ -157,7 +157,7 @@ TEST(LagrangianForces, RejectsUnsupportedAndIllPosedSprings) {
 }
 
 TEST(LagrangianForces, DeterministicAcrossThreadCounts) {
-  auto X = random_points(200, 5);
+  auto X = random_points(300, 5);  // > 20,000 springs per law: the parallel branch runs
   LagrangianForces lf;
   for (int fn : {0, 2, 3}) lf.add_springs(random_springs(X, fn, 30 + fn), 0, kBCirc, kBRad, "t");
   std::vector<Vec3> F1, F2;
