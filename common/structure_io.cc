@@ -104,7 +104,7 @@ class LineReader {
   std::vector<const Line*> data_lines(long n, const std::string& what, bool must_end = true) {
     const int count_line = next_ > 0 ? lines_[next_ - 1].number : 1;
     std::vector<const Line*> out;
-    out.reserve(size_t(n));
+    out.reserve(std::min(size_t(n), lines_.size() - next_));  // a huge bogus count fails below
     for (long k = 0; k < n; ++k) {
       if (at_end())
         throw InputError(located(
@@ -202,8 +202,9 @@ std::vector<Vec3> read_vertex_file(const std::string& path) {
   LineReader r(path);
   const long n = r.count("vertices");
   std::vector<Vec3> x;
-  x.reserve(size_t(n));
-  for (const Line* l : r.data_lines(n, "vertices")) {
+  const auto lines = r.data_lines(n, "vertices");
+  x.reserve(lines.size());
+  for (const Line* l : lines) {
     r.field_count(*l, 3, 3, "3 numbers 'x y z'");
     x.emplace_back(r.number(*l, 0, "x"), r.number(*l, 1, "y"), r.number(*l, 2, "z"));
   }
@@ -214,9 +215,10 @@ std::vector<Spring> read_spring_file(const std::string& path, long n_vertices) {
   LineReader r(path);
   const long n = r.count("springs");
   std::vector<Spring> out;
-  out.reserve(size_t(n));
   std::set<std::pair<int, int>> seen;
-  for (const Line* l : r.data_lines(n, "springs")) {
+  const auto lines = r.data_lines(n, "springs");
+  out.reserve(lines.size());
+  for (const Line* l : lines) {
     r.field_count(*l, 4, size_t(-1), "'i j kappa rest [fn [params...]]'");
     Spring s;
     s.i = r.index(*l, 0, "spring vertex i", n_vertices);
@@ -249,9 +251,10 @@ std::vector<Target> read_target_file(const std::string& path, long n_vertices) {
   LineReader r(path);
   const long n = r.count("target points");
   std::vector<Target> out;
-  out.reserve(size_t(n));
   std::set<int> seen;
-  for (const Line* l : r.data_lines(n, "target points")) {
+  const auto lines = r.data_lines(n, "target points");
+  out.reserve(lines.size());
+  for (const Line* l : lines) {
     r.field_count(*l, 2, 3, "'idx kappa [eta]'");
     Target t;
     t.idx = r.index(*l, 0, "target vertex", n_vertices);
@@ -271,8 +274,9 @@ std::vector<Beam> read_beam_file(const std::string& path, long n_vertices) {
   LineReader r(path);
   const long n = r.count("beams");
   std::vector<Beam> out;
-  out.reserve(size_t(n));
-  for (const Line* l : r.data_lines(n, "beams")) {
+  const auto lines = r.data_lines(n, "beams");
+  out.reserve(lines.size());
+  for (const Line* l : lines) {
     if (l->tok.size() == 5 || l->tok.size() == 6)
       r.fail(*l, "beam curvature needs all three components 'cx cy cz' or none");
     r.field_count(*l, 4, 7, "'prev master next bend [cx cy cz]'");

@@ -283,6 +283,13 @@ TEST_F(StructureIo, CountSmallerThanLines) {
   expect_error_at([&] { hv::read_target_file(g); }, g, 3, "more target points");
 }
 
+TEST_F(StructureIo, HugeCountFailsCleanly) {
+  const auto f = write("huge.vertex", "999999999999\n0 0 0\n");
+  expect_error_at([&] { hv::read_vertex_file(f); }, f, 1, "says 999999999999 vertices but only 1");
+  const auto g = write("huge.inst", "999999999999\nmeter_0\n");
+  expect_error_at([&] { hv::read_inst_file(g); }, g, 1, "meter names but only 1 follow");
+}
+
 TEST_F(StructureIo, BadCountLine) {
   const auto f = write("c1.vertex", "3.5\n");
   expect_error_at([&] { hv::read_vertex_file(f); }, f, 1, "not an integer");
