@@ -3,3 +3,10 @@ hv_add_gtest(valvemetrics_core_test
   SOURCES flow_volumes_test.cc lumen_plane_slice_test.cc orifice_area_test.cc
           leaflet_morphology_test.cc vtk_reader_test.cc
   LIBS hv_valvemetrics_core LABELS unit valvemetrics)
+
+if(TARGET valvemetrics)
+  hv_add_gtest(valvemetrics_cli_test
+    SOURCES valvemetrics_cli_test.cc synthetic_run.cc
+    LIBS hv_common LABELS unit valvemetrics TIMEOUT 300)
+  add_dependencies(valvemetrics_cli_test valvemetrics)
+endif()

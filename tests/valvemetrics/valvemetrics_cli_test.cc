@@ -1,0 +1,180 @@
+// valvemetrics end to end on a synthetic run directory with known answers
+// (synthetic_run.h), and its bad-input paths: one line naming the file (and key), exit 2,
+// nothing written.
+#include "tests/valvemetrics/synthetic_run.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace hv::metrics::testing {
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int rc = -1;
+  std::string err;
+};
+
+std::string binary() {
+  const char* b = std::getenv("HV_BINARY_ROOT");
+  return std::string(b ? b : ".") + "/tools/valvemetrics/valvemetrics";
+}
+
+Result run(const std::string& args, const std::string& tag) {
+  std::string err = fs::temp_directory_path() / ("valvemetrics_cli_" + tag + ".err");
+  int st = std::system((binary() + " " + args + " >/dev/null 2>" + err).c_str());
+  Result r;
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+// Error lines on stderr (the log also goes to stderr; the error itself is one line).
+int lines(const std::string& s) {
+  int n = 0;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) n += l.find("valvemetrics: error:") != std::string::npos;
+  return n;
+}
+
+class ValvemetricsCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    run_ = new SyntheticRun;
+    run_->write((fs::temp_directory_path() / "valvemetrics_cli_run").string());
+  }
+  static void TearDownTestSuite() { delete run_; }
+  static SyntheticRun* run_;
+};
+SyntheticRun* ValvemetricsCli::run_ = nullptr;
+
+TEST_F(ValvemetricsCli, KnownAnswersOfTheSyntheticRun) {
+  std::string out = run_->root + "/metrics.yaml";
+  Result r = run(run_->run_dir + " -o " + out, "ok");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  YAML::Node m = YAML::LoadFile(out);
+  auto sys = m["systole"], dia = m["diastole"];
+  // Orifice: the innermost layer's rim, a regular 24-gon of radius 0.5 cm.
+  EXPECT_NEAR(sys["orifice_area_cm2"].as<double>(), SyntheticRun::rim_ngon_area(), 1e-9);
+  EXPECT_NEAR(sys["frame_time_s"].as<double>(), 1.48, 1e-12);  // nearest to 1.484166
+  // Gradient: frames 1.43 .. 1.53 (first after 1.42 to first after 1.52), mean time 1.48;
+  // dp is linear in t, so the mean is dp(1.48). Peak over 0.81 .. 1.59 (1.60 dropped).
+  EXPECT_EQ(sys["mean_gradient_frames"].as<int>(), 11);
+  EXPECT_NEAR(sys["mean_gradient_window_s"][0].as<double>(), 1.43, 1e-12);
+  EXPECT_NEAR(sys["mean_gradient_window_s"][1].as<double>(), 1.53, 1e-12);
+  EXPECT_NEAR(sys["mean_gradient_mmHg"].as<double>(), SyntheticRun::gradient_mmHg(1.48), 1e-4);
+  EXPECT_NEAR(sys["peak_gradient_mmHg"].as<double>(), SyntheticRun::gradient_mmHg(1.59), 1e-4);
+  EXPECT_NEAR(sys["peak_gradient_time_s"].as<double>(), 1.59, 1e-12);
+  EXPECT_NEAR(sys["stroke_volume_ml"].as<double>(), SyntheticRun::stroke_volume_ml(), 1e-6);
+  // Morphology at 1.29 s: straight fibres.
+  EXPECT_NEAR(dia["frame_time_s"].as<double>(), 1.29, 1e-12);
+  const double gh = (SyntheticRun::kK - 1) * std::hypot(SyntheticRun::kDr, SyntheticRun::kDz);
+  const double r_edge = SyntheticRun::kR - (SyntheticRun::kK - 1) * SyntheticRun::kDr;
+  for (const char* leaf : {"leaflet_1", "leaflet_2"}) {
+    auto l = dia[leaf];
+    EXPECT_NEAR(l["geometric_height_cm"].as<double>(), gh, 1e-9);
+    EXPECT_NEAR(l["effective_height_cm"].as<double>(), (SyntheticRun::kK - 1) * SyntheticRun::kDz, 1e-9);
+    EXPECT_NEAR(l["billow_cm"].as<double>(), -0.044, 1e-9);
+    EXPECT_NEAR(l["free_edge_length_cm"].as<double>(), 12 * 2 * r_edge * std::sin(M_PI / 24), 1e-9);
+    EXPECT_NEAR(l["f_over_d"].as<double>(), 12 * 2 * r_edge * std::sin(M_PI / 24) / 2.5, 1e-9);
+  }
+  EXPECT_EQ(m["run"]["grid_n"][2].as<int>(), 44);
+}
+
+TEST_F(ValvemetricsCli, TimeBaseCycleScalesTheWindows) {
+  // The same run read as a 1.6 s cycle with windows given for 0.8 s: every time doubles, so the
+  // mid-systolic window (2.84, 3.04] lies past the run's end: too short, exit 2.
+  std::string cfg = run_->root + "/cycle.yaml";
+  std::ofstream(cfg) << "time_base: cycle\nreference_cycle_s: 0.4\n";
+  std::string out = run_->root + "/cycle_metrics.yaml";
+  Result r = run(run_->run_dir + " --config " + cfg + " -o " + out, "cycle");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("too short"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ValvemetricsCli, BadYamlKeyNamesFileLineAndKey) {
+  std::string cfg = run_->root + "/bad.yaml";
+  std::ofstream(cfg) << "gradient:\n  mean_window_s: [1.42, 1.52]\n  mean_windw: 3\n";
+  std::string out = run_->root + "/bad_metrics.yaml";
+  Result r = run(run_->run_dir + " --config " + cfg + " -o " + out, "badkey");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find(cfg + ":3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mean_windw"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ValvemetricsCli, BadWindowValueIsRejected) {
+  std::string cfg = run_->root + "/badwin.yaml";
+  std::ofstream(cfg) << "gradient:\n  mean_window_s: [1.52, 1.42]\n";
+  Result r = run(run_->run_dir + " --config " + cfg + " -o " + run_->root + "/x.yaml", "badwin");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find(cfg + ":2:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(run_->root + "/x.yaml"));
+}
+
+TEST(ValvemetricsCliInputs, MissingFrameFile) {
+  SyntheticRun s;
+  s.write((fs::temp_directory_path() / "valvemetrics_cli_missing").string());
+  const std::string gone = s.run_dir + "/fields/fields_000150.vti";  // t = 1.50, in the window
+  ASSERT_TRUE(fs::exists(gone));
+  fs::remove(gone);
+  Result r = run(s.run_dir, "missing");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find(gone), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(s.run_dir + "/metrics.yaml"));
+}
+
+TEST(ValvemetricsCliInputs, RunTooShortForTheWindow) {
+  SyntheticRun s;
+  s.write((fs::temp_directory_path() / "valvemetrics_cli_short").string(), 1.45);
+  Result r = run(s.run_dir, "short");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("too short"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(s.run_dir), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(s.run_dir + "/metrics.yaml"));
+}
+
+TEST(ValvemetricsCliInputs, MissingRunInfoAndBadFlag) {
+  SyntheticRun s;
+  s.write((fs::temp_directory_path() / "valvemetrics_cli_noinfo").string(), 0.05);
+  fs::remove(s.run_dir + "/run_info.yaml");
+  Result r = run(s.run_dir, "noinfo");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("run_info.yaml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(s.run_dir + "/metrics.yaml"));
+  Result f = run(s.run_dir + " --no-such-flag", "flag");
+  EXPECT_EQ(f.rc, 2) << f.err;
+  EXPECT_EQ(lines(f.err), 1) << f.err;
+}
+
+TEST(ValvemetricsCliInputs, DefaultConfigFileEqualsTheBuiltInDefaults) {
+  // params/metrics/default.yaml spells out the reference values; it must resolve to the same
+  // configuration as no file at all.
+  const char* src = std::getenv("HV_SOURCE_ROOT");
+  ASSERT_NE(src, nullptr);
+  std::string a = fs::temp_directory_path() / "valvemetrics_cfg_a.txt";
+  std::string b = fs::temp_directory_path() / "valvemetrics_cfg_b.txt";
+  int s1 = std::system((binary() + " x --print-config > " + a).c_str());
+  int s2 = std::system((binary() + " x --print-config --config " + std::string(src) +
+                        "/params/metrics/default.yaml > " + b).c_str());
+  ASSERT_EQ(s1, 0);
+  ASSERT_EQ(s2, 0);
+  YAML::Node na = YAML::LoadFile(a), nb = YAML::LoadFile(b);
+  EXPECT_EQ(YAML::Dump(na), YAML::Dump(nb));
+}
+
+}  // namespace
+}  // namespace hv::metrics::testing
