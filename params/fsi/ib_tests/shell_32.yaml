@@ -1,0 +1,23 @@
+# Shell benchmark (shared/bench/README.md) at 32^3: an ellipsoidal elastic shell (icosphere
+# level 4, 2,562 vertices, linear springs kappa = 0.1, two pole targets kappa = 1) relaxing
+# toward the sphere of radius 0.25 in a periodic unit box; rho = 1, mu = 0.01, IB_4,
+# dt = 0.1 h fixed. Expect a damped oscillation of the maximum velocity.
+#
+# Structure files: /usr/bin/python3 /work/shared/bench/gen_shell.py shell 4   (in the run dir)
+# Run:             fsirun_ib_shell params/fsi/ib_tests/shell_32.yaml <run dir>
+grid:
+  cells: [32, 32, 32]
+  lo_cm: [0.0, 0.0, 0.0]
+  h_cm: 0.03125
+  periodic: true  # all three axes (the only box this runner supports)
+fluid:
+  rho: 1.0        # g/cm^3
+  mu: 0.01        # P
+time:
+  dt_s: 0.003125  # 0.1 h
+  steps: 1000
+  report_every: 10
+structures:
+  - name: shell
+    dir: .
+    kernel: IB_4
