@@ -167,5 +167,42 @@ TEST(Membrane, EllipseAreaDriftShrinksWithH) { check_drift_shrinks(16); }
 // Label slow (ctest fsirun_ib_membrane_slow): h = 1/32 and 1/64.
 TEST(Membrane, DISABLED_EllipseAreaDriftShrinksWithHFine) { check_drift_shrinks(32); }
 
+// A target point under a constant load in Navier-Stokes flow settles where the target spring
+// carries the load: kappa (X - X_target) = F. In a closed box (no-slip walls) the fluid comes
+// to rest, so the net force on it, F + kappa (X_target - X), must vanish. (In a periodic box
+// the momentum given to the mean flow during the transient decays only slowly.)
+TEST(TargetPoint, TetheredPointSettlesInNavierStokesFlow) {
+  const int N = 16;
+  Slab s;
+  s.grid.n = {N, N, 8};
+  s.grid.h = 1.0 / N;
+  std::array<FaceCondition, 6> faces;
+  for (auto& f : faces) f.kind = FaceKind::kVelocity;
+  BoxBoundary bc(s.grid, faces);
+  FluidProperties props;
+  props.mu = 0.1;
+  s.fluid = std::make_unique<NavierStokes>(s.grid, bc, props);
+  hv::Structure st;
+  st.name = "point";
+  const Vec3 anchor(0.47, 0.52, 0.26);
+  st.vertices = {anchor};
+  const double kappa = 10.0;
+  st.targets = {{0, kappa, 0.0}};
+  IBMethod ib(s.grid, ghost_rules_of(*s.fluid));
+  StructureOptions opt;
+  opt.name = "point";
+  opt.kernel = Kernel::kIB5;
+  ib.add_structure(st, opt);
+  const Vec3 load(2e-3, -1e-3, 0.5e-3);
+  ib.set_external_force({load});
+  for (int n = 0; n < 400; ++n) ib.step(*s.fluid, 0.003);
+  const Vec3 disp = ib.positions()[0] - anchor;
+  const double err = (kappa * disp - load).norm() / load.norm();
+  std::printf("NS tethered point: kappa*disp = (%.4e, %.4e, %.4e), load (%.1e, %.1e, %.1e), rel err %.2e, "
+              "|U| %.2e\n", kappa * disp[0], kappa * disp[1], kappa * disp[2], load[0], load[1], load[2], err,
+              ib.velocities()[0].norm());
+  EXPECT_LT(err, 1e-6);
+}
+
 }  // namespace
 }  // namespace hv::fsi::ib
