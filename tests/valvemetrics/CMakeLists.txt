@@ -10,3 +10,9 @@ if(TARGET valvemetrics)
     LIBS hv_common LABELS unit valvemetrics TIMEOUT 300)
   add_dependencies(valvemetrics_cli_test valvemetrics)
 endif()
+
+if(TARGET hv_valvemetrics)
+  hv_add_gtest(valvemetrics_report_test
+    SOURCES report_test.cc
+    LIBS hv_valvemetrics LABELS unit valvemetrics TIMEOUT 300)
+endif()
