@@ -2,6 +2,11 @@
 
 #include "common/errors.h"
 
+// Ipopt's headers need HAVE_CSTDDEF (pkg-config's cflags); set it here so this file also
+// compiles where hv_valvegen does not carry PkgConfig::IPOPT's compile flags.
+#ifndef HAVE_CSTDDEF
+#define HAVE_CSTDDEF
+#endif
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 #include <fmt/format.h>
