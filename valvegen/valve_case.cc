@@ -58,6 +58,7 @@ ValveCase load_valve_case(const std::string& path, int N_override) {
 
   if (auto s = root.optional_map("solver")) {
     c.solver.method = s->choice("method", "newton", {"newton", "ceres"});
+    c.solver.linear_solver = s->choice("linear_solver", "umfpack", {"umfpack", "sparselu"});
     c.solver.tol_dyn = s->number("tol_dyn", 1e-3, Range::positive());
     c.solver.max_iterations = int(s->integer("max_iterations", 200, Range::closed(1, 1e6)));
     c.solver.max_halvings = int(s->integer("max_halvings", 20, Range::closed(0, 60)));
@@ -94,6 +95,7 @@ ValveCase load_valve_case(const std::string& path, int N_override) {
     c.placement.t = Eigen::Vector3d(tr[0], tr[1], tr[2]);
     c.placement.identity = deg == 0.0 && c.placement.t.isZero(0.0);
   }
+  if (auto tg = root.optional_map("targets")) c.targets = read_design_targets(*tg, 2.0 * c.skeleton.r);
   root.done();
   c.resolved_yaml = root.resolved_yaml();
   return c;

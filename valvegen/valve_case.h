@@ -4,6 +4,7 @@
 #pragma once
 
 #include "valvegen/design_law.h"
+#include "valvegen/design_targets.h"
 #include "valvegen/reference_config.h"
 #include "valvegen/valve_mesh.h"
 
@@ -15,7 +16,8 @@
 namespace hv::valvegen {
 
 struct SolverConfig {
-  std::string method = "newton";    // newton (Eigen SparseLU) | ceres
+  std::string method = "newton";    // newton | ceres
+  std::string linear_solver = "umfpack";  // Newton's sparse LU: umfpack | sparselu
   double tol_dyn = 1e-3;            // on ||F||_2 (§2.4)
   int max_iterations = 200;         // Newton its per pressure value
   int max_halvings = 20;
@@ -55,6 +57,7 @@ struct ValveCase {
   SolverConfig solver;
   OutputConfig output;
   Placement placement;
+  std::optional<DesignTargets> targets;  // design to targets (issue 8, design_targets.h)
   std::string resolved_yaml;        // every value as used (defaults included)
 };
 
