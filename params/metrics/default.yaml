@@ -8,6 +8,7 @@ flow:                      # §5.1: stroke volume from the OUTLET flux
   cycle_end_s: 1.6
   systole_start_s: 1.25    # i0 = first sample with t > 1.25 s
   systole_search_from_s: 1.5   # end = last Q>0 -> Q<0 crossing after 1.5 s
+  no_crossing: error           # error (reference) | window_end: integrate to the cycle window end
 gradient:                  # §5.2: LVOT minus STJ lumen-slice mean pressure
   mean_window_s: [1.42, 1.52]  # first frame after 1.42 to first frame after 1.52, inclusive
   peak_window_s: [0.8, 1.6]

@@ -16,3 +16,9 @@ if(TARGET hv_valvemetrics)
     SOURCES report_test.cc
     LIBS hv_valvemetrics LABELS unit valvemetrics TIMEOUT 300)
 endif()
+
+# The Makefile pipeline (mk/pipeline.mk) with stub stage executables: rules, demo target,
+# no recomputation when nothing changed.
+add_test(NAME valvemetrics_pipeline_make_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_make_test.sh)
+set_tests_properties(valvemetrics_pipeline_make_test PROPERTIES LABELS "unit;valvemetrics" TIMEOUT 300
+  ENVIRONMENT "HV_PYTHON=${HV_PYTHON};HV_SOURCE_ROOT=${HV_SOURCE_ROOT};HV_BINARY_ROOT=${CMAKE_BINARY_DIR}")

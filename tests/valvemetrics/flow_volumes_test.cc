@@ -124,5 +124,17 @@ TEST(FlowVolumes, NoEndOfEjectionIsAnInputError) {
   EXPECT_THROW(flow_volumes(t, q, FlowWindows{}, "s.csv"), InputError);
 }
 
+TEST(FlowVolumes, WindowEndWithoutCrossingWhenAsked) {
+  Knots k = {{0.0, 0.0}, {1.3, 0.0}, {1.35, 400.0}, {2.0, 400.0}};
+  std::vector<double> t, q;
+  sample(k, 1e-3, 1.7, t, q);
+  FlowWindows w;
+  w.window_end_without_crossing = true;
+  FlowVolumes v = flow_volumes(t, q, w, "s.csv");
+  EXPECT_FALSE(v.ejection_end_found);
+  EXPECT_NEAR(v.systole_end_time_s, v.cycle_end_time_s, 1e-15);
+  EXPECT_NEAR(v.stroke_volume_ml, integral(k, v.systole_start_time_s, v.cycle_end_time_s), 1e-9);
+}
+
 }  // namespace
 }  // namespace hv::metrics

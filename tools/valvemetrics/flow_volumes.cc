@@ -51,6 +51,15 @@ FlowVolumes flow_volumes(const std::vector<double>& t, const std::vector<double>
   size_t i1 = t.size();
   for (size_t i = search; i + 1 < t.size(); ++i)
     if (q[i] > 0 && q[i + 1] < 0) i1 = i;  // keep scanning: the reference takes the last one
+  // Net-flow window (c0 = first t > start, c1 = first t >= end, else the last sample).
+  size_t c0 = first_after(t, w.cycle_start_s);
+  if (c0 >= t.size()) too_short("cycle window", w.cycle_start_s);
+  size_t c1 = size_t(std::lower_bound(t.begin(), t.end(), w.cycle_end_s) - t.begin());
+  if (w.cycle_end_s >= t.back() || c1 >= t.size()) c1 = t.size() - 1;
+  if (i1 == t.size() && w.window_end_without_crossing && c1 >= i0) {
+    i1 = c1;
+    r.ejection_end_found = false;
+  }
   if (i1 == t.size())
     throw InputError(source + ": no end of ejection (Q > 0 followed by Q < 0) after t = " +
                      num(w.systole_search_from_s) + " s");
@@ -61,11 +70,6 @@ FlowVolumes flow_volumes(const std::vector<double>& t, const std::vector<double>
   r.systole_start_time_s = t[i0];
   r.systole_end_time_s = t[i1];
 
-  // Net flow over the cycle (c0 = first t > start, c1 = first t >= end, else the last).
-  size_t c0 = first_after(t, w.cycle_start_s);
-  if (c0 >= t.size()) too_short("cycle window", w.cycle_start_s);
-  size_t c1 = size_t(std::lower_bound(t.begin(), t.end(), w.cycle_end_s) - t.begin());
-  if (w.cycle_end_s >= t.back() || c1 >= t.size()) c1 = t.size() - 1;
   r.net_flow_ml = trapezoid(t, q, c0, c1);
   r.cycle_start_time_s = t[c0];
   r.cycle_end_time_s = t[c1];

@@ -24,6 +24,9 @@ struct FlowWindows {
   double cycle_end_s = 1.6;
   double systole_start_s = 1.25;
   double systole_search_from_s = 1.5;
+  // No +/- crossing after systole_search_from (a run shorter than a beat, e.g. the demo):
+  // false = input error (the reference), true = integrate to the end of the cycle window.
+  bool window_end_without_crossing = false;
 };
 
 struct FlowVolumes {
@@ -34,6 +37,7 @@ struct FlowVolumes {
   double systole_end_time_s = 0;    // t[i1]
   double cycle_start_time_s = 0;    // first sample of the net-flow window
   double cycle_end_time_s = 0;      // last sample of the net-flow window
+  bool ejection_end_found = true;   // false: SV integrated to the window end
 };
 
 // Trapezoid rule over samples [a, b] (inclusive) with the given times.

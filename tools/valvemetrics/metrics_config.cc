@@ -37,6 +37,8 @@ MetricsConfig from_map(ParamMap root) {
     c.flow.systole_start_s = f->number("systole_start_s", c.flow.systole_start_s, Range::non_negative());
     c.flow.systole_search_from_s =
         f->number("systole_search_from_s", c.flow.systole_search_from_s, Range::non_negative());
+    c.flow.window_end_without_crossing =
+        f->choice("no_crossing", "error", {"error", "window_end"}) == "window_end";
     if (!(c.flow.cycle_end_s > c.flow.cycle_start_s)) f->fail("cycle_end_s", "must exceed cycle_start_s");
     f->done();
   }
@@ -84,6 +86,7 @@ std::string describe(const MetricsConfig& c) {
   e << YAML::Key << "cycle_end_s" << YAML::Value << c.flow.cycle_end_s;
   e << YAML::Key << "systole_start_s" << YAML::Value << c.flow.systole_start_s;
   e << YAML::Key << "systole_search_from_s" << YAML::Value << c.flow.systole_search_from_s;
+  e << YAML::Key << "no_crossing" << YAML::Value << (c.flow.window_end_without_crossing ? "window_end" : "error");
   e << YAML::EndMap;
   e << YAML::Key << "gradient" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "mean_window_s" << YAML::Value << YAML::Flow

@@ -76,6 +76,7 @@ std::string metrics_yaml(const RunMetrics& r, const MetricsConfig& cfg) {
   o << "  lvot_slice_area_cm2: " << num(r.lvot_area_cm2) << "\n";
   o << "  stj_slice_area_cm2: " << num(r.stj_area_cm2) << "\n";
   o << "  stroke_window_s: " << seq(std::vector<double>{r.flow.systole_start_time_s, r.flow.systole_end_time_s}) << "\n";
+  o << "  ejection_end_found: " << (r.flow.ejection_end_found ? "true" : "false") << "\n";
   o << "  cycle_window_s: " << seq(std::vector<double>{r.flow.cycle_start_time_s, r.flow.cycle_end_time_s}) << "\n";
   o << "diastole:\n";
   o << "  frame_time_s: " << num(r.diastole_frame_time_s) << "\n";
