@@ -58,7 +58,49 @@ AorticCase::AorticCase(const AorticCaseConfig& cfg, const MacGrid& g, double dt,
     vessel_frame.reference = vessel_.manifest.annulus_reference;
     mount_ = mount_valve(vm.frame, cfg.valve->frame ? *cfg.valve->frame : vessel_frame, cfg.valve->rotation_deg);
   }
+  build_backflow_dofs();
   begin_step(0.0);
+}
+
+void AorticCase::build_backflow_dofs() {
+  const double L = cfg_.boundary_layer_cm;
+  const auto hi = g_.hi();
+  for (const bool is_inlet : {true, false}) {
+    const RingOpening& o = is_inlet ? vessel_.inlet : vessel_.outlet;
+    const int d = o.axis;  // the normal component
+    const auto m = g_.face_dims(d);
+    const auto ta = tangential_axes(d);
+    for (int layer = 0; layer <= 2; ++layer) {
+      const int id = o.side ? m[d] - 1 - layer : layer;
+      for (int b = 0; b < m[ta[1]]; ++b)
+        for (int a = 0; a < m[ta[0]]; ++a) {
+          std::array<int, 3> idx{};
+          idx[d] = id;
+          idx[ta[0]] = a;
+          idx[ta[1]] = b;
+          const Eigen::Vector3d x = g_.face_position(d, idx[0], idx[1], idx[2]);
+          const double dist = o.side ? hi[d] - x[d] : x[d] - g_.lo[d];
+          if (dist >= L || !o.contains(x[ta[0]], x[ta[1]])) continue;
+          const bool out = cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x);
+          backflow_.push_back({g_.face_index(d, idx[0], idx[1], idx[2]), 0.5 * (1.0 + std::cos(kPi * dist / L)), out,
+                               is_inlet});
+        }
+    }
+  }
+}
+
+void AorticCase::update_backflow_damping(const FaceField& u, DampingField& k) const {
+  const double kappa0 = reference_kappa(rho_, dt_);
+  // Net flux sign along +e_axis: the outward flux times the outward normal's sign.
+  const double s_in = (vessel_.inlet.side ? 1.0 : -1.0) * (-q_inlet_);
+  const double s_out = (vessel_.outlet.side ? 1.0 : -1.0) * q_outlet_;
+  for (const BackflowDof& b : backflow_) {
+    const int d = b.inlet ? vessel_.inlet.axis : vessel_.outlet.axis;
+    const double net = b.inlet ? s_in : s_out;
+    const double un = u.c[d][b.index];
+    const bool backflow = un * net < 0.0;  // F = -kappa0 w u only against the net flow
+    k[d][b.index] = backflow ? kappa0 * b.weight : (b.outside ? kappa0 : 0.0);
+  }
 }
 
 std::array<FaceCondition, 6> AorticCase::face_conditions() const {

@@ -69,6 +69,14 @@ class AorticCase {
   // the net flux's sign) changes every step and is not in this static field.
   DampingField damping() const;
 
+  // The backflow part of §2.5 (1), once per step before the fluid solve: every normal DOF
+  // within 2 cells (and 0.1 cm) of the inlet/outlet face and inside that opening's polygon
+  // gets kappa0 * w (cosine weight) where its velocity disagrees in sign with the net flux
+  // through the opening at the end of the previous step (none at step 0, when the stored
+  // fluxes are 0), else kappa0 or 0 from the outside mask. Touches only those DOFs of k.
+  void update_backflow_damping(const FaceField& u, DampingField& k) const;
+  size_t backflow_dofs() const { return backflow_.size(); }
+
   double inlet_pressure() const { return lv_pressure_cgs_; }      // dyn/cm^2, P_LV(t_n)
   double outlet_pressure() const { return windkessel_.P_Ao(); }   // dyn/cm^2
   // Sets P_LV for the step starting at t_n (the table value, §2.2 step 4).
@@ -102,6 +110,14 @@ class AorticCase {
   double lv_pressure_cgs_ = 0.0;
   double t_ = 0.0;  // t_{n+1} after after_step
   double q_inlet_ = 0, q_outlet_ = 0, q_valve_ = 0;
+  struct BackflowDof {
+    size_t index;     // face DOF of the opening's normal component
+    double weight;    // 0.5 (1 + cos(pi d / L))
+    bool outside;     // mask value where the layer does not act
+    bool inlet;       // which opening
+  };
+  std::vector<BackflowDof> backflow_;
+  void build_backflow_dofs();
 };
 
 }  // namespace hv::fsi::aortic

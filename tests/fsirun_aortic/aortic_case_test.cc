@@ -134,6 +134,38 @@ TEST_F(AorticCaseTest, CirculationStepsAndCheckpoint) {
   EXPECT_EQ(ac.series_row(), b.series_row());
 }
 
+TEST_F(AorticCaseTest, BackflowDampingAgainstTheNetFlux) {
+  const double dt = 1e-3, kappa0 = 0.25 / dt;
+  AorticCase ac(cfg, g, dt, 1.0);
+  // normal DOFs at distance 0 and h (2h = 0.1 cm has weight 0) inside each ring
+  EXPECT_GT(ac.backflow_dofs(), 0u);
+  auto k = ac.damping();
+  FaceField u;
+  u.resize(g);
+  const size_t i_in0 = g.face_index(2, 16, 16, 0), i_in1 = g.face_index(2, 16, 16, 1);
+  const size_t i_out0 = g.face_index(2, 16, 16, 64);
+  u.c[2][i_in0] = -1.0;  // against forward flow (+z) at the inlet
+  u.c[2][i_in1] = +1.0;  // with it
+  u.c[2][i_out0] = -1.0; // backflow at the outlet
+  // step 0: stored fluxes are 0, nothing damped
+  ac.update_backflow_damping(u, k);
+  EXPECT_EQ(k[2][i_in0], 0.0);
+  EXPECT_EQ(k[2][i_out0], 0.0);
+  // forward flow: in through the inlet (-z face), out through the outlet (+z face)
+  ac.after_step(0.0, 40.0, 40.0, 0.0);
+  ac.update_backflow_damping(u, k);
+  EXPECT_NEAR(k[2][i_in0], kappa0 * 1.0, 1e-9);   // distance 0: weight 1
+  EXPECT_EQ(k[2][i_in1], 0.0);                    // agrees with the net flux
+  EXPECT_NEAR(k[2][i_out0], kappa0 * 1.0, 1e-9);
+  // net reversed at the outlet: now the -1 agrees
+  ac.after_step(dt, 40.0, -5.0, 0.0);
+  ac.update_backflow_damping(u, k);
+  EXPECT_EQ(k[2][i_out0], 0.0);
+  u.c[2][g.face_index(2, 16, 16, 63)] = 2.0;
+  ac.update_backflow_damping(u, k);
+  EXPECT_NEAR(k[2][g.face_index(2, 16, 16, 63)], kappa0 * 0.5, 1e-9);  // distance h: weight 0.5
+}
+
 TEST_F(AorticCaseTest, RunInfoYaml) {
   const AorticCase ac(cfg, g, 2e-5, 1.0);
   auto m = hv::ParamMap::load_string(ac.run_info_yaml(83, 2, "v"), "run_info.yaml");
