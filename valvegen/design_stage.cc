@@ -16,6 +16,7 @@ NewtonSettings newton_settings(const ValveCase& c) {
   s.max_iterations = c.solver.max_iterations;
   s.max_halvings = c.solver.max_halvings;
   s.extra_iterations = c.solver.extra_iterations;
+  s.linear_solver = have_umfpack() ? c.solver.linear_solver : "sparselu";
   return s;
 }
 
@@ -43,8 +44,8 @@ DesignResult solve_design(const ValveCase& c) {
   cs.p_goal = -c.design.p_physical;
   cs.goal_first = false;
   cs.max_continuations = c.solver.max_continuations;
-  spdlog::info("loaded design solve: N = {}, {} unknowns, method {}", c.N, 3 * m.interior().size(),
-               c.solver.method);
+  spdlog::info("loaded design solve: N = {}, {} unknowns, method {} ({})", c.N, 3 * m.interior().size(),
+               c.solver.method, c.solver.method == "ceres" ? "Ceres" : newton_settings(c).linear_solver);
   r.report = solve_with_continuation(sys, m.X, cs, newton_settings(c), "loaded", make_solver(c, sys));
   if (!r.report.converged)
     throw ConvergenceError(fmt::format(

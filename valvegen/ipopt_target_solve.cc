@@ -1,6 +1,7 @@
 #include "valvegen/ipopt_target_solve.h"
 
 #include "common/errors.h"
+#include "common/manifest.h"
 
 // Ipopt's headers need HAVE_CSTDDEF (pkg-config's cflags); set it here so this file also
 // compiles where hv_valvegen does not carry PkgConfig::IPOPT's compile flags.
@@ -13,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -418,6 +420,13 @@ void add_target_summary(const DesignTargets& t, const TargetSolveResult& r, std:
   s["target_outer_iterations"] = r.outer_iterations;
   s["target_loaded_solves"] = r.inner_solves;
   s["target_seconds"] = r.seconds;
+}
+
+void record_targets_in_manifest(const std::string& dir, const DesignTargets& t, const TargetSolveResult& r) {
+  const std::string path = (std::filesystem::path(dir) / "valve.yaml").string();
+  ValveManifest man = read_manifest(path);
+  add_target_summary(t, r, man.summary);
+  write_manifest(path, man);
 }
 
 }  // namespace hv::valvegen

@@ -75,6 +75,10 @@ void require_reached(const TargetSolveResult& r);
 void add_target_summary(const DesignTargets& t, const TargetSolveResult& r,
                         std::map<std::string, double>& summary);
 
+// After the pipeline wrote <dir>/valve.yaml for the coefficients found: adds the target_* keys
+// to its summary (rewritten atomically).
+void record_targets_in_manifest(const std::string& dir, const DesignTargets& t, const TargetSolveResult& r);
+
 // Table of the achieved targets, one line per target ("asked ... achieved ... misfit ...").
 std::string describe_targets(const DesignTargets& t, const TargetPoint& p);
 

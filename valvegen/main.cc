@@ -5,6 +5,7 @@
 // so a failed run (bad input: exit 2, no convergence: exit 3) leaves nothing behind.
 #include "common/cli.h"
 #include "common/errors.h"
+#include "valvegen/ipopt_target_solve.h"
 #include "valvegen/pipeline.h"
 #include "valvegen/valve_case.h"
 
@@ -51,6 +52,14 @@ int main(int argc, char** argv) {
     std::printf("valvegen %s\n# resolved configuration of %s\n%s\n", hv::version_string(),
                 case_file.c_str(), vc.resolved_yaml.c_str());
     std::fflush(stdout);
+    if (vc.targets) {  // design to targets (issue 8): the coefficients found replace the case's;
+      const auto tr = hv::valvegen::design_to_targets(vc, *vc.targets);  // out of reach: the
+      vc.design = tr.coefficients;                                        // closest valve is
+      hv::valvegen::run_pipeline(vc, out_dir, formats, overwrite);        // written, then exit 3
+      hv::valvegen::record_targets_in_manifest(out_dir, *vc.targets, tr);
+      hv::valvegen::require_reached(tr);
+      return 0;
+    }
     hv::valvegen::run_pipeline(vc, out_dir, formats, overwrite);
     return 0;
   });

@@ -1,6 +1,9 @@
 #include "valvegen/newton_solver.h"
 
 #include <Eigen/SparseLU>
+#ifdef HV_HAVE_UMFPACK
+#include <Eigen/UmfPackSupport>
+#endif
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -28,13 +31,23 @@ double residual_norm(const NonlinearSystem& sys, const std::vector<Vec3>& X) {
   return F.norm();
 }
 
-NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X, const NewtonSettings& st) {
+bool have_umfpack() {
+#ifdef HV_HAVE_UMFPACK
+  return true;
+#else
+  return false;
+#endif
+}
+
+namespace {
+template <class LU>
+NewtonReport newton_impl(const NonlinearSystem& sys, std::vector<Vec3>& X, const NewtonSettings& st) {
   const double t0 = now_s();
   NewtonReport rep;
   const ValveMesh& m = sys.mesh();
   Eigen::VectorXd F, s;
   SparseMatrix J;
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+  LU lu;
   bool pattern_done = false;
   sys.residual(X, F);
   double err = F.norm();
@@ -63,7 +76,8 @@ NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X, cons
       if (extra >= 0) return finish(true, "");
       return finish(false, "singular Jacobian");
     }
-    s = lu.solve(-F);
+    const Eigen::VectorXd rhs = -F;
+    s = lu.solve(rhs);
     double a = 1.0, err_try = std::numeric_limits<double>::infinity();
     Eigen::VectorXd Ftry;
     int h = 0;
@@ -84,6 +98,15 @@ NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X, cons
     ++rep.iterations;
     if (extra >= 0) ++extra;
   }
+}
+
+}  // namespace
+
+NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X, const NewtonSettings& st) {
+#ifdef HV_HAVE_UMFPACK
+  if (st.linear_solver == "umfpack") return newton_impl<Eigen::UmfPackLU<SparseMatrix>>(sys, X, st);
+#endif
+  return newton_impl<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>>(sys, X, st);
 }
 
 ContinuationReport solve_with_continuation(NonlinearSystem& sys, std::vector<Vec3>& X,

@@ -21,7 +21,12 @@ struct NewtonSettings {
   int max_iterations = 200;   // per pressure value
   int max_halvings = 20;
   int extra_iterations = 2;
+  // Sparse LU of J: "umfpack" (SuiteSparse, when built with it) or "sparselu" (Eigen::SparseLU).
+  std::string linear_solver = "umfpack";
 };
+
+// Whether this build has UMFPACK.
+bool have_umfpack();
 
 struct NewtonReport {
   bool converged = false;

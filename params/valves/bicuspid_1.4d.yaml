@@ -28,5 +28,6 @@ free_edge:
   respacing_iterations: 2000
   respacing_tol: 1.0e-10
 solver:
-  method: newton             # newton (Eigen SparseLU, §2.4) | ceres
+  method: newton             # newton (§2.4 with sparse LU) | ceres
+  linear_solver: umfpack     # umfpack | sparselu (Eigen::SparseLU)
   tol_dyn: 1.0e-3

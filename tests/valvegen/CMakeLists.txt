@@ -11,3 +11,6 @@ hv_add_gtest(valvegen_output SOURCES output_test.cc LIBS hv_valvegen ${HV_ASSIMP
 target_compile_definitions(valvegen_output PRIVATE VALVEGEN_EXE="$<TARGET_FILE:valvegen>"
   SOURCE_ROOT_FALLBACK="${HV_SOURCE_ROOT}")
 add_dependencies(valvegen_output valvegen)
+hv_add_gtest(valvegen_paper_table SOURCES paper_table_test.cc LIBS hv_valvegen LABELS slow valvegen TIMEOUT 1800)
+
+hv_add_benchmark(valvegen_bench_loaded SOURCES bench_loaded_solve.cc LIBS hv_valvegen)

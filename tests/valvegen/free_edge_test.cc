@@ -35,9 +35,16 @@ TEST_P(FreeEdge, RootUniformStrainRelaxedSymmetric) {
 
   RelaxedResult r = solve_relaxed(c, d);
   const FreeEdgeReport& fe = r.free_edge;
-  if (!fe.clamped) EXPECT_LT(fe.root_residual_rel, 1e-10);
-  else EXPECT_GE(fe.F_at_lo, 0.0);
-  if (fe.respacing_converged) EXPECT_LT(fe.strain_spread, 1e-10);
+  if (!fe.clamped) {
+    EXPECT_LT(fe.root_residual_rel, 1e-10);
+  } else {
+    EXPECT_GE(fe.F_at_lo, 0.0);
+  }
+  if (fe.respacing_converged) {
+    EXPECT_LT(fe.strain_spread, 1e-10);
+  } else {
+    ADD_FAILURE() << "re-spacing hit the iteration cap, spread " << fe.strain_spread;
+  }
   // The final placement (§4.4) moves each target onto its ray at distance 1.54 S_j; at the re-spacing
   // fixed point that move vanishes, so the final spread is bounded by the last update (~1e-8 seen).
   EXPECT_LT(fe.final_spread, 1e-7);
@@ -72,9 +79,15 @@ TEST_P(FreeEdge, RootUniformStrainRelaxedSymmetric) {
     EXPECT_NEAR(100 * fe.mean_strain, 3.465, 1e-3);
     EXPECT_NEAR(fe.free_edge_length_cm, 2.8608, 1e-4);
   }
-  if (pc.name == "bicuspid_1.57d") EXPECT_NEAR(fe.a_root, 0.8871, 1e-4);
-  if (pc.name == "bicuspid_1.4d") EXPECT_NEAR(fe.a_root, 0.6100, 1e-4);
-  if (pc.name == "bicuspid_1.2d") EXPECT_NEAR(fe.a_root, 0.1783, 1e-4);
+  if (pc.name == "bicuspid_1.57d") {
+    EXPECT_NEAR(fe.a_root, 0.8871, 1e-4);
+  }
+  if (pc.name == "bicuspid_1.4d") {
+    EXPECT_NEAR(fe.a_root, 0.6100, 1e-4);
+  }
+  if (pc.name == "bicuspid_1.2d") {
+    EXPECT_NEAR(fe.a_root, 0.1783, 1e-4);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, FreeEdge, ::testing::ValuesIn(paper_cases()), [](const auto& info) {

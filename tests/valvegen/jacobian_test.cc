@@ -68,6 +68,7 @@ void taylor_check(const NonlinearSystem& sys, const std::vector<Vec3>& X) {
     if (i > 0) {
       const double order = std::log2(prev / r);
       EXPECT_NEAR(order, 2.0, 0.1) << "eps " << eps;
+      std::printf("  Taylor eps %.4f: |F(X+eps V) - F - eps J V| = %.3e, order %.3f\n", eps, r, order);
     }
     prev = r;
   }
@@ -82,7 +83,9 @@ TEST(ValvegenJacobian, DesignProblemMatchesFiniteDifferences) {
   const auto links = build_links(m);
   DesignCoefficients c;
   Equilibrium<DecreasingTension> sys(m, links, design_laws(m, links, c), -79993.42);
-  EXPECT_LT(fd_check(sys, X, 1e-6), 1e-6);
+  const double e = fd_check(sys, X, 1e-6);
+  std::printf("design Jacobian vs central differences: max column rel err %.3e\n", e);
+  EXPECT_LT(e, 1e-6);
   taylor_check(sys, X);
 }
 
@@ -101,6 +104,8 @@ TEST(ValvegenJacobian, ReferenceProblemMatchesFiniteDifferences) {
   for (const Link& l : links_ref) laws.push_back(ref.law_of(l));
   Equilibrium<ExponentialLaw> sys(m, links_ref, laws, -7999.3);
   const auto X = perturbed_state(m, 0.002, 2);
-  EXPECT_LT(fd_check(sys, X, 1e-7), 1e-6);
+  const double e = fd_check(sys, X, 1e-7);
+  std::printf("reference Jacobian vs central differences: max column rel err %.3e\n", e);
+  EXPECT_LT(e, 1e-6);
   taylor_check(sys, X);
 }
