@@ -1,14 +1,25 @@
 # hv_fsirun: the fluid solver (fsirun/*.cc), the immersed-boundary method (fsirun/ib/*.cc) and
 # the aortic case (fsirun/aortic/*.cc), globbed so files added by any of the three join; the
 # executable `fsirun` is main.cc alone.
-file(GLOB HV_FSIRUN_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/ib/*.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/aortic/*.cc)
+# HV_FSIRUN_WITH_IB / HV_FSIRUN_WITH_AORTIC (default ON) let a private build folder leave a
+# part out while it is being written (e.g. cmake -DHV_FSIRUN_WITH_AORTIC=OFF).
+option(HV_FSIRUN_WITH_IB "Build fsirun/ib/ into hv_fsirun" ON)
+option(HV_FSIRUN_WITH_AORTIC "Build fsirun/aortic/ into hv_fsirun" ON)
+set(hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+if(HV_FSIRUN_WITH_IB)
+  list(APPEND hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/ib/*.cc)
+endif()
+if(HV_FSIRUN_WITH_AORTIC)
+  list(APPEND hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/aortic/*.cc)
+endif()
+file(GLOB HV_FSIRUN_SOURCES CONFIGURE_DEPENDS ${hv_fsirun_globs})
 list(FILTER HV_FSIRUN_SOURCES EXCLUDE REGEX ".*/fsirun/main\\.cc$")
 add_library(hv_fsirun STATIC ${HV_FSIRUN_SOURCES})
 target_include_directories(hv_fsirun PUBLIC ${HV_SOURCE_ROOT})
 target_link_libraries(hv_fsirun PUBLIC hv_common hv_fftw Eigen3::Eigen OpenMP::OpenMP_CXX)
+if(HV_FSIRUN_WITH_IB)
+  target_compile_definitions(hv_fsirun PUBLIC HV_FSIRUN_WITH_IB=1)
+endif()
 
 add_executable(fsirun ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 target_link_libraries(fsirun PRIVATE hv_fsirun CLI11::CLI11)

@@ -1,3 +1,4 @@
+#include "fsirun/deterministic_sum.h"
 #include "fsirun/boundary_ghosts.h"
 
 #include <algorithm>
@@ -59,12 +60,13 @@ inline void fill_line(double* q, long s, int m, bool periodic, bool normal, Ghos
 }  // namespace
 
 void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, PaddedField& pad) {
+  const bool par = use_threads(g.n_cells());
   for (int d = 0; d < 3; ++d) {
     PaddedComponent& pc = pad.c[d];
     const auto m = pc.m;
     const std::vector<double>& src = u.c[d];
     double* base = pc.v.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j)
         std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0], sizeof(double) * m[0]);
@@ -78,7 +80,7 @@ void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, Pa
       const bool normal = d == axis;
       const double g_lo = bc.kind(face_id(axis, 0)) == FaceKind::kVelocity ? bc.face(face_id(axis, 0)).normal_velocity : 0.0;
       const double g_hi = bc.kind(face_id(axis, 1)) == FaceKind::kVelocity ? bc.face(face_id(axis, 1)).normal_velocity : 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
       for (int i2 = lo2; i2 < hi2; ++i2)
         for (int i1 = lo1; i1 < hi1; ++i1) {
           std::array<int, 3> idx{};

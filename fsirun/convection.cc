@@ -1,3 +1,4 @@
+#include "fsirun/deterministic_sum.h"
 #include "fsirun/convection.h"
 
 namespace hv::fsi {
@@ -24,6 +25,7 @@ inline double upwind(double c, const double* q, long s, double inv6h) {
 
 template <ConvectionScheme S>
 void convective_term_t(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out_field) {
+  const bool par = use_threads(g.n_cells());
   const double inv6h = 1.0 / (6.0 * g.h);
   for (int d = 0; d < 3; ++d) {
     const PaddedComponent& q = pad.c[d];
@@ -35,7 +37,7 @@ void convective_term_t(const MacGrid& g, const PaddedField& pad, double rho, Fac
     const long s2[3] = {1, q2.sy(), q2.sz()};
     const auto m = q.m;
     double* out = out_field.c[d].data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         const double* qc = q.v.data() + q.at(0, j, k);

@@ -12,11 +12,19 @@ namespace hv::fsi {
 
 inline constexpr int kMaxThreads = 256;
 
+// Loops over fewer items than this run on one thread: on small grids an OpenMP fork/join
+// costs more than the loop (measured: 3 ms/step with 2 threads vs 0.12 ms with 1 on a
+// 128-cell box on a loaded 2-core machine). Depends only on the size, so results stay
+// reproducible for a given thread count.
+inline constexpr size_t kMinItemsForThreads = 32768;
+inline bool use_threads(size_t items) { return items >= kMinItemsForThreads; }
+
 // sum_i a[i] * b[i]
 inline double deterministic_dot(const double* a, const double* b, size_t n) {
   std::array<double, kMaxThreads> part{};
   int used = 1;
-#pragma omp parallel
+  const bool par = use_threads(n);
+#pragma omp parallel if (par)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #pragma omp single
@@ -34,7 +42,8 @@ inline double deterministic_dot(const double* a, const double* b, size_t n) {
 inline double deterministic_sum(const double* a, size_t n) {
   std::array<double, kMaxThreads> part{};
   int used = 1;
-#pragma omp parallel
+  const bool par = use_threads(n);
+#pragma omp parallel if (par)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #pragma omp single

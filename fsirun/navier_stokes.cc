@@ -22,9 +22,10 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 // Max of |a[i]| with the deterministic chunking (max is order-independent anyway).
 double max_abs(const std::vector<double>& a) {
+  const bool par = use_threads(a.size());
   double m = 0.0;
   const size_t n = a.size();
-#pragma omp parallel for schedule(static) reduction(max : m)
+#pragma omp parallel for schedule(static) if (par) reduction(max : m)
   for (size_t i = 0; i < n; ++i) m = std::max(m, std::abs(a[i]));
   return m;
 }
@@ -124,11 +125,12 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
 }
 
 void NavierStokes::divergence(const FaceField& u, CellField& div) const {
+  const bool par = use_threads(g_.n_cells());
   const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
   const double ih = 1.0 / g_.h;
   const auto m0 = g_.face_dims(0), m1 = g_.face_dims(1), m2 = g_.face_dims(2);
   const bool px = g_.periodic[0], py = g_.periodic[1], pz = g_.periodic[2];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
       const double* u0 = u.c[0].data() + (size_t(k) * m0[1] + j) * m0[0];
@@ -147,11 +149,12 @@ void NavierStokes::divergence(const FaceField& u, CellField& div) const {
 }
 
 void NavierStokes::project(double dt) {
+  const bool par = use_threads(g_.n_cells());
   auto t0 = Clock::now();
   divergence(s_.u, rhs_);
   const double rdt = props_.rho / dt;
   const size_t nc = g_.n_cells();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (size_t c = 0; c < nc; ++c) rhs_[c] *= rdt;  // L phi = (rho/dt) div u*
   times_.divergence += since(t0);
 
@@ -172,7 +175,7 @@ void NavierStokes::project(double dt) {
     double* ud = s_.u.c[d].data();
     const int f_lo = face_id(d, 0), f_hi = face_id(d, 1);
     const auto ta = tangential_axes(d);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j)
         for (int i = 0; i < m[0]; ++i) {

@@ -72,10 +72,11 @@ PressureSolver::PressureSolver(const MacGrid& g, const BoxBoundary& bc, Pressure
 // (homogeneous Neumann), plus 2 x / h^2 at boundary cells where phi is Dirichlet
 // (ghost = -x_0 instead of +x_0).
 void PressureSolver::apply(const double* x, double* y) const {
+  const bool par = use_threads(g_.n_cells());
   const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
   const double ih2 = 1.0 / (g_.h * g_.h);
   const bool px = g_.periodic[0], py = g_.periodic[1], pz = g_.periodic[2];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nz; ++k) {
     const int km = k > 0 ? k - 1 : (pz ? nz - 1 : k), kp = k < nz - 1 ? k + 1 : (pz ? 0 : k);
     for (int j = 0; j < ny; ++j) {
@@ -108,7 +109,7 @@ void PressureSolver::apply(const double* x, double* y) const {
     const auto ta = tangential_axes(f / 2);
     const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
     const unsigned char* d = dirichlet_[f].data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (int bb = 0; bb < nb; ++bb)
       for (int a = 0; a < na; ++a)
         if (d[a + na * bb]) {
@@ -119,12 +120,13 @@ void PressureSolver::apply(const double* x, double* y) const {
 }
 
 PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, const BoxBoundary& bc) {
+  const bool par = use_threads(g_.n_cells());
   const auto t0 = std::chrono::steady_clock::now();
   PressureSolveReport rep;
   const size_t n = g_.n_cells();
   const double ih2 = 1.0 / (g_.h * g_.h);
   // b = -r + 2 p_b / h^2 at Dirichlet boundary cells (the inhomogeneous part of the ghost).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (size_t c = 0; c < n; ++c) b_[c] = -r[c];
   for (int f = 0; f < 6; ++f) {
     if (dirichlet_[f].empty()) continue;
@@ -137,7 +139,7 @@ PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, co
   if (singular_) {
     // Compatibility: remove the mean (round-off of sum(div u*) = net boundary inflow = 0).
     const double mean = deterministic_sum(b_.data(), n) / double(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (size_t c = 0; c < n; ++c) b_[c] -= mean;
   }
   if (!iterative_) {
@@ -148,7 +150,7 @@ PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, co
   // PCG on A phi = b, M = transform solve.
   const double bnorm = std::sqrt(deterministic_dot(b_.data(), b_.data(), n));
   apply(phi.data(), q_.data());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (size_t c = 0; c < n; ++c) res_[c] = b_[c] - q_[c];
   double rnorm = std::sqrt(deterministic_dot(res_.data(), res_.data(), n));
   const double target = opt_.rel_tolerance * bnorm;
@@ -163,11 +165,11 @@ PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, co
     const double rz_new = deterministic_dot(res_.data(), z_.data(), n);
     const double beta = it == 0 ? 0.0 : rz_new / rz;
     rz = rz_new;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (size_t c = 0; c < n; ++c) dir_[c] = z_[c] + beta * dir_[c];
     apply(dir_.data(), q_.data());
     const double alpha = rz / deterministic_dot(dir_.data(), q_.data(), n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (size_t c = 0; c < n; ++c) {
       phi[c] += alpha * dir_[c];
       res_[c] -= alpha * q_[c];

@@ -1,3 +1,4 @@
+#include "fsirun/deterministic_sum.h"
 #include "fsirun/pressure_transform.h"
 
 #include <fftw3.h>
@@ -86,7 +87,7 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
   const size_t total = size_t(n[0]) * n[1] * n[2];
   std::lock_guard<std::mutex> lock(planner_mutex());
   init_fftw_threads();
-  fftw_plan_with_nthreads(omp_get_max_threads());
+  fftw_plan_with_nthreads(use_threads(total) ? omp_get_max_threads() : 1);
   buf_ = fftw_alloc_real(total);
   if (!buf_) throw std::bad_alloc();
   const unsigned flags = planner_measure ? FFTW_MEASURE : FFTW_ESTIMATE;
@@ -106,6 +107,7 @@ TransformPoisson::~TransformPoisson() {
 }
 
 void TransformPoisson::solve(const double* b, double* x) {
+  const bool par = use_threads(size_t(n_[0]) * n_[1] * n_[2]);
   const int nx = n_[0], ny = n_[1], nz = n_[2];
   const size_t total = size_t(nx) * ny * nz;
   if (b != buf_) std::memcpy(buf_, b, total * sizeof(double));
@@ -116,7 +118,7 @@ void TransformPoisson::solve(const double* b, double* x) {
   const double* lz = lambda_[2].data();
   const double s = scale_;
   const double zero_mode = buf_[0];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
       double* row = buf_ + (size_t(k) * ny + j) * nx;

@@ -1,3 +1,4 @@
+#include "fsirun/deterministic_sum.h"
 #include "fsirun/viscous.h"
 
 namespace hv::fsi {
@@ -5,6 +6,7 @@ namespace hv::fsi {
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
                              FaceField& work) {
+  const bool par = use_threads(g.n_cells());
   const double mu_h2 = a.mu / (g.h * g.h);
   const double rdt = a.rho / a.dt;
   const double c_new = a.first_step ? 1.0 : 1.5, c_old = a.first_step ? 0.0 : -0.5;
@@ -17,7 +19,7 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
     const double fc = a.f_const[d];
     double* hd = h_old.c[d].data();
     double* out = work.c[d].data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         const double* c = q.v.data() + q.at(0, j, k);

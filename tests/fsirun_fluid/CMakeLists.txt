@@ -6,3 +6,6 @@ hv_add_gtest(fsirun_fluid_taylor_green SOURCES taylor_green_test.cc LIBS ${HV_FL
 hv_add_gtest(fsirun_fluid_taylor_green_fine SOURCES taylor_green_fine_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS slow TIMEOUT 1200)
 hv_add_gtest(fsirun_fluid_manufactured SOURCES manufactured_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
 hv_add_gtest(fsirun_fluid_manufactured_fine SOURCES manufactured_fine_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS slow TIMEOUT 1200)
+hv_add_gtest(fsirun_fluid_poiseuille SOURCES poiseuille_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
+hv_add_gtest(fsirun_fluid_opening SOURCES opening_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
+hv_add_gtest(fsirun_fluid_threads SOURCES threads_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)

@@ -1,0 +1,43 @@
+// Reproducibility: the same run with the same thread count is bit-identical; with 1 and 2
+// threads it agrees to round-off. The grid (40x24x40 = 38 400 cells) is above the size where
+// the loops use threads (deterministic_sum.h), mixed faces with openings on +x and +z so the
+// PCG path and its reductions are exercised.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "fluid_test_util.h"
+
+namespace hv::fsi {
+namespace {
+
+FaceField run(int threads) {
+  using namespace test;
+  omp_set_num_threads(threads);
+  std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
+                                     traction(0), mixed({circle_opening(1.0, 0.6, 0.4, 5.0)})};
+  const MacGrid g = make_grid({40, 24, 40}, 0.05, {0, 0, 0}, faces);
+  BoxBoundary bc(g, faces);
+  NavierStokes ns(g, bc, FluidProperties{});
+  for (int s = 0; s < 8; ++s) ns.advance(2e-4);
+  return ns.velocity();
+}
+
+TEST(FluidThreads, BitIdenticalSameThreadsRoundOffAcross) {
+  const FaceField a = run(2), b = run(2), c = run(1);
+  double umax = 0, diff = 0;
+  for (int d = 0; d < 3; ++d) {
+    ASSERT_EQ(std::memcmp(a.c[d].data(), b.c[d].data(), a.c[d].size() * sizeof(double)), 0) << "component " << d;
+    for (size_t i = 0; i < a.c[d].size(); ++i) {
+      umax = std::max(umax, std::abs(a.c[d][i]));
+      diff = std::max(diff, std::abs(a.c[d][i] - c.c[d][i]));
+    }
+  }
+  std::cout << "max |u| " << umax << ", max |u(2 threads) - u(1 thread)| " << diff << "\n";
+  EXPECT_GT(umax, 0.0);
+  EXPECT_LT(diff, 1e-12 * umax);
+}
+
+}  // namespace
+}  // namespace hv::fsi
