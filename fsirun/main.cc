@@ -1,2 +1,47 @@
-// fsirun: placeholder entry point until the driver lands (issue 5).
-int main() { return 0; }
+// fsirun - incompressible Navier-Stokes (+ immersed boundary) on a uniform MAC grid in a box.
+//
+//   fsirun RUN.yaml -o DIR [--print-config] [--threads n] [-v]
+//
+// RUN.yaml is described in fsirun/run_config.h (box, faces with openings, fluid, initial
+// condition, body force, damping, time, pressure solver, optional structures). The whole input
+// is validated first: a bad file or flag gives one line naming file:line:col and key, exit 2,
+// and nothing is written. Writes DIR/config.yaml (resolved, with the version), DIR/series.csv,
+// DIR/fields/*.vti + DIR/fields.pvd (p in dyn/cm^2, cell-averaged u in cm/s), DIR/run.log,
+// and prints a timing table (ns per cell-step by stage). Exit codes: 0 ok, 2 bad input,
+// 3 a solve did not converge, 4 a run guard tripped (NaN, CFL > 1, marker left the box).
+//
+// Example: fsirun params/fsi/tests/channel.yaml -o out/runs/channel
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/cli.h"
+#include "common/errors.h"
+#include "fsirun/driver.h"
+
+int main(int argc, char** argv) {
+  return hv::run_guarded("fsirun", [&]() {
+    hv::fsi::DriverOptions opt;
+    CLI::App app{"fsirun: Navier-Stokes + immersed boundary in a box"};
+    app.add_option("config", opt.config_path, "run description (YAML)")->required();
+    app.add_option("-o,--out", opt.out_dir, "output folder");
+    app.add_flag("--print-config", opt.print_config, "print the resolved configuration and exit");
+    app.add_option("--threads", opt.threads, "OpenMP threads (default: OMP_NUM_THREADS)")->check(CLI::PositiveNumber);
+    app.add_flag("-v,--verbose", opt.verbose, "debug log: one solver report per step");
+    app.add_flag_callback("--version", [] {
+      std::cout << hv::version_string() << "\n";
+      throw CLI::Success();
+    });
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::Success&) {
+      return hv::kExitOk;
+    } catch (const CLI::ParseError& e) {
+      throw hv::InputError(std::string("command line: ") + e.what());
+    }
+    if (!opt.print_config && opt.out_dir.empty()) throw hv::InputError("command line: -o DIR is required");
+    return hv::fsi::run_fsirun(opt);
+  });
+}

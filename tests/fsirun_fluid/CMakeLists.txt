@@ -9,3 +9,5 @@ hv_add_gtest(fsirun_fluid_manufactured_fine SOURCES manufactured_fine_test.cc LI
 hv_add_gtest(fsirun_fluid_poiseuille SOURCES poiseuille_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
 hv_add_gtest(fsirun_fluid_opening SOURCES opening_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
 hv_add_gtest(fsirun_fluid_threads SOURCES threads_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
+hv_add_gtest(fsirun_fluid_cli SOURCES cli_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
+add_dependencies(fsirun_fluid_cli fsirun)

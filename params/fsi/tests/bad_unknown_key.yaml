@@ -1,0 +1,3 @@
+box: {lo_cm: [0, 0, 0], cells: [8, 8, 8], h_cm: 0.1}
+faces: {}
+time: {dt_s: 1.0e-3, steps: 2, output_evry_steps: 1}
