@@ -13,11 +13,13 @@ namespace hv::metrics {
 namespace {
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path + ": cannot open (missing file?)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  const std::streamoff size = in.tellg();
+  std::string buf(size_t(size > 0 ? size : 0), '\0');
+  in.seekg(0);
+  if (size > 0 && !in.read(buf.data(), size)) throw InputError(path + ": read failed");
+  return buf;
 }
 
 // One XML tag: name (with leading '/' for an end tag) and attributes.
