@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hv::valvegen {
@@ -76,21 +77,19 @@ void Equilibrium<Law>::residual(const std::vector<Vec3>& X, Eigen::VectorXd& F) 
 }
 
 template <class Law>
-void Equilibrium<Law>::jacobian(const std::vector<Vec3>& X, SparseMatrix& J) const {
-  const auto& interior = mesh_.interior();
+template <class Sink>
+void Equilibrium<Law>::assemble_jacobian(const std::vector<Vec3>& X, Sink& sink) const {
   const auto& uk = mesh_.unknown_of();
-  const int n = int(interior.size());
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(size_t(n) * 9 * 4 + links_.size() * 9 * 4);
+  const int n = int(mesh_.interior().size());
   for (int i = 0; i < n; ++i) {
     const PressureStencil& s = stencils_[i];
     const Vec3 A = X[s.jp] - X[s.jm], B = X[s.kp] - X[s.km];
     const double pm = p_ * s.m;
     const Mat3 CA = pm * cross_matrix(A), CB = pm * cross_matrix(B);
-    if (uk[s.jp] >= 0) add_block(t, i, uk[s.jp], -CB);
-    if (uk[s.jm] >= 0) add_block(t, i, uk[s.jm], CB);
-    if (uk[s.kp] >= 0) add_block(t, i, uk[s.kp], CA);
-    if (uk[s.km] >= 0) add_block(t, i, uk[s.km], -CA);
+    if (uk[s.jp] >= 0) sink(i, uk[s.jp], -CB);
+    if (uk[s.jm] >= 0) sink(i, uk[s.jm], CB);
+    if (uk[s.kp] >= 0) sink(i, uk[s.kp], CA);
+    if (uk[s.km] >= 0) sink(i, uk[s.km], -CA);
   }
   for (size_t l = 0; l < links_.size(); ++l) {
     const Link& ln = links_[l];
@@ -103,16 +102,48 @@ void Equilibrium<Law>::jacobian(const std::vector<Vec3>& X, SparseMatrix& J) con
     const Mat3 G = -df * tt - (f / L) * (Mat3::Identity() - tt);
     const int ra = uk[ln.a], rb = uk[ln.b];
     if (ra >= 0) {
-      add_block(t, ra, ra, G);
-      if (rb >= 0) add_block(t, ra, rb, -G);
+      sink(ra, ra, G);
+      if (rb >= 0) sink(ra, rb, -G);
     }
     if (rb >= 0) {
-      add_block(t, rb, rb, G);
-      if (ra >= 0) add_block(t, rb, ra, -G);
+      sink(rb, rb, G);
+      if (ra >= 0) sink(rb, ra, -G);
     }
   }
-  J.resize(3 * n, 3 * n);
-  J.setFromTriplets(t.begin(), t.end());
+}
+
+template <class Law>
+void Equilibrium<Law>::jacobian(const std::vector<Vec3>& X, SparseMatrix& J) const {
+  const int n = int(mesh_.interior().size());
+  if (pattern_.rows() != 3 * n) {
+    // First call: triplets (duplicates summed), then the position of every emitted entry in the
+    // compressed matrix, so later calls write values in place without sorting.
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(size_t(n) * 9 * 4 + links_.size() * 9 * 4);
+    auto emit = [&](int row, int col, const Mat3& B) { add_block(t, row, col, B); };
+    assemble_jacobian(X, emit);
+    pattern_.resize(3 * n, 3 * n);
+    pattern_.setFromTriplets(t.begin(), t.end());
+    pattern_.makeCompressed();
+    pos_.resize(t.size());
+    const int* outer = pattern_.outerIndexPtr();
+    const int* inner = pattern_.innerIndexPtr();
+    for (size_t i = 0; i < t.size(); ++i) {
+      const int c = t[i].col();
+      pos_[i] = int(std::lower_bound(inner + outer[c], inner + outer[c + 1], t[i].row()) - inner);
+    }
+    J = pattern_;
+    return;
+  }
+  if (J.rows() != pattern_.rows() || J.nonZeros() != pattern_.nonZeros() || !J.isCompressed()) J = pattern_;
+  double* v = J.valuePtr();
+  std::fill(v, v + J.nonZeros(), 0.0);
+  size_t k = 0;
+  auto fill = [&](int, int, const Mat3& B) {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) v[pos_[k++]] += B(r, c);
+  };
+  assemble_jacobian(X, fill);
 }
 
 template class Equilibrium<DecreasingTension>;

@@ -66,6 +66,11 @@ class Equilibrium final : public NonlinearSystem {
   std::vector<Law> laws_;
   std::vector<PressureStencil> stencils_;
   double p_;
+  // Jacobian pattern and the value slot of every emitted 3x3-block entry (built on first use).
+  template <class Sink>
+  void assemble_jacobian(const std::vector<Vec3>& X, Sink& sink) const;
+  mutable SparseMatrix pattern_;
+  mutable std::vector<int> pos_;
 };
 
 extern template class Equilibrium<DecreasingTension>;
