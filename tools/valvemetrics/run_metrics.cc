@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/manifest.h"
+#include "common/progress.h"
 #include "common/units.h"
 #include "tools/valvemetrics/frame_windows.h"
 #include "tools/valvemetrics/orifice_area.h"
@@ -167,7 +168,10 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
                                          : throw InputError(run_info + ": vessel.stj_plane missing (and no gradient.stj_plane in the config)");
     std::optional<LumenPlaneSlice> s_lvot, s_stj;
     CellGrid g;
+    Progress progress("gradient frames", double(f1 - f0 + 1), "frames");
     for (size_t i = f0; i <= f1; ++i) {
+      if (!r.gradient_mmHg.empty())
+        progress.update(double(i - f0), fmt::format("t {:.4f} s, dp {:.2f} mmHg", fields.t[i], r.gradient_mmHg.back()));
       VtkXmlFile v(fields.file[i]);
       if (v.type() != "ImageData") throw InputError(fields.file[i] + ": not an ImageData file");
       if (!s_lvot) {
@@ -189,6 +193,8 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
       r.gradient_times_s.push_back(fields.t[i]);
       r.gradient_mmHg.push_back(units::cgs_to_mmhg(s_lvot->mean(p) - s_stj->mean(p)));
     }
+    progress.update(double(f1 - f0 + 1));
+    progress.finish();
     double sum = 0;
     for (size_t i = mean_w.first; i <= mean_w.last; ++i) sum += r.gradient_mmHg[i - f0];
     r.mean_window_frames = mean_w.last - mean_w.first + 1;

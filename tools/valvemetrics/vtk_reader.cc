@@ -125,8 +125,24 @@ std::vector<PvdEntry> read_pvd(const std::string& path) {
 
 void VtkXmlFile::fail(const std::string& what) const { throw InputError(path_ + ": " + what); }
 
+// Reads the XML part only: up to the '_' that opens the appended block (or the whole file when
+// there is none). Appended arrays are read on demand by seeking, so a frame's other arrays
+// (the velocity of a field frame) are never read.
 VtkXmlFile::VtkXmlFile(const std::string& path) : path_(path) {
-  buf_ = slurp(path);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) fail("cannot open (missing file?)");
+  file_size_ = size_t(in.tellg());
+  in.seekg(0);
+  const size_t chunk = size_t(1) << 20;
+  for (;;) {
+    size_t old = buf_.size();
+    buf_.resize(old + chunk);
+    in.read(buf_.data() + old, std::streamsize(chunk));
+    buf_.resize(old + size_t(in.gcount()));
+    size_t a = buf_.find("<AppendedData", old > 16 ? old - 16 : 0);
+    if (a != std::string::npos && buf_.find('_', buf_.find('>', a)) != std::string::npos) break;
+    if (!in || in.gcount() == 0) break;
+  }
   std::string section;  // current enclosing data section
   for (size_t pos = buf_.find('<'); pos != std::string::npos; pos = buf_.find('<', pos)) {
     Tag t;
@@ -206,19 +222,25 @@ std::vector<double> VtkXmlFile::array(const std::string& section, const std::str
     if (appended_begin_ == std::string::npos) fail("appended array but no AppendedData");
     size_t at = appended_begin_ + a.offset;
     size_t hs = header_type_ == "UInt64" ? 8 : 4;
-    if (at + hs > buf_.size()) fail("array '" + name + "' lies past the end of the file (truncated?)");
+    if (at + hs > file_size_) fail("array '" + name + "' lies past the end of the file (truncated?)");
+    std::ifstream in(path_, std::ios::binary);
+    char head[8] = {0};
+    in.seekg(std::streamoff(at));
+    if (!in.read(head, std::streamsize(hs))) fail("cannot read array '" + name + "'");
     uint64_t nbytes = 0;
     if (hs == 8) {
-      std::memcpy(&nbytes, buf_.data() + at, 8);
+      std::memcpy(&nbytes, head, 8);
     } else {
       uint32_t n32;
-      std::memcpy(&n32, buf_.data() + at, 4);
+      std::memcpy(&n32, head, 4);
       nbytes = n32;
     }
-    if (at + hs + nbytes > buf_.size()) fail("array '" + name + "' is truncated");
+    if (at + hs + nbytes > file_size_) fail("array '" + name + "' is truncated");
     size_t ts = type_size(a.type);
     if (nbytes % ts) fail("array '" + name + "': byte count not a multiple of the type size");
-    const char* src = buf_.data() + at + hs;
+    std::string bytes(size_t(nbytes), '\0');
+    if (nbytes > 0 && !in.read(bytes.data(), std::streamsize(nbytes))) fail("cannot read array '" + name + "'");
+    const char* src = bytes.data();
     size_t n = nbytes / ts;
     if (a.type == "Float32") convert<float>(src, n, v);
     else if (a.type == "Float64") convert<double>(src, n, v);

@@ -52,7 +52,8 @@ class VtkXmlFile {
     size_t offset = 0;   // appended: byte offset after '_'
     size_t text_begin = 0, text_end = 0;  // ascii: value text in buf_
   };
-  std::string path_, type_, buf_;
+  std::string path_, type_, buf_;  // buf_: the XML part of the file
+  size_t file_size_ = 0;
   std::string header_type_ = "UInt32";
   std::array<int, 6> extent_{0, 0, 0, 0, 0, 0};
   std::array<double, 3> origin_{0, 0, 0}, spacing_{1, 1, 1};
