@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "common/errors.h"
@@ -56,16 +57,81 @@ PressureSolver::PressureSolver(const MacGrid& g, const BoxBoundary& bc, Pressure
     pre[axis] = axis_bc(dir[0], dir[1]);
   }
   singular_ = !any_dirichlet_cell;
-  precond_ = std::make_unique<TransformPoisson>(g.n, g.h, pre, /*regularize_zero_mode=*/iterative_,
+  bool want_cap = false;
+  if (iterative_ && opt.method != MixedFaceMethod::kPcg) {
+    // The capacitance form needs A0 = the operator with mixed faces as walls, nonsingular.
+    std::array<AxisBc, 3> walls = pre;
+    bool a0_singular = true;
+    size_t k = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (g.periodic[axis]) continue;
+      std::array<bool, 2> dir{};
+      for (int side = 0; side < 2; ++side) {
+        const int f = face_id(axis, side);
+        dir[side] = bc.kind(f) == FaceKind::kTraction;
+        if (bc.kind(f) == FaceKind::kMixed)
+          for (unsigned char v : dirichlet_[f]) k += v;
+      }
+      walls[axis] = axis_bc(dir[0], dir[1]);
+      a0_singular = a0_singular && !dir[0] && !dir[1];
+    }
+    want_cap = !a0_singular && (opt.method == MixedFaceMethod::kCapacitance || int(k) <= opt.max_capacitance_cells);
+    if (opt.method == MixedFaceMethod::kCapacitance && a0_singular)
+      throw std::invalid_argument("capacitance pressure solve needs a traction face (A0 is singular)");
+    if (want_cap) pre = walls;
+  }
+  precond_ = std::make_unique<TransformPoisson>(g.n, g.h, pre, /*regularize_zero_mode=*/iterative_ && !want_cap,
                                                 opt.planner_measure);
   const size_t n = g.n_cells();
   b_.resize(n);
+  if (want_cap) {
+    capacitance_ = true;
+    iterative_ = false;
+    build_capacitance();
+    return;
+  }
   if (iterative_) {
     res_.resize(n);
     z_.resize(n);
     dir_.resize(n);
     q_.resize(n);
   }
+}
+
+// C = D^{-1} + P^T A0^{-1} P, column j from one transform solve of the unit vector at cell j.
+void PressureSolver::build_capacitance() {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int f = 0; f < 6; ++f) {
+    if (dirichlet_[f].empty()) continue;
+    if (precond_->bc()[f / 2] == AxisBc::kPeriodic) continue;
+    // Only mixed faces differ from A0 (traction faces are Dirichlet in A0 already).
+    const AxisBc ab = precond_->bc()[f / 2];
+    const bool a0_dirichlet = (f % 2 == 0) ? (ab == AxisBc::kDirichletDirichlet || ab == AxisBc::kDirichletNeumann)
+                                           : (ab == AxisBc::kDirichletDirichlet || ab == AxisBc::kNeumannDirichlet);
+    if (a0_dirichlet) continue;
+    const auto ta = tangential_axes(f / 2);
+    const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
+    for (int bb = 0; bb < nb; ++bb)
+      for (int a = 0; a < na; ++a)
+        if (dirichlet_[f][a + na * bb]) cap_cells_.push_back(boundary_cell(g_, f, a, bb));
+  }
+  const size_t k = cap_cells_.size();
+  const size_t n = g_.n_cells();
+  Eigen::MatrixXd C(k, k);
+  std::vector<double> e(n, 0.0), col(n);
+  for (size_t j = 0; j < k; ++j) {
+    e[cap_cells_[j]] = 1.0;
+    precond_->solve(e.data(), col.data());
+    e[cap_cells_[j]] = 0.0;
+    for (size_t i = 0; i < k; ++i) C(i, j) = col[cap_cells_[i]];
+  }
+  C = 0.5 * (C + C.transpose());  // symmetric to round-off; make it exact
+  const double d_inv = 0.5 * g_.h * g_.h;  // D^{-1}, D = 2/h^2
+  for (size_t i = 0; i < k; ++i) C(i, i) += d_inv;
+  cap_llt_ = std::make_unique<Eigen::LLT<Eigen::MatrixXd>>(C);
+  if (cap_llt_->info() != Eigen::Success) throw hv::ConvergenceError("capacitance matrix is not positive definite");
+  cap_rhs_.resize(long(k));
+  setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // y = A x = -L x: the 7-point stencil with a missing neighbour replaced by the centre value
@@ -141,6 +207,17 @@ PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, co
     const double mean = deterministic_sum(b_.data(), n) / double(n);
 #pragma omp parallel for schedule(static) if (par)
     for (size_t c = 0; c < n; ++c) b_[c] -= mean;
+  }
+  if (capacitance_) {
+    // phi = A0^{-1} (b - P z),  z = C^{-1} P^T A0^{-1} b
+    precond_->solve(b_.data(), phi.data());
+    const size_t k = cap_cells_.size();
+    for (size_t i = 0; i < k; ++i) cap_rhs_[long(i)] = phi[cap_cells_[i]];
+    const Eigen::VectorXd z = cap_llt_->solve(cap_rhs_);
+    for (size_t i = 0; i < k; ++i) b_[cap_cells_[i]] -= z[long(i)];
+    precond_->solve(b_.data(), phi.data());
+    rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return rep;
   }
   if (!iterative_) {
     precond_->solve(b_.data(), phi.data());

@@ -11,3 +11,4 @@ hv_add_gtest(fsirun_fluid_opening SOURCES opening_test.cc LIBS ${HV_FLUID_TEST_L
 hv_add_gtest(fsirun_fluid_threads SOURCES threads_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
 hv_add_gtest(fsirun_fluid_cli SOURCES cli_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
 add_dependencies(fsirun_fluid_cli fsirun)
+hv_add_benchmark(bench_fsirun_fluid SOURCES bench_fluid.cc LIBS hv_fsirun)

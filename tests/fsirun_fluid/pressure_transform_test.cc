@@ -54,31 +54,44 @@ TEST(FluidPressureTransform, InvertsEveryAxisCondition) {
   }
 }
 
-TEST(FluidPressureTransform, MixedFacePcgConvergesAndIsExact) {
-  for (bool as_wall : {true, false}) {
+// Mixed face (one opening in the +x wall, traction on -x): the capacitance solve and PCG
+// with either preconditioner all invert the true operator to round-off.
+TEST(FluidPressureTransform, MixedFaceSolversAreExact) {
+  struct Variant {
+    const char* name;
+    MixedFaceMethod method;
+    bool as_wall;
+  };
+  for (const Variant v : {Variant{"capacitance", MixedFaceMethod::kCapacitance, true},
+                          Variant{"PCG, wall preconditioner", MixedFaceMethod::kPcg, true},
+                          Variant{"PCG, traction preconditioner", MixedFaceMethod::kPcg, false}}) {
     std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 0)}),
                                        test::wall(), test::wall(), test::wall(), test::wall()};
     const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
     BoxBoundary bc(g, faces);
     PressureSolverOptions opt;
-    opt.mixed_as_wall = as_wall;
+    opt.method = v.method;
+    opt.mixed_as_wall = v.as_wall;
     PressureSolver ps(g, bc, opt);
-    ASSERT_TRUE(ps.iterative());
+    EXPECT_EQ(ps.capacitance(), v.method == MixedFaceMethod::kCapacitance) << v.name;
+    EXPECT_EQ(ps.iterative(), v.method == MixedFaceMethod::kPcg) << v.name;
     const size_t n = g.n_cells();
     std::mt19937_64 gen(3);
     std::uniform_real_distribution<double> dist(-1, 1);
     CellField r(n), phi(n, 0.0);
     std::vector<double> ax(n);
-    for (auto& v : r) v = dist(gen);
+    for (auto& x : r) x = dist(gen);
     const auto rep = ps.solve(r, phi, bc);
     ps.apply(phi.data(), ax.data());
     double err = 0, rmax = 0;
     for (size_t c = 0; c < n; ++c) err = std::max(err, std::abs(ax[c] + r[c])), rmax = std::max(rmax, std::abs(r[c]));
-    EXPECT_LT(err / rmax, 1e-11);
-    EXPECT_GT(rep.iterations, 0);
-    EXPECT_LT(rep.iterations, 60);
-    std::cout << "mixed-face PCG (" << (as_wall ? "wall" : "traction") << " preconditioner): " << rep.iterations
-              << " iterations, rel. residual " << rep.rel_residual << "\n";
+    EXPECT_LT(err / rmax, 1e-11) << v.name;
+    if (v.method == MixedFaceMethod::kPcg) {
+      EXPECT_GT(rep.iterations, 0);
+      EXPECT_LT(rep.iterations, 60);
+    }
+    std::cout << "mixed face, " << v.name << ": max |A phi - b| / max |b| = " << err / rmax << ", " << rep.iterations
+              << " iterations, capacitance size " << ps.capacitance_size() << "\n";
   }
 }
 
