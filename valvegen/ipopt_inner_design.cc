@@ -29,7 +29,7 @@ DesignOutputs design_outputs(const ValveMesh& mesh, const std::vector<Vec3>& X, 
   o.summary = summarize(mesh, X, ref, 0);
   double zmin = std::numeric_limits<double>::infinity();
   for (const Vec3& x : X) zmin = std::min(zmin, x.z());
-  o.loaded_billow_cm = -zmin;
+  o.loaded_billow_cm = 0.0 - zmin;  // (not -0.0 when the nadir node is the lowest)
   return o;
 }
 

@@ -216,9 +216,23 @@ class TargetNlp final : public Ipopt::TNLP {
     if (it == cache_.end()) {
       it = cache_.emplace(key, evaluate(key)).first;
       const Eval& e = it->second;
-      if (e.ok && (!best_ || e.p.merit_cm < best_->p.merit_cm)) best_ = &e;
+      if (e.ok && (!best_ || closer(e, *best_))) best_ = &e;
     }
     return it->second.ok ? &it->second : nullptr;
+  }
+
+  // Closest valve: one that meets every target to tol beats one that does not; otherwise (and
+  // between two that do) the smaller 2-norm of the misfits, the quantity Ipopt minimises (the
+  // billow violation counted as one more misfit).
+  bool closer(const Eval& a, const Eval& b) const {
+    const bool ma = a.p.merit_cm <= t_.tolerance_cm, mb = b.p.merit_cm <= t_.tolerance_cm;
+    if (ma != mb) return ma;
+    return l2(a) < l2(b);
+  }
+  static double l2(const Eval& e) {
+    double s = e.p.billow_violation_cm * e.p.billow_violation_cm;
+    for (double m : e.p.misfit_cm) s += m * m;
+    return s;
   }
 
   Eval evaluate(const std::vector<double>& x) {

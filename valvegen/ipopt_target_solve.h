@@ -11,8 +11,9 @@
 // solve per free coefficient, step 1e-4 max(1, |c|), backward at an upper bound); Ipopt gets
 // the exact gradient J^T r / tol of that model and the Gauss-Newton Hessian J^T J / tol^2 (the
 // curvature of the billow constraint is left out). Every evaluated coefficient set is a real
-// valve; the result is the evaluated valve closest to the targets (max-norm misfit, constraint
-// violation counted as misfit), and the solve stops as soon as one meets every target to tol.
+// valve; the result is the evaluated valve closest to the targets (one meeting every target to
+// tol if any, else the least 2-norm of the misfits, a billow-bound violation counted as a
+// misfit), and the solve stops as soon as one meets every target to tol.
 #pragma once
 
 #include "valvegen/design_stage.h"
@@ -33,7 +34,7 @@ struct TargetPoint {
   DesignOutputs out;
   std::vector<double> misfit_cm;   // achieved - asked, per equality target (free edge, radial)
   double billow_violation_cm = 0;  // max(0, billow - max_billow)
-  double merit_cm = 0;             // max(|misfit|, violation)
+  double merit_cm = 0;             // max(|misfit|, violation); reached when <= tol
 };
 
 struct TargetIteration {

@@ -52,5 +52,39 @@ TEST(TargetsRecovery, Basic157dFrom11dCoefficientsAtN96) {
   EXPECT_NEAR(cold.summary.radial_height_rest_cm, r.design.summary.radial_height_rest_cm, 1e-8);
 }
 
+// The loaded geometric height (arc length of the centre radial fibre under load) as the second
+// target instead of the rest height: recovered to 0.01 cm, and it is 1.54 x the rest height.
+TEST(TargetsRecovery, LoadedGeometricHeightAtN96) {
+  const DesignResult ref = solve_design(paper_case(2.9, 1.3, 1.8, 96));
+  DesignTargets t;
+  t.free_edge_rest_cm = ref.summary.free_edge_rest_cm;
+  t.loaded_geometric_height_cm = ref.summary.radial_height_loaded_cm;
+  t.free = {{TensionCoefficient::kCircDec, 0.5, 6.0}, {TensionCoefficient::kRadDec, 0.5, 6.0}};
+  const TargetSolveResult r = design_to_targets(paper_case(2.5, 1.2, 1.8, 96), t);
+  ASSERT_TRUE(r.reached) << r.message;
+  const auto& s = r.best.out.summary;
+  EXPECT_NEAR(s.free_edge_rest_cm, *t.free_edge_rest_cm, 0.01);
+  EXPECT_NEAR(s.radial_height_loaded_cm, *t.loaded_geometric_height_cm, 0.01);
+  EXPECT_NEAR(s.radial_height_loaded_cm, 1.54 * s.radial_height_rest_cm, 1e-9);
+}
+
+// The billow bound is an inequality: the 1.8d free edge alone, with the loaded billow held
+// below what the paper coefficients give (0.65 cm at N = 96), is met with the bound respected.
+TEST(TargetsRecovery, BillowBoundIsRespected) {
+  const ValveCase start = paper_case(2.98, 1.12, 2.5, 96);  // 1.8d
+  const DesignResult base = solve_design(start);
+  const double billow0 = design_outputs(*base.mesh, base.mesh->X, base.ref).loaded_billow_cm;
+  DesignTargets t;
+  t.free_edge_rest_cm = 4.5;
+  t.max_loaded_billow_cm = billow0 - 0.1;
+  t.free = {{TensionCoefficient::kCircDec, 0.5, 6.0}, {TensionCoefficient::kRadDec, 0.5, 6.0}};
+  const TargetSolveResult r = design_to_targets(start, t);
+  spdlog::info("billow at the start {:.4f} cm, bound {:.4f} cm, achieved {:.4f} cm", billow0, *t.max_loaded_billow_cm,
+               r.best.out.loaded_billow_cm);
+  ASSERT_TRUE(r.reached) << r.message;
+  EXPECT_NEAR(r.best.out.summary.free_edge_rest_cm, 4.5, 0.01);
+  EXPECT_LE(r.best.out.loaded_billow_cm, *t.max_loaded_billow_cm + t.tolerance_cm);
+}
+
 }  // namespace
 }  // namespace hv::valvegen
