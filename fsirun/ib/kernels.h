@@ -13,6 +13,7 @@
 //     3/2 < |r| <= 5/2: s = |r| - 2, phi = (-2 + 2 psi(s) + 2K + s - 3Ks + 2s^2 - s^3) / 12
 #pragma once
 
+#include <cmath>
 #include <string>
 
 namespace hv::fsi::ib {
@@ -46,6 +47,62 @@ struct Stencil1D {
   int width = 0;
   double w[kMaxStencil] = {0, 0, 0, 0, 0};
 };
-void stencil_weights(Kernel k, double s, Stencil1D& out);
+inline void stencil_weights(Kernel k, double s, Stencil1D& out);
+
+// ---- inline implementation (the per-marker hot path) ---------------------------------------
+
+namespace detail {
+// K = (38 - sqrt 69)/60 and the K-dependent coefficients of psi's radicand
+//   3123 - 6840K + 3600K^2 + (-12440 + 25680K - 12600K^2) s^2 + (8080 - 8400K) s^4 - 1400 s^6,
+// to double precision (checked against the formulas in the kernel tests).
+constexpr double kK5 = 0.4948896022846988;
+constexpr double kD0 = 619.6517067908866;
+constexpr double kD2 = -2817.1730657927274;
+constexpr double kD4 = 3922.92734080853;
+constexpr double kSqrt2 = 1.4142135623730951;
+
+// psi(s) of IB_5 (even in s).
+inline double psi5(double s) {
+  const double s2 = s * s;
+  const double disc = kD0 + s2 * (kD2 + s2 * (kD4 - 1400.0 * s2));
+  return (136.0 - 40.0 * kK5 - 40.0 * s2 + kSqrt2 * std::sqrt(disc)) * (1.0 / 280.0);
+}
+}  // namespace detail
+
+inline void stencil_weights(Kernel k, double s, Stencil1D& out) {
+  if (k == Kernel::kIB4) {
+    // Points floor(s)-1 .. floor(s)+2 at distances 1+r, r, 1-r, 2-r with r = s - floor(s) in
+    // [0,1); all four closed forms share q = sqrt(1 + 4r - 4r^2).
+    const double f = std::floor(s);
+    const double r = s - f;
+    const double q = std::sqrt(1.0 + 4.0 * r - 4.0 * r * r);
+    out.first = int(f) - 1;
+    out.width = 4;
+    out.w[0] = (3.0 - 2.0 * r - q) * 0.125;  // phi(1 + r)
+    out.w[1] = (3.0 - 2.0 * r + q) * 0.125;  // phi(r)
+    out.w[2] = (1.0 + 2.0 * r + q) * 0.125;  // phi(1 - r)
+    out.w[3] = (1.0 + 2.0 * r - q) * 0.125;  // phi(2 - r)
+    out.w[4] = 0.0;
+    return;
+  }
+  // IB_5: nearest point c = floor(s + 1/2), r = s - c in [-1/2, 1/2). Distances to the points
+  // c-2..c+2 are 2+r, 1+r, |r|, 1-r, 2-r; in the outer branches s' = dist - (1 or 2) equals
+  // +-r, and psi is even, so all five weights use psi(r).
+  constexpr double K = detail::kK5;
+  const double c = std::floor(s + 0.5);
+  const double r = s - c;
+  const double p = detail::psi5(r);
+  // phi at distance 1 + t (s' = t): (4 - 4p - K - 4t + 3Kt - t^2 + t^3) / 6
+  auto inner = [&](double t) { return (4.0 - 4.0 * p - K + t * ((3.0 * K - 4.0) + t * (t - 1.0))) * (1.0 / 6.0); };
+  // phi at distance 2 + t (s' = t): (-2 + 2p + 2K + t - 3Kt + 2t^2 - t^3) / 12
+  auto outer = [&](double t) { return (-2.0 + 2.0 * p + 2.0 * K + t * ((1.0 - 3.0 * K) + t * (2.0 - t))) * (1.0 / 12.0); };
+  out.first = int(c) - 2;
+  out.width = 5;
+  out.w[0] = outer(r);   // point c-2 at distance 2 + r
+  out.w[1] = inner(r);   // point c-1 at distance 1 + r
+  out.w[2] = p;          // point c   at distance |r|
+  out.w[3] = inner(-r);  // point c+1 at distance 1 - r
+  out.w[4] = outer(-r);  // point c+2 at distance 2 - r
+}
 
 }  // namespace hv::fsi::ib

@@ -176,7 +176,8 @@ inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, c
   }
 }
 
-// sum u wz wy wx over a W^3 block (optionally of a u + b v).
+// sum u wz wy wx over a W^3 block (optionally of a u + b v). Two interleaved partial sums per
+// direction shorten the dependency chains (a fixed order: deterministic).
 template <int W, bool kTwo>
 inline double interpolate_block(const double* u, const double* v, double a, double b, size_t mx,
                                 size_t my, const Stencil1D& sx, const Stencil1D& sy,
@@ -184,14 +185,23 @@ inline double interpolate_block(const double* u, const double* v, double a, doub
   double sum = 0.0;
   for (int c = 0; c < W; ++c) {
     const size_t oz = size_t(sz.first + c) * my;
-    double s_z = 0.0;
+    double s_z0 = 0.0, s_z1 = 0.0;
     for (int bb = 0; bb < W; ++bb) {
       const size_t row = (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
-      double s_y = 0.0;
-      for (int q = 0; q < W; ++q) s_y += sx.w[q] * (kTwo ? a * u[row + q] + b * v[row + q] : u[row + q]);
-      s_z += sy.w[bb] * s_y;
+      double s0 = 0.0, s1 = 0.0;
+      for (int q = 0; q < W; ++q) {
+        const double val = kTwo ? a * u[row + q] + b * v[row + q] : u[row + q];
+        if (q % 2 == 0)
+          s0 += sx.w[q] * val;
+        else
+          s1 += sx.w[q] * val;
+      }
+      if (bb % 2 == 0)
+        s_z0 += sy.w[bb] * (s0 + s1);
+      else
+        s_z1 += sy.w[bb] * (s0 + s1);
     }
-    sum += sz.w[c] * s_z;
+    sum += sz.w[c] * (s_z0 + s_z1);
   }
   return sum;
 }

@@ -53,7 +53,12 @@ TEST(Kernels, IB4SumOfSquaresIsThreeEighths) {
 
 TEST(Kernels, IB5SecondMomentIsConstantK) {
   const double K = ib5_second_moment();
-  EXPECT_NEAR(K, 0.494890, 5e-7);  // (38 - sqrt 69)/60 as quoted in fsi-spec.md
+  EXPECT_NEAR(K, 0.494890, 5e-7);  // as quoted in fsi-spec.md
+  EXPECT_NEAR(K, (38.0 - std::sqrt(69.0)) / 60.0, 1e-16);
+  // the folded radicand coefficients of the inline psi
+  EXPECT_NEAR(detail::kD0, 3123.0 - 6840.0 * K + 3600.0 * K * K, 1e-12);
+  EXPECT_NEAR(detail::kD2, -12440.0 + 25680.0 * K - 12600.0 * K * K, 1e-12);
+  EXPECT_NEAR(detail::kD4, 8080.0 - 8400.0 * K, 1e-12);
   double e = 0;
   for (int t = 0; t < kShifts; ++t) {
     const double s = -2.0 + 5.0 * t / (kShifts - 1);
