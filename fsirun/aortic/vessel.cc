@@ -4,6 +4,7 @@
 #include "common/geometry.h"
 #include "common/params.h"
 #include "common/structure_io.h"
+#include "fsirun/aortic/side_of_mesh_mask.h"
 
 #include <algorithm>
 #include <chrono>
@@ -92,7 +93,7 @@ VesselManifest read_vessel_manifest(const std::string& path) {
 VesselParams VesselParams::from_params(hv::ParamMap& m) {
   VesselParams p;
   p.manifest = resolve(m.file_dir(), m.string("manifest"));
-  p.mask = m.choice("mask", p.mask, {"flood_fill", "none"});
+  p.mask = m.choice("mask", p.mask, {"flood_fill", "side_of_mesh", "none"});
   p.damp_outside = m.boolean("damp_outside", p.damp_outside);
   p.wall = m.choice("wall", p.wall, {"damping", "targets"});
   if (auto t = m.optional_map("targets")) {
@@ -247,6 +248,15 @@ Vessel load_vessel(const VesselParams& p, const MacGrid& g) {
   if (p.mask == "flood_fill") {
     const auto t0 = std::chrono::steady_clock::now();
     v.mask = flood_fill_mask(v.wall, v.outlet.centroid, g);
+    v.mask_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } else if (p.mask == "side_of_mesh") {
+    if (v.manifest.capped_surface.empty())
+      throw InputError(p.manifest + ": mask side_of_mesh needs capped_surface in the vessel manifest");
+    TriangleMesh capped = read_surface(v.manifest.capped_surface);
+    if (v.manifest.units == "mm")
+      for (auto& x : capped.vertices) x *= 0.1;
+    const auto t0 = std::chrono::steady_clock::now();
+    v.mask = side_of_mesh_mask(capped, g, v.manifest.capped_surface);
     v.mask_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return v;

@@ -57,7 +57,7 @@ VesselManifest read_vessel_manifest(const std::string& path);
 // The `vessel:` section of a run file.
 struct VesselParams {
   std::string manifest;                // path to vessel.yaml (resolved against the run file)
-  std::string mask = "flood_fill";     // flood_fill | none
+  std::string mask = "flood_fill";     // flood_fill | side_of_mesh (CGAL, capped surface) | none
   bool damp_outside = true;
   std::string wall = "damping";        // damping (mask only) | targets (+ layered targets)
   int target_layers = 3;

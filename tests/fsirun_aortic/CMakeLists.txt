@@ -5,12 +5,13 @@ if(TARGET hv_fsirun)
   set(HV_AORTIC_LIB hv_fsirun)
   # fsirun/aortic/vessel.cc and surface_mesh.cc read and write surfaces through assimp;
   # fsirun/CMakeLists.txt (not ours) does not link it, so add it to hv_fsirun here.
-  target_link_libraries(hv_fsirun PUBLIC ${HV_ASSIMP_TARGET})
+  # side_of_mesh_mask.cc uses CGAL (header-only plus gmp/mpfr).
+  target_link_libraries(hv_fsirun PUBLIC ${HV_ASSIMP_TARGET} CGAL::CGAL)
 else()
   file(GLOB HV_AORTIC_SOURCES CONFIGURE_DEPENDS ${HV_SOURCE_ROOT}/fsirun/aortic/*.cc)
   add_library(hv_fsirun_aortic STATIC ${HV_AORTIC_SOURCES})
   target_include_directories(hv_fsirun_aortic PUBLIC ${HV_SOURCE_ROOT})
-  target_link_libraries(hv_fsirun_aortic PUBLIC hv_common hv_fftw ${HV_ASSIMP_TARGET}
+  target_link_libraries(hv_fsirun_aortic PUBLIC hv_common hv_fftw ${HV_ASSIMP_TARGET} CGAL::CGAL
     Eigen3::Eigen OpenMP::OpenMP_CXX)
   set(HV_AORTIC_LIB hv_fsirun_aortic)
 endif()

@@ -1,6 +1,7 @@
 // Vessel: openings from rings on box faces, the flood-fill mask of a straight pipe against
 // its radius, wall targets, and loading a vessel.yaml (mm surface) with bad-input paths.
 #include "fsirun/aortic/vessel.h"
+#include "fsirun/aortic/side_of_mesh_mask.h"
 
 #include "common/errors.h"
 #include "common/params.h"
@@ -114,6 +115,39 @@ TEST(Vessel, FloodFillMaskOfAPipe) {
   EXPECT_TRUE(mask.outside_at(Vector3d(0, 0, -1)));
   // a seed on the wall shell is refused
   EXPECT_THROW(flood_fill_mask(m, Vector3d(1.05, 0.0, 3.2), g), InputError);
+}
+
+// CGAL side-of-mesh on the capped pipe: a node is inside iff it is inside the prism (no
+// marked shell); an open surface is refused.
+TEST(Vessel, SideOfMeshMaskOfACappedPipe) {
+  const double h = 0.1, R = 1.0;
+  const int nt = 48;
+  const MacGrid g = box({32, 32, 64}, {-1.6, -1.6, 0.0}, h);
+  TriangleMesh m = pipe(R, 0.05, 0.0, -0.2, 6.6, nt, 32);
+  const int rows = 33, c0 = int(m.vertices.size());
+  m.vertices.emplace_back(0.05, 0.0, -0.2);
+  m.vertices.emplace_back(0.05, 0.0, 6.6);
+  for (int j = 0; j < nt; ++j) {
+    m.triangles.push_back({c0, (j + 1) % nt, j});
+    m.triangles.push_back({c0 + 1, (rows - 1) * nt + j, (rows - 1) * nt + (j + 1) % nt});
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto mask = side_of_mesh_mask(m, g, "capped.stl");
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double r_in = R * std::cos(kPi / nt);  // inscribed radius of the 48-gon
+  long wrong = 0, inside = 0;
+  for (int k = 0; k < mask.n[2]; ++k)
+    for (int j = 0; j < mask.n[1]; ++j)
+      for (int i = 0; i < mask.n[0]; ++i) {
+        const double x = -1.6 + i * h, y = -1.6 + j * h;
+        const double r = std::hypot(x - 0.05, y);
+        const bool out = mask.outside[mask.index(i, j, k)];
+        inside += !out;
+        if ((r < r_in - 1e-9 && out) || (r > R + 1e-9 && !out)) ++wrong;
+      }
+  EXPECT_EQ(wrong, 0);
+  std::printf("side_of_mesh on the 33x33x65 lattice: %.3f s, %ld inside nodes\n", secs, inside);
+  EXPECT_THROW(side_of_mesh_mask(pipe(R, 0.05, 0.0, 0.0, 6.4, nt, 32), g, "open.stl"), InputError);
 }
 
 TEST(Vessel, WallTargetsLayeredOutward) {
