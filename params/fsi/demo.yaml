@@ -79,7 +79,8 @@ circulation:                       # fsirun/aortic/circulation_params.h
 
 vessel:                            # fsirun/aortic/vessel.h
   manifest: ../../out/vessels/idealized_straight/vessel.yaml   # written by aortagen
-  mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3))
+  mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3));
+                                   # side_of_mesh: CGAL on the capped surface, no lumen shrink
   damp_outside: true               # F = -kappa u outside the vessel, kappa = 0.25 rho/dt
   wall: damping                    # damping | targets (layered target points, the reference)
   targets:                         # used when wall: targets
