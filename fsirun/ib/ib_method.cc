@@ -153,6 +153,9 @@ void IBMethod::prepare_stencils(const std::vector<Vec3>& X) {
 }
 
 void IBMethod::initialize(const FluidInterface& fluid) {
+  const MacGrid& g = fluid.grid();
+  if (g.n != grid_.n || g.h != grid_.h || g.lo != grid_.lo || g.periodic != grid_.periodic)
+    throw std::invalid_argument("IBMethod: the fluid's grid differs from the grid it was built for");
   prepare_stencils(X_);
   const auto t0 = Clock::now();
   transfer_.interpolate(fluid.velocity(), U_);  // U^n = J(X^n) u^n

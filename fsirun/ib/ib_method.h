@@ -97,7 +97,8 @@ class IBMethod {
   // State and diagnostics.
   size_t n_markers() const { return X_.size(); }
   const std::vector<Vec3>& positions() const { return X_; }      // X^n
-  std::vector<Vec3>& positions() { return X_; }                  // (set initial state)
+  // Writable for setting an initial state; call initialize() afterwards (U^n is derived from X^n).
+  std::vector<Vec3>& positions() { return X_; }
   const std::vector<Vec3>& velocities() const { return U_; }     // U^n = J(X^n) u^n
   const std::vector<Vec3>& forces() const { return F_; }         // F^{n-1/2} of the last step
   const std::vector<Vec3>& half_step_velocities() const { return U_half_; }  // U^{n-1/2}

@@ -144,6 +144,18 @@ TEST(IBMethod, LeavingTheBoxIsAGuardError) {
   EXPECT_THROW(for (int n = 0; n < 20; ++n) ib.step(fluid, 0.05), hv::GuardError);
 }
 
+TEST(IBMethod, RefusesAFluidOnAnotherGrid) {
+  const MacGrid g = periodic_box(8);
+  DampedFluid other(periodic_box(10), 0.0);
+  IBMethod ib(g, ghost_rules_of(other));
+  hv::Structure s;
+  s.vertices = {Vec3(0.5, 0.5, 0.5)};
+  StructureOptions opt;
+  opt.name = "p";
+  ib.add_structure(s, opt);
+  EXPECT_THROW(ib.step(other, 0.01), std::invalid_argument);
+}
+
 // ---- YAML `structures:` section -------------------------------------------------------------
 
 class StructuresYaml : public ::testing::Test {
