@@ -39,8 +39,7 @@ add_test(NAME fsirun_ib_shell_32
 set_tests_properties(fsirun_ib_shell_32 PROPERTIES LABELS slow TIMEOUT 3000 ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
 
-# Pipe of target points: R/h = 4 and 8 take about a minute of CPU (thousands of explicit
-# viscous steps), so the pipe is outside `make test`.
-hv_add_gtest(fsirun_ib_pipe SOURCES pipe_test.cc LIBS ${HV_IB_LIB} LABELS slow TIMEOUT 1200)
+# Pipe of target points: R/h = 4 and 8 (about 11 s); R/h = 8 and 16 labelled slow.
+hv_add_gtest(fsirun_ib_pipe SOURCES pipe_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 600)
 add_test(NAME fsirun_ib_pipe_fine COMMAND fsirun_ib_pipe --gtest_also_run_disabled_tests --gtest_filter=*DISABLED_*)
 set_tests_properties(fsirun_ib_pipe_fine PROPERTIES LABELS slow TIMEOUT 6000 ENVIRONMENT "OMP_NUM_THREADS=2")
