@@ -8,36 +8,44 @@
 #   valvegen params/valves/bicuspid_1.57d.yaml -o out/valves/bicuspid_1.57d_N384
 #   fsirun params/fsi/paper.yaml -o out/runs/paper_1.57d
 #
-# Sections `grid`, `fluid`, `time`, `boundaries`, `output`, `checkpoint`, `guards` and
-# `structures` are read by the driver's run_config / the IB method (fsirun/run_config.*,
-# fsirun/ib/); the keys below are the proposal of the aortic case and must follow whatever
-# run_config settles on. Sections `circulation`, `vessel` and `valve` are read by
-# fsirun/aortic/ (CirculationParams, VesselParams, ValveParams ::from_params), which validate
-# every key (unknown keys are errors, messages name file:line:col and key).
+# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h; `structures` the IB
+# method (fsirun/ib/ib_method.h). `checkpoint`, `guards` and `lagrangian_every_steps` are the
+# aortic case's proposal for the driver (not read yet). `circulation`, `vessel` and `valve`
+# are read by fsirun/aortic/ (AorticCaseConfig::from_params), which validates every key
+# (unknown keys are errors, messages name file:line:col and key). The driver does not yet
+# call the aortic case, so these files do not run yet (see fsirun/aortic/aortic_case.h).
 
-grid:
-  n: [192, 96, 256]                # cells
-  lo_cm: [0.0, 0.0, 0.0]           # box 9.6 x 4.8 x 12.8 cm
+box:                               # fsirun/run_config.h
+  lo_cm: [0.0, 0.0, 0.0]
+  cells: [192, 96, 256]
   h_cm: 0.05
 
-fluid:
-  rho_g_per_cm3: 1.0
-  mu_poise: 0.04
+faces:                             # fsi-spec.md §2.1; the openings are the vessel's rings
+  x_lo: {kind: traction, pressure_mmHg: 0}   # open, zero traction (reference)
+  x_hi:
+    kind: mixed                    # traction inside the ring, wall elsewhere
+    openings:
+      - name: inlet
+        pressure_mmHg: 0           # set every step to P_LV(t_n) by the aortic case
+        ring_file: ../../out/vessels/idealized_bent_paper/aorta_inlet.vertex
+  y_lo: {kind: traction, pressure_mmHg: 0}   # open, zero traction (reference)
+  y_hi: {kind: velocity, normal_velocity_cm_per_s: 0}
+  z_lo: {kind: traction, pressure_mmHg: 0}   # open, zero traction (reference)
+  z_hi:
+    kind: mixed
+    openings:
+      - name: outlet
+        pressure_mmHg: 0           # set every step to P_Ao (Windkessel) by the aortic case
+        ring_file: ../../out/vessels/idealized_bent_paper/aorta_outlet.vertex
+
+fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3}
 
 time:
   dt_s: 6.0e-6
-  cycles: 2                        # end time = cycles * circulation.cycle_s = 1.6 s
+  end_time_s: 1.6               # two cycles of 0.8 s
+  output_every_steps: 277       # fields.vti; the reference's int(1/(dt*600)) where it applies
 
-boundaries:                        # fsi-spec.md §2.1
-  lower_faces: traction            # -x, -y, -z: zero normal traction (open), as the reference
-  upper_faces: wall                # +x, +y, +z: no penetration, except the openings:
-  inlet:  {face: "+x", ring: vessel, pressure: lv}         # traction -P_LV(t) inside the ring
-  outlet: {face: "+z", ring: vessel, pressure: windkessel} # traction -P_Ao(t) inside the ring
-
-output:
-  fields_interval_steps: 277       # int(1/(dt*600)): about 600 frames per second
-  lagrangian_interval_steps: 277
-  fields: [p, u, lumen]            # RUN DIRECTORY CONTRACT: CELL data, Float32
+lagrangian_every_steps: 277       # proposal: lagrangian/*.vtp cadence
 
 checkpoint:
   interval_steps: 4000             # plus on SIGINT/SIGTERM; out/runs/<case>/checkpoints/

@@ -42,14 +42,13 @@ TEST(ParamsFiles, AorticSectionsParse) {
     ValveParams::from_params(va);
     va.done();
     // the grid/time numbers of the workload (performance.md)
-    auto g = root.map("grid");
-    const auto n = g.numbers("n", 3);
+    auto g = root.map("box");
+    const auto n = g.numbers("cells", 3);
     for (int d = 0; d < 3; ++d) EXPECT_EQ(long(n[d]), e.n[d]);
     EXPECT_EQ(g.number("h_cm"), e.h);
     auto t = root.map("time");
     EXPECT_EQ(t.number("dt_s"), e.dt);
-    auto o = root.map("output");
-    const long every = o.integer("fields_interval_steps");
+    const long every = t.integer("output_every_steps");
     EXPECT_EQ(every, e.fields_interval);
     if (std::string(e.file) != "demo") {
       EXPECT_EQ(every, long(1.0 / (e.dt * 600)));  // the reference's cadence
