@@ -91,6 +91,7 @@ class NavierStokes : public FluidInterface {
   double face_flux(int f, int opening = -1) const;
   const StageTimes& times() const { return times_; }
   const PressureSolveReport& last_pressure_report() const { return last_report_; }
+  const PressureSolver& pressure_solver() const { return psolve_; }
   void divergence(const FaceField& u, CellField& div) const;
 
  private:

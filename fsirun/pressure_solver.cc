@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -113,17 +115,25 @@ void PressureSolver::build_capacitance() {
     const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
     for (int bb = 0; bb < nb; ++bb)
       for (int a = 0; a < na; ++a)
-        if (dirichlet_[f][a + na * bb]) cap_cells_.push_back(boundary_cell(g_, f, a, bb));
+        if (dirichlet_[f][a + na * bb]) {
+          cap_face_rows_[f].push_back(cap_cells_.size());
+          cap_cells_.push_back(boundary_cell(g_, f, a, bb));
+        }
   }
   const size_t k = cap_cells_.size();
-  const size_t n = g_.n_cells();
   Eigen::MatrixXd C(k, k);
-  std::vector<double> e(n, 0.0), col(n);
-  for (size_t j = 0; j < k; ++j) {
-    e[cap_cells_[j]] = 1.0;
-    precond_->solve(e.data(), col.data());
-    e[cap_cells_[j]] = 0.0;
-    for (size_t i = 0; i < k; ++i) C(i, j) = col[cap_cells_[i]];
+  if (opt_.capacitance_by_transforms) {
+    // Reference path (tests): column j = one 3-D transform solve of the unit vector at cell j.
+    const size_t n = g_.n_cells();
+    std::vector<double> e(n, 0.0), col(n);
+    for (size_t j = 0; j < k; ++j) {
+      e[cap_cells_[j]] = 1.0;
+      precond_->solve(e.data(), col.data());
+      e[cap_cells_[j]] = 0.0;
+      for (size_t i = 0; i < k; ++i) C(i, j) = col[cap_cells_[i]];
+    }
+  } else {
+    capacitance_by_eigenvectors(C);
   }
   C = 0.5 * (C + C.transpose());  // symmetric to round-off; make it exact
   const double d_inv = 0.5 * g_.h * g_.h;  // D^{-1}, D = 2/h^2
@@ -132,6 +142,81 @@ void PressureSolver::build_capacitance() {
   if (cap_llt_->info() != Eigen::Success) throw hv::ConvergenceError("capacitance matrix is not positive definite");
   cap_rhs_.resize(long(k));
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// G = P^T A0^{-1} P from the separable eigen-decomposition, A0^{-1} = sum_m psi_m psi_m^T /
+// lambda_m: for a column cell j and the cells q of one boundary plane (normal axis a at
+// index i_a, tangential axes b < c),
+//   G_qj = sum_{kb,kc} psi_kb(q_b) psi_kc(q_c) P_j(kb, kc),
+//   P_j(kb, kc) = psi_kb(j_b) psi_kc(j_c) sum_ka psi_ka(i_a) psi_ka(j_a) / (lambda_ka + lambda_kb + lambda_kc),
+// about n + n_b n_c (n_c + ...) operations per column instead of a 3-D transform solve.
+void PressureSolver::capacitance_by_eigenvectors(Eigen::MatrixXd& C) const {
+  const auto& n = g_.n;
+  std::array<std::vector<double>, 3> psi, lam;
+  for (int a = 0; a < 3; ++a) psi[a] = precond_->eigenvectors(a), lam[a] = precond_->eigenvalues(a);
+  // 1 / lambda over all modes (x fastest); A0 is nonsingular here.
+  std::vector<double> inv(g_.n_cells());
+  for (int kz = 0; kz < n[2]; ++kz)
+    for (int ky = 0; ky < n[1]; ++ky)
+      for (int kx = 0; kx < n[0]; ++kx) inv[g_.cell_index(kx, ky, kz)] = 1.0 / (lam[0][kx] + lam[1][ky] + lam[2][kz]);
+  auto cell_of = [&](size_t c) {
+    const int i = int(c % n[0]), j = int((c / n[0]) % n[1]), kk = int(c / (size_t(n[0]) * n[1]));
+    return std::array<int, 3>{i, j, kk};
+  };
+  // Group the capacitance cells by boundary plane (axis, index).
+  struct Plane {
+    int axis, index;
+    std::vector<size_t> rows;  // positions in cap_cells_
+  };
+  std::vector<Plane> planes;
+  for (const auto& [f, rows] : cap_face_rows_) planes.push_back({f / 2, f % 2 ? n[f / 2] - 1 : 0, rows});
+  const bool par = use_threads(cap_cells_.size() * g_.n_cells());
+  for (const Plane& pl : planes) {
+    const int a = pl.axis;
+    const auto ta = tangential_axes(a);
+    const int b = ta[0], c = ta[1], nb = n[b], nc = n[c], na = n[a];
+    const double* pa = psi[a].data();
+    const double* pb = psi[b].data();
+    const double* pc = psi[c].data();
+    // Distinct c indices of the plane's cells.
+    std::vector<int> cs;
+    for (size_t r : pl.rows) cs.push_back(cell_of(cap_cells_[r])[c]);
+    std::sort(cs.begin(), cs.end());
+    cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
+    std::vector<int> cpos(nc, -1);
+    for (size_t t = 0; t < cs.size(); ++t) cpos[cs[t]] = int(t);
+#pragma omp parallel for schedule(static) if (par)
+    for (size_t j = 0; j < cap_cells_.size(); ++j) {
+      const auto q = cell_of(cap_cells_[j]);
+      std::vector<double> w(na), P(size_t(nb) * nc, 0.0), R(size_t(nb) * cs.size(), 0.0);
+      for (int ka = 0; ka < na; ++ka) w[ka] = pa[size_t(ka) * na + pl.index] * pa[size_t(ka) * na + q[a]];
+      for (int kz = 0; kz < n[2]; ++kz)
+        for (int ky = 0; ky < n[1]; ++ky) {
+          const double* row = inv.data() + g_.cell_index(0, ky, kz);
+          for (int kx = 0; kx < n[0]; ++kx) {
+            const int kk[3] = {kx, ky, kz};
+            P[size_t(kk[c]) * nb + kk[b]] += w[kk[a]] * row[kx];
+          }
+        }
+      for (int kc = 0; kc < nc; ++kc)
+        for (int kb = 0; kb < nb; ++kb)
+          P[size_t(kc) * nb + kb] *= pb[size_t(kb) * nb + q[b]] * pc[size_t(kc) * nc + q[c]];
+      for (size_t t = 0; t < cs.size(); ++t)
+        for (int kc = 0; kc < nc; ++kc) {
+          const double pcv = pc[size_t(kc) * nc + cs[t]];
+          const double* Pr = P.data() + size_t(kc) * nb;
+          double* Rr = R.data() + t * nb;
+          for (int kb = 0; kb < nb; ++kb) Rr[kb] += pcv * Pr[kb];
+        }
+      for (size_t r : pl.rows) {
+        const auto qi = cell_of(cap_cells_[r]);
+        const double* Rr = R.data() + size_t(cpos[qi[c]]) * nb;
+        double v = 0.0;
+        for (int kb = 0; kb < nb; ++kb) v += pb[size_t(kb) * nb + qi[b]] * Rr[kb];
+        C(long(r), long(j)) = v;
+      }
+    }
+  }
 }
 
 // y = A x = -L x: the 7-point stencil with a missing neighbour replaced by the centre value

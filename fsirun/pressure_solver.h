@@ -18,6 +18,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct PressureSolverOptions {
   double rel_tolerance = 1e-14;  // ||b - A phi||_2 <= tol ||b||_2
   int max_iterations = 200;
   bool planner_measure = false;  // FFTW_MEASURE instead of FFTW_ESTIMATE
+  bool capacitance_by_transforms = false;  // build C by k 3-D solves (reference, slow) instead
+                                           // of the separable eigenvector sums
 };
 
 struct PressureSolveReport {
@@ -66,7 +69,9 @@ class PressureSolver {
   std::vector<size_t> cap_cells_;  // the k opening cells (P)
   std::unique_ptr<Eigen::LLT<Eigen::MatrixXd>> cap_llt_;
   Eigen::VectorXd cap_rhs_;
+  std::map<int, std::vector<size_t>> cap_face_rows_;  // their rows in cap_cells_
   void build_capacitance();
+  void capacitance_by_eigenvectors(Eigen::MatrixXd& C) const;
   bool singular_ = false;  // no Dirichlet cell anywhere: A has the constant null space
   std::unique_ptr<TransformPoisson> precond_;
   // Per non-periodic face, per boundary cell: true when phi is Dirichlet there.

@@ -99,6 +99,34 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
   if (!forward_ || !backward_) throw std::runtime_error("FFTW could not plan the Poisson transforms");
 }
 
+std::vector<double> TransformPoisson::eigenvectors(int a) const {
+  const int n = n_[a];
+  const double pi = 3.14159265358979323846;
+  std::vector<double> psi(size_t(n) * n);
+  for (int k = 0; k < n; ++k) {
+    const double th = theta(bc_[a], k, n);
+    double norm2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      double v;
+      switch (bc_[a]) {
+        case AxisBc::kPeriodic: {
+          const int f = k <= n / 2 ? k : n - k;
+          v = k <= n / 2 ? std::cos(2 * pi * f * i / n) : std::sin(2 * pi * f * i / n);
+          break;
+        }
+        case AxisBc::kNeumannNeumann:
+        case AxisBc::kNeumannDirichlet: v = std::cos(th * (i + 0.5)); break;
+        default: v = std::sin(th * (i + 0.5)); break;
+      }
+      psi[size_t(k) * n + i] = v;
+      norm2 += v * v;
+    }
+    const double s = 1.0 / std::sqrt(norm2);
+    for (int i = 0; i < n; ++i) psi[size_t(k) * n + i] *= s;
+  }
+  return psi;
+}
+
 TransformPoisson::~TransformPoisson() {
   std::lock_guard<std::mutex> lock(planner_mutex());
   if (forward_) fftw_destroy_plan(static_cast<fftw_plan>(forward_));

@@ -35,6 +35,11 @@ class TransformPoisson {
   // x = A^{-1} b (x fastest layout); b and x may alias.
   void solve(const double* b, double* x);
   bool singular() const { return singular_; }
+  // The 1-D eigenvalues (2 - 2 cos theta_k) / h^2 of axis a, and the matching orthonormal
+  // eigenvectors psi_k(i) (row k: psi[k * n + i]), so that A^{-1} = sum_k psi_k psi_k^T / lambda_k
+  // with psi_k = psi_kx (x) psi_ky (x) psi_kz (singular: the zero mode excluded).
+  const std::vector<double>& eigenvalues(int a) const { return lambda_[a]; }
+  std::vector<double> eigenvectors(int a) const;
   std::array<AxisBc, 3> bc() const { return bc_; }
 
  private:

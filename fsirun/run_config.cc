@@ -192,6 +192,11 @@ RunConfig read_run_config(ParamMap& root) {
 
   // Pressure solver.
   if (auto p = root.optional_map("pressure_solver")) {
+    const std::string method = p->choice("mixed_face_method", "auto", {"auto", "capacitance", "pcg"});
+    c.pressure.method = method == "capacitance" ? MixedFaceMethod::kCapacitance
+                        : method == "pcg"       ? MixedFaceMethod::kPcg
+                                                : MixedFaceMethod::kAuto;
+    c.pressure.max_capacitance_cells = int(p->integer("max_capacitance_cells", 8000, Range::at_least(1)));
     c.pressure.mixed_as_wall = p->choice("mixed_preconditioner", "wall", {"wall", "traction"}) == "wall";
     c.pressure.rel_tolerance = p->number("tolerance", 1e-14, Range::positive());
     c.pressure.max_iterations = int(p->integer("max_iterations", 200, Range::at_least(1)));

@@ -26,8 +26,10 @@
 //     outside_cylinder: {axis: 0, centre_cm: [0, 0.5, 0.5], radius_cm: 0.4}
 //     kappa_factor: 0.25              # kappa = factor rho / dt
 //   time: {dt_s: 1e-4, end_time_s: 0.1, output_every_steps: 100}   # or steps: N
-//   pressure_solver: {mixed_preconditioner: wall, tolerance: 1e-14, max_iterations: 200,
-//                     fftw_planner: estimate}
+//   pressure_solver: {mixed_face_method: auto, max_capacitance_cells: 8000,
+//                     mixed_preconditioner: wall, tolerance: 1e-14, max_iterations: 200,
+//                     fftw_planner: estimate}   # auto = capacitance when a traction face exists
+//                                               # (pressure_solver.h), else PCG
 //   structures: [...]                 # optional, parsed by the IB method (fsirun/ib/ib_method.h)
 #pragma once
 

@@ -95,5 +95,34 @@ TEST(FluidPressureTransform, MixedFaceSolversAreExact) {
   }
 }
 
+// The separable (eigenvector-sum) capacitance matrix equals the one built from k 3-D
+// transform solves: two openings on two faces (+x, +z), lower faces traction.
+TEST(FluidPressureTransform, SeparableCapacitanceMatchesTransformBuilt) {
+  std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
+                                     test::traction(0), test::wall(), test::traction(0),
+                                     test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
+  const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
+  BoxBoundary bc(g, faces);
+  PressureSolverOptions fast, ref;
+  fast.method = ref.method = MixedFaceMethod::kCapacitance;
+  ref.capacitance_by_transforms = true;
+  PressureSolver a(g, bc, fast), b(g, bc, ref);
+  ASSERT_GT(a.capacitance_size(), 10u);
+  const size_t n = g.n_cells();
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<double> dist(-1, 1);
+  CellField r(n), pa(n, 0.0), pb(n, 0.0);
+  for (auto& x : r) x = dist(gen);
+  a.solve(r, pa, bc);
+  b.solve(r, pb, bc);
+  double d = 0, m = 0;
+  for (size_t c = 0; c < n; ++c) d = std::max(d, std::abs(pa[c] - pb[c])), m = std::max(m, std::abs(pb[c]));
+  std::cout << "separable vs transform-built capacitance: max |dphi| / max |phi| = " << d / m << " (k = "
+            << a.capacitance_size() << ")\n";
+  EXPECT_LT(d / m, 1e-12);
+  std::vector<double> ax(n);
+  a.apply(pa.data(), ax.data());
+}
+
 }  // namespace
 }  // namespace hv::fsi
