@@ -12,6 +12,7 @@
 #include "common/structure_io.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 
@@ -166,6 +167,39 @@ void check_drift_shrinks(int N) {
 TEST(Membrane, EllipseAreaDriftShrinksWithH) { check_drift_shrinks(16); }
 // Label slow (ctest fsirun_ib_membrane_slow): h = 1/32 and 1/64.
 TEST(Membrane, DISABLED_EllipseAreaDriftShrinksWithHFine) { check_drift_shrinks(32); }
+
+// The whole coupled step (IB + Navier-Stokes): the same thread count reproduces the run bit
+// for bit; 1 and 2 threads agree to round-off.
+std::vector<Vec3> ellipse_positions_after(int threads, int steps) {
+  omp_set_num_threads(threads);
+  Slab s = periodic_slab(32, 0.01);
+  int layers = 0;
+  const int M = 101;
+  hv::Structure st = elliptic_cylinder(s.grid, M, 0.3125, 0.2, 0.5, layers);
+  IBMethod ib(s.grid, ghost_rules_of(*s.fluid));
+  StructureOptions opt;
+  opt.name = "membrane";
+  opt.kernel = Kernel::kIB5;
+  ib.add_structure(st, opt);
+  for (int n = 0; n < steps; ++n) ib.step(*s.fluid, 0.002);
+  omp_set_num_threads(2);
+  return ib.positions();
+}
+
+TEST(Determinism, CoupledStepSameThreadsBitIdenticalOneVsTwoRoundOff) {
+  const auto a = ellipse_positions_after(2, 30), b = ellipse_positions_after(2, 30);
+  const auto c = ellipse_positions_after(1, 30);
+  double d12 = 0.0, moved = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k], b[k]) << "marker " << k;
+    d12 = std::max(d12, (a[k] - c[k]).norm());
+  }
+  const auto x0 = ellipse_positions_after(1, 0);
+  for (size_t k = 0; k < a.size(); ++k) moved = std::max(moved, (a[k] - x0[k]).norm());
+  std::printf("coupled step, 30 steps: max |X(2 threads) - X(1 thread)| = %.2e cm (markers moved up to %.2e cm)\n",
+              d12, moved);
+  EXPECT_LT(d12, 1e-13);
+}
 
 // A target point under a constant load in Navier-Stokes flow settles where the target spring
 // carries the load: kappa (X - X_target) = F. In a closed box (no-slip walls) the fluid comes
