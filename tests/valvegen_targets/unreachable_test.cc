@@ -90,6 +90,10 @@ TEST(TargetsCli, UnreachableExitsThreeWithAskedVsAchieved) {
   EXPECT_EQ(rc, 3) << out;
   EXPECT_NE(out.find("out of reach"), std::string::npos) << out;
   EXPECT_NE(out.find("asked 7.5000 cm (3.0000d)"), std::string::npos) << out;
+  // The closest valve is written, and its manifest says the targets were not reached.
+  const std::string man = read_text(dir + "/valve/valve.yaml");
+  EXPECT_NE(man.find("target_reached: 0"), std::string::npos) << man;
+  EXPECT_NE(man.find("target_free_edge_rest_length_asked_cm: 7.5"), std::string::npos) << man;
   fs::remove_all(dir);
 }
 
