@@ -59,6 +59,7 @@ DesignResult solve_design(const ValveCase& c) {
   r.residual = residual_norm(sys, m.X);
   r.ref = build_reference(m, m.X, c.design, c.reference);
   r.summary = summarize(m, m.X, r.ref, 0);
+  for (int l = 0; l < m.n_leaflets(); ++l) r.per_leaflet.push_back(summarize(m, m.X, r.ref, l));
   spdlog::info("loaded solve done: {} solves, {} Newton its, |F| = {:.3e} dyn, {:.2f} s", r.report.solves,
                r.report.iterations, r.residual, r.report.seconds);
   return r;

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace hv::valvegen {
 
@@ -16,6 +17,7 @@ struct DesignResult {
   std::unique_ptr<ValveMesh> mesh;    // bc set of the loaded problem; mesh->X = loaded state
   ReferenceConfig ref;
   DesignSummary summary;              // leaflet 0
+  std::vector<DesignSummary> per_leaflet;  // every leaflet (mirror images: equal to round-off)
   ContinuationReport report;
   double residual = 0.0;              // ||F||_2 at p_0, dyn
 };

@@ -143,6 +143,12 @@ PipelineResult run_pipeline(const ValveCase& c, const std::string& out_dir,
   S["free_edge_loaded_length_over_d"] = ds.free_edge_loaded_cm / dia;
   S["radial_height_loaded_cm"] = ds.radial_height_loaded_cm;
   S["radial_height_rest_cm"] = ds.radial_height_rest_cm;
+  for (size_t l = 0; l < d.per_leaflet.size(); ++l) {
+    S[fmt::format("leaflet{}_free_edge_loaded_length_cm", l)] = d.per_leaflet[l].free_edge_loaded_cm;
+    S[fmt::format("leaflet{}_free_edge_rest_length_cm", l)] = d.per_leaflet[l].free_edge_rest_cm;
+    S[fmt::format("leaflet{}_radial_height_loaded_cm", l)] = d.per_leaflet[l].radial_height_loaded_cm;
+    S[fmt::format("leaflet{}_radial_height_rest_cm", l)] = d.per_leaflet[l].radial_height_rest_cm;
+  }
   S["loaded_residual_dyn"] = d.residual;
   S["relaxed_residual_dyn"] = rr.residual;
   S["loaded_newton_iterations"] = d.report.iterations;

@@ -74,11 +74,11 @@ ValveCase load_valve_case(const std::string& path, int N_override) {
     c.output.layers = int(o->integer("layers", 3, Range::closed(2, 16)));
     c.output.thickness_cm = o->number("thickness_cm", 0.044, Range::positive());
     c.output.scaffold_thickness_cm = o->number("scaffold_thickness_cm", 0.15, Range::positive());
-    o->done();
     for (char ch : c.output.name)
       if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
-        throw InputError(path + ": output.name: '" + c.output.name +
-                         "' has characters other than letters, digits, '_', '-', '.'");
+        o->fail("name", "'" + c.output.name + "' is not a plain file name",
+                "letters, digits, '_', '-', '.'");
+    o->done();
   }
   if (c.output.name.empty()) c.output.name = "aortic_no_partition_" + std::to_string(c.N);
 

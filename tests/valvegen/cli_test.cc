@@ -41,6 +41,10 @@ TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
       {"bad solver method", "method: newton ", "method: bfgs ", "solver.method"},
       {"missing required key", "  c_rad_dec: 1.3\n", "", "c_rad_dec"},
       {"malformed YAML", "tension:\n", "tension: [\n", "malformed"},
+      {"bad output name", "solver:\n", "output:\n  name: ../escape\nsolver:\n", "output.name"},
+      {"zero rotation axis", "solver:\n", "placement:\n  rotation_axis: [0, 0, 0]\n  rotation_deg: 10\nsolver:\n",
+       "placement.rotation_axis"},
+      {"unknown solver key", "  tol_dyn: 1.0e-3\n", "  tol_dyn: 1.0e-3\n  tolerance: 1\n", "solver.tolerance"},
   };
   int i = 0;
   for (const Bad& b : bads) {
