@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ctime>
+
 using namespace hv::valvegen;
 using namespace hv::valvegen::testing;
 
@@ -18,13 +20,26 @@ TEST(ValvegenCeres, SameLoadedEquilibriumAsNewton) {
   cs.p_goal = -60.0 * 1333.22368;
   NewtonSettings ns;
   std::vector<Vec3> Xn = m.X, Xc = m.X;
+  // Process CPU time as well as wall time: the shared build machine is heavily loaded.
+  auto cpu = [] { return double(std::clock()) / CLOCKS_PER_SEC; };
+  double c0 = cpu();
   const auto rn = solve_with_continuation(sys, Xn, cs, ns, "newton");
+  const double cpu_newton = cpu() - c0;
+  NewtonSettings ns_slu = ns;
+  ns_slu.linear_solver = "sparselu";
+  std::vector<Vec3> Xl = m.X;
+  c0 = cpu();
+  const auto rl = solve_with_continuation(sys, Xl, cs, ns_slu, "newton-sparselu");
+  const double cpu_slu = cpu() - c0;
+  ASSERT_TRUE(rl.converged);
   ASSERT_TRUE(rn.converged);
   CeresSettings cers;
+  c0 = cpu();
   const auto rc = solve_with_continuation(sys, Xc, cs, ns, "ceres",
                                           [&](const NonlinearSystem&, std::vector<Vec3>& X) {
                                             return ceres_solve(sys, X, cers);
                                           });
+  const double cpu_ceres = cpu() - c0;
   ASSERT_TRUE(rc.converged) << rc.why;
   sys.set_pressure(cs.p_goal);
   EXPECT_LT(residual_norm(sys, Xc), 1e-3);
@@ -32,6 +47,19 @@ TEST(ValvegenCeres, SameLoadedEquilibriumAsNewton) {
   for (size_t i = 0; i < Xn.size(); ++i) diff = std::max(diff, (Xn[i] - Xc[i]).norm());
   // Both meet ||F|| < 1e-3 dyn; the stiffness is ~1e4-1e6 dyn/cm, so positions agree to << 1e-6 cm.
   EXPECT_LT(diff, 1e-6);
-  std::printf("N=96 1.57d: newton %d its %.3f s, ceres %d its %.3f s, max |dX| %.3e cm\n",
-              rn.iterations, rn.seconds, rc.iterations, rc.seconds, diff);
+  std::printf("N=96 1.57d: newton/%s %d its %.3f s wall %.3f s cpu; newton/sparselu %d its %.3f s wall %.3f s cpu; "
+              "ceres (SPARSE_NORMAL_CHOLESKY) %d its %.3f s wall %.3f s cpu; max |dX| %.3e cm\n",
+              ns.linear_solver.c_str(), rn.iterations, rn.seconds, cpu_newton, rl.iterations, rl.seconds, cpu_slu,
+              rc.iterations, rc.seconds, cpu_ceres, diff);
+  // The same with SPARSE_SCHUR (Ceres picks the elimination groups itself).
+  cers.sparse_schur = true;
+  std::vector<Vec3> Xs = m.X;
+  c0 = cpu();
+  const auto rs = solve_with_continuation(sys, Xs, cs, ns, "ceres-schur",
+                                          [&](const NonlinearSystem&, std::vector<Vec3>& X) {
+                                            return ceres_solve(sys, X, cers);
+                                          });
+  ASSERT_TRUE(rs.converged) << rs.why;
+  std::printf("N=96 1.57d: ceres (SPARSE_SCHUR) %d its %.3f s wall %.3f s cpu\n", rs.iterations, rs.seconds,
+              cpu() - c0);
 }
