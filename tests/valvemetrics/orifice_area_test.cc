@@ -3,6 +3,8 @@
 // leaflet-like rings gives the inner ring's n-gon, staggered rings are bracketed by the first two rings.
 #include "tools/valvemetrics/orifice_area.h"
 
+#include "tools/valvemetrics/annulus_local_frame.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,6 +67,29 @@ TEST(OrificeArea, StaggeredRingsAreBracketed) {
   OrificeArea o = orifice_area(pts);
   EXPECT_GE(o.area_cm2, ngon(n, 0.55, 0.55) - 1e-12);
   EXPECT_LE(o.area_cm2, second_ring_area(pts, n) + 1e-12);
+}
+
+TEST(OrificeArea, LayersCoincidentInProjection) {
+  // Three layers offset only along the axis, placed by a rotation and mapped back: their
+  // projections agree up to round-off. Without merging, sliver triangles have no computable
+  // circumcentre (CGAL asserts in debug builds; NaN alphas hung the critical-alpha search).
+  const Eigen::Vector3d c(0.3, -0.2, 0.1), n = Eigen::Vector3d(0.25, -0.1, 1.0).normalized(), ref(1.0, 0.2, 0.0);
+  const Eigen::Vector3d e1 = (ref - ref.dot(n) * n).normalized(), e2 = n.cross(e1);
+  Eigen::Matrix3d R;
+  R.col(0) = e1, R.col(1) = e2, R.col(2) = n;
+  const AnnulusLocalFrame f(c, n, ref);
+  std::vector<Eigen::Vector2d> pts;
+  for (int l = 0; l < 3; ++l)
+    for (int k = 0; k < 7; ++k)
+      for (int j = 0; j < 24; ++j) {
+        double th = 2 * M_PI * (j + 1) / 24, r = 1.25 - k * 0.12;
+        Eigen::Vector3d p = f.to_local(c + R * Eigen::Vector3d(r * std::cos(th), r * std::sin(th), 0.2 * k - 0.022 * l));
+        pts.emplace_back(p.x(), p.y());
+      }
+  OrificeArea o = orifice_area(pts);
+  EXPECT_EQ(o.loops, 1u);
+  EXPECT_NEAR(o.area_cm2, ngon(24, 0.53, 0.53), 1e-9);
+  EXPECT_GT(o.merged_duplicates, 0u);
 }
 
 TEST(OrificeArea, PointsOnTheAxisAreSkipped) {

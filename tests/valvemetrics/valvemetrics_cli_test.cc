@@ -103,6 +103,30 @@ TEST_F(ValvemetricsCli, TimeBaseCycleScalesTheWindows) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(ValvemetricsCli, TimeBaseCycleMovesEveryWindow) {
+  // Windows given for a 0.8/0.7 s cycle, run cycle 0.8 s: every time x 0.7. Mean window
+  // (0.994, 1.064] -> frames 1.00 .. 1.07 (8 frames, mean time 1.035 s); frames nearest
+  // 1.0389 s and 0.9016 s. The end-of-ejection scan is not bounded by the cycle window (the
+  // reference takes the run's LAST +/- crossing after the search start), so with the series
+  // unscaled it still finds the ejection ending at 1.58 s; SV is integrated from 0.876 s.
+  std::string cfg = run_->root + "/cycle07.yaml";
+  std::ofstream(cfg) << "time_base: cycle\nreference_cycle_s: 1.142857142857143\n"
+                        "flow: {no_crossing: window_end}\n";
+  std::string out = run_->root + "/cycle07_metrics.yaml";
+  Result r = run(run_->run_dir + " --config " + cfg + " -o " + out, "cycle07");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  YAML::Node m = YAML::LoadFile(out);
+  EXPECT_NEAR(m["run"]["time_scale"].as<double>(), 0.7, 1e-12);
+  EXPECT_EQ(m["systole"]["mean_gradient_frames"].as<int>(), 8);
+  EXPECT_NEAR(m["systole"]["mean_gradient_mmHg"].as<double>(), SyntheticRun::gradient_mmHg(1.035), 1e-4);
+  EXPECT_NEAR(m["systole"]["frame_time_s"].as<double>(), 1.04, 1e-12);
+  EXPECT_NEAR(m["diastole"]["frame_time_s"].as<double>(), 0.90, 1e-12);
+  EXPECT_TRUE(m["systole"]["ejection_end_found"].as<bool>());
+  EXPECT_NEAR(m["systole"]["stroke_window_s"][0].as<double>(), 0.876, 1e-9);
+  EXPECT_NEAR(m["systole"]["stroke_window_s"][1].as<double>(), 1.580, 1e-9);
+  EXPECT_NEAR(m["systole"]["stroke_volume_ml"].as<double>(), SyntheticRun::stroke_volume_ml(), 1e-6);
+}
+
 TEST_F(ValvemetricsCli, BadYamlKeyNamesFileLineAndKey) {
   std::string cfg = run_->root + "/bad.yaml";
   std::ofstream(cfg) << "gradient:\n  mean_window_s: [1.42, 1.52]\n  mean_windw: 3\n";

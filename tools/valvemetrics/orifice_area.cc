@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -51,7 +52,14 @@ double critical_alpha(AlphaShape& A, size_t n_vertices) {
   for (size_t i = 0; i < faces.size(); ++i) id[&*faces[i]] = long(i);
   std::vector<size_t> order(faces.size());
   std::iota(order.begin(), order.end(), 0);
-  auto alpha_of = [&](size_t i) { return CGAL::to_double(faces[i]->get_alpha()); };
+  // A degenerate (near-collinear) face may carry an infinite or NaN squared radius: it joins
+  // last (NaN would break the ordering).
+  std::vector<double> face_alpha(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
+    double a = CGAL::to_double(faces[i]->get_alpha());
+    face_alpha[i] = std::isnan(a) ? std::numeric_limits<double>::infinity() : a;
+  }
+  auto alpha_of = [&](size_t i) { return face_alpha[i]; };
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return alpha_of(a) < alpha_of(b); });
   UnionFind uf(faces.size());
   std::vector<char> active(faces.size(), 0);
@@ -62,7 +70,7 @@ double critical_alpha(AlphaShape& A, size_t n_vertices) {
     // quadrilateral have one circumradius, up to the last bits.
     double a = alpha_of(order[r]);
     const double a_group = a * (1 + 1e-9);
-    for (; r < order.size() && alpha_of(order[r]) <= a_group; ++r) {
+    for (bool first = true; r < order.size() && (first || alpha_of(order[r]) <= a_group); ++r, first = false) {
       a = alpha_of(order[r]);
       size_t i = order[r];
       active[i] = 1;
@@ -106,6 +114,26 @@ OrificeArea orifice_area(const std::vector<Eigen::Vector2d>& xy) {
     inverted.emplace_back(Point(xy[i].x() / r2, xy[i].y() / r2), long(i));  // w = x / |x|^2
   }
   if (inverted.size() < 3) throw std::runtime_error("orifice area: fewer than 3 usable points");
+  // Layers that coincide in projection up to round-off would give sliver triangles whose
+  // circumcentre is not computable: merge points closer than 1e-10 of the cloud's extent
+  // (quantized coordinates; the first index is kept), as the triangulation merges exact ones.
+  {
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const auto& [p, i] : inverted) {
+      lo_x = std::min(lo_x, p.x()), hi_x = std::max(hi_x, p.x());
+      lo_y = std::min(lo_y, p.y()), hi_y = std::max(hi_y, p.y());
+    }
+    const double q = 1e-10 * std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
+    std::map<std::pair<long long, long long>, bool> seen;
+    std::vector<std::pair<Point, long>> unique;
+    for (const auto& pi : inverted) {
+      auto key = std::make_pair((long long)std::llround((pi.first.x() - lo_x) / q),
+                                (long long)std::llround((pi.first.y() - lo_y) / q));
+      if (seen.emplace(key, true).second) unique.push_back(pi);
+    }
+    out.merged_duplicates = inverted.size() - unique.size();
+    inverted.swap(unique);
+  }
   Delaunay dt;
   dt.insert(inverted.begin(), inverted.end());
   AlphaShape A(dt, 0, AlphaShape::REGULARIZED);  // takes over dt's triangulation

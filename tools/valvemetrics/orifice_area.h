@@ -10,7 +10,8 @@
 //   5. area = shoelace area of the ORIGINAL projected points at those indices [cm^2].
 // Inversion turns the orifice (the hole in the middle of the leaflets) into the outside of
 // the point cloud, so the outer boundary of the inverted cloud traces the orifice rim.
-// Points within 1e-9 cm of the axis have no finite image and are skipped (counted).
+// Points within 1e-9 cm of the axis have no finite image and are skipped (counted); points
+// that coincide (to 1e-10 of the cloud's extent) after inversion are merged (counted).
 #pragma once
 
 #include <Eigen/Core>
@@ -25,6 +26,7 @@ struct OrificeArea {
   std::vector<long> boundary_points;  // indices into the input, loop order
   size_t loops = 0;                   // outer loops found (1 unless the rim pinches)
   size_t skipped_on_axis = 0;
+  size_t merged_duplicates = 0;       // points within 1e-10 of the extent of another one
 };
 
 // xy: projected points (local frame, cm). Throws std::runtime_error with fewer than 3 usable
