@@ -185,8 +185,7 @@ void IBMethod::compute_forces() {
 }
 
 // f^{n+1/2} = S(X^{n+1/2}) F^{n+1/2}
-void IBMethod::spread_forces(const FluidInterface& fluid) {
-  (void)fluid;
+void IBMethod::spread_forces() {
   prepare_stencils(X_half_);
   const auto t0 = Clock::now();
   for (auto& a : f_.c) std::fill(a.begin(), a.end(), 0.0);
@@ -220,7 +219,7 @@ void IBMethod::step(FluidInterface& fluid, double dt) {
   if (!initialized_) initialize(fluid);
   predict_markers(dt);
   compute_forces();
-  spread_forces(fluid);
+  spread_forces();
   {
     const auto t0 = Clock::now();
     fluid.advance(f_, dt);  // u^n -> u^{n+1}

@@ -116,7 +116,7 @@ class IBMethod {
  private:
   void predict_markers(double dt);
   void compute_forces();
-  void spread_forces(const FluidInterface& fluid);
+  void spread_forces();
   void interpolate_half_step(const FluidInterface& fluid);
   void correct_markers(double dt);
   void prepare_stencils(const std::vector<Vec3>& X);

@@ -12,7 +12,9 @@
 //             boundary face is a DOF);
 //   even      (normal component on a traction face) u_ghost = +u_mirror.
 // Interpolation uses the ghost fill, spreading its transpose, so <J u, F> = <u, S F> h^3
-// holds to round-off for any u (boundary DOFs included).
+// holds to round-off for any u (boundary DOFs included). One rule per (component, face): on a
+// mixed face (openings in a wall) the solver reports the opening's rule for the whole face,
+// since the seam (FluidInterface::ghost_rule) has no position argument.
 //
 // Determinism: prepare() buckets the markers by (z, y) cell column with a stable counting
 // sort and groups the z columns into slabs at least 5 cells thick. Markers of slabs of one
