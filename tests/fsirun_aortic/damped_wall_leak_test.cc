@@ -46,7 +46,8 @@ Leak closed_pipe_leak(const fs::path& dir, double dt, double kappa_factor, int s
   for (int a = 0; a < 2; ++a) faces[face_id(a, 0)].kind = FaceKind::kVelocity;  // closed box apart from the openings
   faces[ac.inlet_face()].openings[0].pressure = P_in;
   faces[ac.outlet_face()].openings[0].pressure = 0.0;
-  NavierStokes ns(g, BoxBoundary(g, faces), FluidProperties{});
+  const BoxBoundary bc(g, faces);  // outlives ns
+  NavierStokes ns(g, bc, FluidProperties{});
   const double kappa = kappa_factor * reference_kappa(1.0, dt);
   for (int d = 0; d < 3; ++d) {
     const auto m = g.face_dims(d);
