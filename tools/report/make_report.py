@@ -10,7 +10,8 @@ output folder:
                      as the paper prints it, leaflet 2 below), run settings (grid, dt, cycles)
     report.csv       one row per case, every column of both tables and the settings
     systole.csv, diastole.csv   the two tables alone
-    waveforms_<case>.png        P_LV, P_Ao and Q over the run
+    waveforms_<case>.png        P_LV, P_Ao and Q over the run (+ the gradient dp(t) when
+                                metrics.yaml carries gradient_series)
     gradient_area_vs_Fd.png     mean gradient and orifice area against F/d
     billow_Eh_vs_Fd.png         billow and E_h against F/d
 Only numpy and matplotlib (Debian's /usr/bin/python3); metrics.yaml is read by the small
@@ -179,7 +180,14 @@ def leaflet_count(cases):
 
 def plot_waveforms(case, path):
     s = case["series"]
-    fig, ax = plt.subplots(figsize=(8, 4.2))
+    g_t = get(case["metrics"], "gradient_series", "t_s", default=[])
+    g_p = get(case["metrics"], "gradient_series", "dp_mmHg", default=[])
+    has_dp = isinstance(g_t, list) and isinstance(g_p, list) and len(g_t) == len(g_p) and len(g_t) > 1
+    if has_dp:
+        fig, (ax, axg) = plt.subplots(2, 1, figsize=(8, 6.4), sharex=True,
+                                      gridspec_kw={"height_ratios": [2, 1], "hspace": 0.45})
+    else:
+        fig, ax = plt.subplots(figsize=(8, 4.2))
     t = s["t_s"]
     ax.plot(t, s["P_LV_mmHg"], label="P_LV (mmHg)", color="tab:red")
     ax.plot(t, s["P_Ao_mmHg"], label="P_Ao (mmHg)", color="tab:blue")
@@ -198,6 +206,20 @@ def plot_waveforms(case, path):
               frameon=False)
     ax.set_title(f"{case['name']}: LV and aortic pressure, outlet flow")
     ax.grid(alpha=0.3)
+    if has_dp:
+        axg.plot(g_t, g_p, color="tab:purple", lw=1.0, label="LVOT - STJ lumen-slice pressure")
+        w = get(case["metrics"], "systole", "mean_gradient_window_s", default=None)
+        mean = get(case["metrics"], "systole", "mean_gradient_mmHg")
+        if isinstance(w, list) and len(w) == 2:
+            axg.axvspan(w[0], w[1], color="tab:purple", alpha=0.1,
+                        label="mean-gradient window (mean %.2f mmHg)" % mean)
+        axg.axhline(0.0, color="0.6", lw=0.6)
+        axg.set_xlabel("t (s)")
+        axg.set_ylabel("gradient (mmHg)")
+        axg.set_title("transvalvular gradient")
+        axg.grid(alpha=0.3)
+        axg.legend(fontsize=8, loc="best")
+        ax.tick_params(labelbottom=True)
     save_fig(fig, path)
 
 
