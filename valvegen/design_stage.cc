@@ -25,10 +25,25 @@ FixedPressureSolver make_solver(const ValveCase& c, const NonlinearSystem& sys) 
   CeresSettings cs;
   cs.tol = c.solver.tol_dyn;
   cs.max_iterations = c.solver.max_iterations;
-  if (auto* d = dynamic_cast<const Equilibrium<DecreasingTension>*>(&sys))
-    return [d, cs](const NonlinearSystem&, std::vector<Vec3>& X) { return ceres_solve(*d, X, cs); };
-  if (auto* e = dynamic_cast<const Equilibrium<ExponentialLaw>*>(&sys))
-    return [e, cs](const NonlinearSystem&, std::vector<Vec3>& X) { return ceres_solve(*e, X, cs); };
+  // Ceres first; where it stalls (seen on the stiff exponential-law relaxed problem: LM stops at
+  // |F| ~ 1e7 dyn after 200 iterations at N = 96) the same solve is redone with Newton from the
+  // same starting state.
+  const NewtonSettings ns = newton_settings(c);
+  auto with_fallback = [cs, ns](auto* typed) -> FixedPressureSolver {
+    return [typed, cs, ns](const NonlinearSystem& s, std::vector<Vec3>& X) {
+      const std::vector<Vec3> X0 = X;
+      NewtonReport r = ceres_solve(*typed, X, cs);
+      if (r.converged) return r;
+      spdlog::warn("ceres did not converge ({}, |F| = {:.3e} dyn); falling back to Newton", r.why, r.residual);
+      X = X0;
+      NewtonReport n = newton_solve(s, X, ns);
+      n.iterations += r.iterations;
+      n.seconds += r.seconds;
+      return n;
+    };
+  };
+  if (auto* d = dynamic_cast<const Equilibrium<DecreasingTension>*>(&sys)) return with_fallback(d);
+  if (auto* e = dynamic_cast<const Equilibrium<ExponentialLaw>*>(&sys)) return with_fallback(e);
   return nullptr;
 }
 
