@@ -123,7 +123,9 @@ void check_orders(const std::vector<int>& ns, bool upper_bound) {
     if (r + 2 == e.size())
       for (double v : o) {
         EXPECT_GE(v, 1.8);
-        if (upper_bound) EXPECT_LE(v, 2.2);
+        if (upper_bound) {
+          EXPECT_LE(v, 2.2);
+        }
       }
   }
 }

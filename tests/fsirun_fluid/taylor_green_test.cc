@@ -113,7 +113,8 @@ void report_and_check(const std::vector<int>& ns, ConvectionScheme scheme, bool 
 // second-order upwind scheme) and the max-norm pressure order is still rising (1.3, 1.75,
 // 1.90 at 128). So this test asserts order >= 1.8 in u (L2, max) and p (L2) only; the
 // 1.8-2.2 window is asserted on the manufactured solution (manufactured_test.cc), whose
-// nonlinear term is not a gradient.
+// nonlinear term is not a gradient, and on Taylor-Green with centred convection
+// (taylor_green_fine_test.cc, measured 2.00).
 #ifndef HV_TG_FINE
 TEST(FluidTaylorGreen, AtLeastSecondOrderInUAndP) {
   report_and_check({16, 32, 64}, ConvectionScheme::kUpwindBiased3, /*u_upper_bound=*/false);
