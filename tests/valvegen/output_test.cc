@@ -126,3 +126,38 @@ INSTANTIATE_TEST_SUITE_P(N96, ValveDirectory,
                          [](const auto& info) { return info.index == 0 ? std::string("c1_8d") : std::string("c1_1d"); });
 
 }  // namespace
+
+namespace {
+// A YAML rigid transform moves every vertex by x -> R x + t and is recorded as the manifest's
+// annulus frame; the geometry checks (computed in the local frame) do not change.
+TEST(ValvegenPlacement, RigidTransformAppliedAndRecorded) {
+  const std::string dir = scratch_dir("place");
+  std::ifstream in(source_root() + "/params/valves/bicuspid_1.8d.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  text.replace(text.find("solver:\n"), 8,
+               "placement:\n  translation_cm: [1.0, -2.0, 3.0]\n  rotation_axis: [0, 0, 1]\n  rotation_deg: 90\nsolver:\n");
+  write_text(dir + "/placed.yaml", text);
+  const std::string a = dir + "/local", b = dir + "/placed";
+  ASSERT_EQ(run_valvegen(source_root() + "/params/valves/bicuspid_1.8d.yaml -o " + a + " --N 96", dir + "/l1").rc, 0);
+  ASSERT_EQ(run_valvegen(dir + "/placed.yaml -o " + b + " --N 96", dir + "/l2").rc, 0);
+  const hv::ValveManifest ma = hv::read_manifest(a + "/valve.yaml"), mb = hv::read_manifest(b + "/valve.yaml");
+  EXPECT_NEAR((mb.frame.centre - Eigen::Vector3d(1, -2, 3)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((mb.frame.normal - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((mb.frame.reference - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-14);  // Rz(90) e_x
+  const auto va = hv::read_vertex_file(a + "/" + ma.name + ".vertex");
+  const auto vb = hv::read_vertex_file(b + "/" + mb.name + ".vertex");
+  ASSERT_EQ(va.size(), vb.size());
+  double worst = 0;
+  for (size_t i = 0; i < va.size(); ++i) {
+    const Eigen::Vector3d x(-va[i].y() + 1.0, va[i].x() - 2.0, va[i].z() + 3.0);
+    worst = std::max(worst, (x - vb[i]).norm());
+  }
+  EXPECT_LT(worst, 1e-12);  // %.14f in the files
+  for (const char* k : {"check_free_edge_arc_length_leaflet0_cm", "check_geometric_height_centre_fibre_leaflet0_cm",
+                        "check_lowest_leaflet_point_above_annulus_plane_cm"})
+    EXPECT_NEAR(ma.summary.at(k), mb.summary.at(k), 1e-11) << k;
+  fs::remove_all(dir);
+}
+}  // namespace
