@@ -20,7 +20,7 @@ static void run(benchmark::State& state, const std::string& method, const std::s
     DesignResult d = solve_design(c);
     benchmark::DoNotOptimize(d.residual);
     state.counters["newton_its"] = d.report.iterations;
-    state.counters["residual_dyn"] = d.residual;
+    if (!(d.residual < 1e-3)) state.SkipWithError("loaded solve did not reach 1e-3 dyn");
   }
 }
 static void BM_LoadedNewtonUmfpack(benchmark::State& s) { run(s, "newton", "umfpack"); }
