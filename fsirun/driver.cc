@@ -18,6 +18,7 @@
 #include "common/params.h"
 #include "common/progress.h"
 #include "common/vtk_xml.h"
+#include "fsirun/aortic_run.h"
 #include "fsirun/damping.h"
 #include "fsirun/navier_stokes.h"
 #include "fsirun/run_config.h"
@@ -150,6 +151,7 @@ int run_fsirun(const DriverOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   // 1. Validate everything before writing anything.
   ParamMap root = ParamMap::load_file(opt.config_path);
+  if (root.has("circulation")) return run_aortic(opt, root, /*resume=*/false);  // aortic_run.h
   RunConfig cfg = read_run_config(root);
   BoxBoundary bc(cfg.grid, cfg.faces);
   NavierStokes ns(cfg.grid, bc, cfg.fluid, cfg.pressure);

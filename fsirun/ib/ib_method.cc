@@ -81,7 +81,8 @@ const StructureRange& IBMethod::structure(const std::string& name) const {
 }
 
 std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInterface& fluid,
-                                                const std::string& base_dir) {
+                                                const std::string& base_dir,
+                                                const hv::RigidTransform* placement) {
   auto ib = std::make_unique<IBMethod>(fluid.grid(), ghost_rules_of(fluid));
   auto list = section.optional_list("structures");
   if (!list) return ib;
@@ -103,6 +104,7 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
       opt.b_circ = item.number("b_circ", 0.0, hv::Range::non_negative());
       opt.b_rad = item.number("b_rad", 0.0, hv::Range::non_negative());
     }
+    if (placement) opt.transform = *placement;
     if (auto tr = item.optional_map("transform")) {
       const auto t = tr->numbers("translation_cm", std::vector<double>{0, 0, 0});
       if (t.size() != 3) tr->fail("translation_cm", "needs 3 numbers", "[x, y, z] in cm");

@@ -76,8 +76,11 @@ class IBMethod {
   // Builds the method from the mapping holding the `structures:` list (reads only that key;
   // the caller calls done() on the enclosing map). Files are read and checked before anything
   // else happens; errors are hv::InputError naming file, line and key.
+  // `placement`, when given, is the transform of every structure without its own
+  // `transform:` (the aortic case's valve mount, fsirun/aortic/valve_mount.h).
   static std::unique_ptr<IBMethod> from_params(hv::ParamMap& structures_section,
-                                               FluidInterface& fluid, const std::string& base_dir);
+                                               FluidInterface& fluid, const std::string& base_dir,
+                                               const hv::RigidTransform* placement = nullptr);
 
   // Adds a structure (vertices placed by opt.transform; target anchors are the placed
   // vertices). Throws std::invalid_argument for an unsupported spring law or missing b.

@@ -1,20 +1,19 @@
-# Aortic case, demo workload (performance.md): 32 x 32 x 64 cells, h = 2 mm, dt = 5e-5 s,
-# the first 0.25 s of the cycle (5,000 steps: the pressure start-up of fsi-spec.md §2.3);
+# Aortic case, demo workload (performance.md): 32 x 32 x 64 cells, h = 2 mm, one whole
+# cycle (0.8 s; systole at the end of the cycle, t in ~[0.5, 0.8] s, so the valve opens),
 # minutes on 2 cores. A straight vessel in a narrow box: inlet opening on the -z face,
-# outlet opening on the +z face (the fluid solver takes openings on any face), the other
-# faces as the reference's (lower faces zero traction, upper faces walls), everything outside
-# the vessel damped (§2.5).
+# outlet opening on the +z face, the other faces as the reference's (lower faces zero
+# traction, upper faces walls), everything outside the vessel damped (§2.5).
 #
 #   aortagen params/vessels/idealized_straight.yaml -o out/vessels/idealized_straight
 #   valvegen params/valves/bicuspid_1.57d.yaml --N 96 -o out/valves/bicuspid_1.57d_N96
-#   fsirun params/fsi/demo.yaml -o out/runs/demo_1.57d
+#   fsirun params/fsi/demo.yaml -o out/runs/demo            # --resume continues a stopped run
 #
-# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h; `structures` the IB
-# method (fsirun/ib/ib_method.h). `checkpoint`, `guards` and `lagrangian_every_steps` are the
-# aortic case's proposal for the driver (not read yet). `circulation`, `vessel` and `valve`
-# are read by fsirun/aortic/ (AorticCaseConfig::from_params), which validates every key
-# (unknown keys are errors, messages name file:line:col and key). The driver does not yet
-# call the aortic case, so these files do not run yet (see fsirun/aortic/aortic_case.h).
+# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h (the faces' openings are
+# replaced by the vessel's rings, fsirun/aortic/aortic_case.h); `structures` the IB method
+# (fsirun/ib/ib_method.h: the valve mount of `valve:` is the transform of every structure
+# without its own); `lagrangian_every_steps`, `checkpoint`, `guards` fsirun/aortic_run.h;
+# `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated, unknown keys are
+# errors naming file:line:col and key).
 
 box:                               # fsirun/run_config.h
   lo_cm: [0.0, 0.0, 0.0]
@@ -42,26 +41,26 @@ faces:                             # fsi-spec.md §2.1; the openings are the ves
 fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3}
 
 time:
-  dt_s: 5.0e-5
-  end_time_s: 0.25              # the start-up: a fraction of a cycle
-  output_every_steps: 100       # fields.vti; the reference's int(1/(dt*600)) where it applies
+  dt_s: 5.0e-5                  # 1e-4 trips the CFL guard at step 4 with the N = 96 valve (measured)
+  end_time_s: 0.8               # one whole cycle
+  output_every_steps: 100       # fields.vti
 
-lagrangian_every_steps: 100       # proposal: lagrangian/*.vtp cadence
+lagrangian_every_steps: 400       # lagrangian/<structure>_NNNNNN.vtp
 
 checkpoint:
-  interval_steps: 1000             # plus on SIGINT/SIGTERM; out/runs/<case>/checkpoints/
+  interval_steps: 1000             # plus on SIGINT/SIGTERM; <run>/checkpoints/
   keep: 3
 
 guards:
   cfl_max: 0.5                     # stop (exit 4) when u dt/h exceeds this
 
 structures:                        # the IB method's list (fsirun/ib/ib_method.h)
-  - name: bicuspid_1.57d           # the manifest's name; its transform comes from `valve:`
+  - name: aortic_no_partition_96   # the manifest's `name:` (valvegen names it by N); its transform comes from `valve:`
                                    # below (fsirun/aortic/valve_mount.h)
     dir: ../../out/valves/bicuspid_1.57d_N96
     manifest: ../../out/valves/bicuspid_1.57d_N96/valve.yaml
     kernel: IB_5
-  - name: bicuspid_1.57d_scaffold
+  - name: aortic_no_partition_96_scaffold
     dir: ../../out/valves/bicuspid_1.57d_N96
     kernel: IB_5
 

@@ -55,12 +55,12 @@ guards:
   cfl_max: 0.5                     # stop (exit 4) when u dt/h exceeds this
 
 structures:                        # the IB method's list (fsirun/ib/ib_method.h)
-  - name: bicuspid_1.57d           # the manifest's name; its transform comes from `valve:`
+  - name: aortic_no_partition_384   # the manifest's `name:` (valvegen names it by N); its transform comes from `valve:`
                                    # below (fsirun/aortic/valve_mount.h)
     dir: ../../out/valves/bicuspid_1.57d_N384
     manifest: ../../out/valves/bicuspid_1.57d_N384/valve.yaml
     kernel: IB_5
-  - name: bicuspid_1.57d_scaffold
+  - name: aortic_no_partition_384_scaffold
     dir: ../../out/valves/bicuspid_1.57d_N384
     kernel: IB_5
 

@@ -1,0 +1,459 @@
+#include "fsirun/aortic_run.h"
+
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "common/atomic_file.h"
+#include "common/cli.h"
+#include "common/errors.h"
+#include "common/logging.h"
+#include "common/manifest.h"
+#include "common/progress.h"
+#include "common/structure_io.h"
+#include "common/units.h"
+#include "common/vtk_xml.h"
+#include "fsirun/aortic/aortic_case.h"
+#include "fsirun/aortic/checkpoint.h"
+#include "fsirun/aortic/series_csv.h"
+#include "fsirun/navier_stokes.h"
+#include "fsirun/run_config.h"
+
+#if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
+#include "fsirun/ib/ib_method.h"
+#define HV_AORTIC_HAVE_IB 1
+#endif
+
+namespace hv::fsi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+struct AorticRunKeys {
+  long lagrangian_every = 0;
+  long checkpoint_every = 0;  // 0: only on a signal
+  long checkpoint_keep = 3;
+  double cfl_max = 0.5;
+};
+
+AorticRunKeys read_run_keys(ParamMap& root) {
+  AorticRunKeys k;
+  k.lagrangian_every = root.integer("lagrangian_every_steps", 0, Range::at_least(0));
+  if (auto c = root.optional_map("checkpoint")) {
+    k.checkpoint_every = c->integer("interval_steps", 0, Range::at_least(0));
+    k.checkpoint_keep = c->integer("keep", 3, Range::at_least(1));
+    c->done();
+  }
+  if (auto g = root.optional_map("guards")) {
+    k.cfl_max = g->number("cfl_max", 0.5, Range::positive());
+    g->done();
+  }
+  return k;
+}
+
+// Cell-centred velocity (average of each cell's two faces per component), cm/s.
+std::vector<double> cell_velocity(const NavierStokes& ns) {
+  const MacGrid& g = ns.grid();
+  const auto& u = ns.velocity();
+  std::vector<double> out(3 * g.n_cells());
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        const size_t c = g.cell_index(i, j, k);
+        const int idx[3] = {i, j, k};
+        for (int d = 0; d < 3; ++d) {
+          int hi[3] = {i, j, k};
+          hi[d] = (g.periodic[d] && idx[d] + 1 == g.n[d]) ? 0 : idx[d] + 1;
+          out[3 * c + d] = 0.5 * (u.c[d][g.face_index(d, i, j, k)] + u.c[d][g.face_index(d, hi[0], hi[1], hi[2])]);
+        }
+      }
+  return out;
+}
+
+// The annulus-plane meter: normal-component face DOFs on the face plane nearest the annulus
+// centre, within the annulus radius. Q = sign * sum u_n h^2 (ml/s).
+struct PlaneMeter {
+  int axis = -1;
+  double sign = 1.0;
+  std::vector<size_t> dofs;
+  double flux(const FaceField& u, double h) const {
+    if (axis < 0) return std::nan("");
+    double q = 0.0;
+    for (size_t i : dofs) q += u.c[axis][i];  // fixed order: deterministic
+    return sign * q * h * h;
+  }
+};
+
+PlaneMeter annulus_meter(const MacGrid& g, const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
+                         double radius) {
+  PlaneMeter m;
+  int a = 0;
+  normal.cwiseAbs().maxCoeff(&a);
+  if (std::abs(std::abs(normal[a]) - 1.0) > 1e-9) return m;  // not axis aligned
+  m.axis = a;
+  m.sign = normal[a] > 0 ? 1.0 : -1.0;
+  const auto dims = g.face_dims(a);
+  const int plane = int(std::lround((centre[a] - g.lo[a]) / g.h));
+  if (plane < 0 || plane >= dims[a]) return PlaneMeter{};
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i) {
+        const int idx[3] = {i, j, k};
+        if (idx[a] != plane) continue;
+        const auto x = g.face_position(a, i, j, k);
+        Eigen::Vector3d r(x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]);
+        r[a] = 0.0;
+        if (r.norm() <= radius) m.dofs.push_back(g.face_index(a, i, j, k));
+      }
+  return m;
+}
+
+void write_fields(const std::string& path, const NavierStokes& ns, const std::vector<uint8_t>& lumen) {
+  const MacGrid& g = ns.grid();
+  vtk::ImageData im;
+  im.origin = {g.lo[0], g.lo[1], g.lo[2]};
+  im.spacing = {g.h, g.h, g.h};
+  im.cells = g.n;
+  im.cell_data.push_back({"p", 1, ns.pressure(), true});     // dyn/cm^2
+  im.cell_data.push_back({"u", 3, cell_velocity(ns), true});  // cm/s
+  im.cell_data.push_back({"lumen", 1, std::vector<double>(lumen.begin(), lumen.end()), true});
+  vtk::write_vti(path, im);
+}
+
+// A .pvd collection that can be saved in a checkpoint and rebuilt on resume.
+struct Frames {
+  std::vector<std::pair<double, std::string>> list;
+  void add(double t, const std::string& f) { list.emplace_back(t, f); }
+  void write(const std::string& pvd) const {
+    vtk::Collection c;
+    for (const auto& [t, f] : list) c.add(t, f);
+    c.write(pvd);
+  }
+  std::string serialize() const {
+    std::ostringstream os;
+    os.precision(17);
+    for (const auto& [t, f] : list) os << t << " " << f << "\n";
+    return os.str();
+  }
+  void deserialize(const std::string& s) {
+    list.clear();
+    std::istringstream is(s);
+    double t;
+    std::string f;
+    while (is >> t >> f) list.emplace_back(t, f);
+  }
+};
+
+std::vector<double> flatten(const FaceField& f) {
+  std::vector<double> v;
+  for (int d = 0; d < 3; ++d) v.insert(v.end(), f.c[d].begin(), f.c[d].end());
+  return v;
+}
+void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& f) {
+  const std::vector<double> v = c.get_doubles(name);
+  size_t n = 0;
+  for (int d = 0; d < 3; ++d) n += f.c[d].size();
+  if (v.size() != n) throw InputError(c.source() + ": entry '" + name + "' has the wrong size for this grid");
+  size_t o = 0;
+  for (int d = 0; d < 3; ++d) {
+    std::copy(v.begin() + long(o), v.begin() + long(o + f.c[d].size()), f.c[d].begin());
+    o += f.c[d].size();
+  }
+}
+
+std::string step_name(long step) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%06ld", step);
+  return b;
+}
+
+}  // namespace
+
+int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  // 1. Validate everything before writing anything.
+  RunConfig cfg = read_run_config(root);  // box, faces (checked, replaced by the vessel's), fluid, time
+  const AorticRunKeys keys = read_run_keys(root);
+  const aortic::AorticCaseConfig acfg = aortic::AorticCaseConfig::from_params(root);
+  aortic::AorticCase ac(acfg, cfg.grid, cfg.dt, cfg.fluid.rho);
+  BoxBoundary bc(cfg.grid, ac.face_conditions());
+  NavierStokes ns(cfg.grid, bc, cfg.fluid, cfg.pressure);
+  DampingField kappa = ac.damping();
+  for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+  ns.state().p.assign(cfg.grid.n_cells(), 0.0);
+  std::string valve_name;
+  std::string valve_dir, scaffold_name;
+  if (acfg.valve) {
+    const ValveManifest vm = read_manifest(acfg.valve->manifest);
+    valve_name = vm.name;
+    scaffold_name = vm.scaffold_name;
+    valve_dir = acfg.valve->dir;
+  }
+#ifdef HV_AORTIC_HAVE_IB
+  std::unique_ptr<ib::IBMethod> ib;
+  if (cfg.has_structures) {
+    const auto mount = ac.valve_mount();
+    ib = ib::IBMethod::from_params(root, ns, cfg.base_dir, mount ? &mount->T : nullptr);
+  }
+#else
+  if (cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
+#endif
+  root.done();
+  const std::string resolved = root.resolved_yaml();
+  if (opt.print_config) {
+    std::cout << "# " << version_string() << "\n" << resolved << "\n";
+    return kExitOk;
+  }
+  if (opt.out_dir.empty()) throw InputError("fsirun: -o DIR is required");
+  const std::string ckdir = opt.out_dir + "/checkpoints";
+  std::optional<aortic::Checkpoint> ck;
+  if (resume) {
+    std::vector<std::string> skipped;
+    const auto last = aortic::latest_checkpoint(ckdir, &skipped);
+    for (const auto& s : skipped) std::cerr << "fsirun: skipping damaged checkpoint: " << s << "\n";
+    if (!last) throw InputError(ckdir + ": --resume: no valid checkpoint in this folder");
+    ck = aortic::Checkpoint::read(*last);  // refuses a damaged file (InputError)
+    if (ck->get_string("run/config") != resolved)
+      throw InputError(*last + ": --resume: the checkpoint was written by another run configuration");
+  }
+
+  // 2. Echo and create the output.
+  make_directories(opt.out_dir + "/fields");
+  make_directories(opt.out_dir + "/lagrangian");
+  make_directories(ckdir);
+  setup_logging(opt.out_dir + "/run.log", opt.verbose);
+  spdlog::info("{} - fsirun {} (aortic case{})", version_string(), opt.config_path, resume ? ", resumed" : "");
+  spdlog::info("resolved configuration:\n{}", resolved);
+  write_file_atomic(opt.out_dir + "/config.yaml", "# " + std::string(version_string()) + "\n" + resolved + "\n");
+  const double cycle = acfg.circulation.cycle_s;
+  write_file_atomic(opt.out_dir + "/run_info.yaml",
+                    ac.run_info_yaml(cfg.output_every, double(cfg.steps) * cfg.dt / cycle, valve_name));
+  const size_t cells = cfg.grid.n_cells();
+  spdlog::info("grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps ({:.3f} cycles of {} s), {} threads",
+               cfg.grid.n[0], cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps,
+               double(cfg.steps) * cfg.dt / cycle, cycle, omp_get_max_threads());
+  const std::vector<uint8_t> lumen = ac.lumen();
+  const auto& vm = ac.vessel().manifest;
+  const double annulus_r = 0.5 * (vm.annulus_diameter_cm > 0 ? vm.annulus_diameter_cm : 2.5);
+  const PlaneMeter meter = annulus_meter(cfg.grid, vm.annulus_frame.origin, vm.annulus_frame.normal, annulus_r);
+  spdlog::info("Q_valve meter: {} face DOFs on the annulus plane (r = {} cm){}", meter.dofs.size(), annulus_r,
+               meter.axis < 0 ? " - annulus normal not axis aligned: Q_valve = NaN" : "");
+
+  // Lagrangian output: points in .vertex order, springs as lines (valve structures).
+  std::vector<std::vector<std::array<long, 2>>> lines;
+#ifdef HV_AORTIC_HAVE_IB
+  if (ib)
+    for (const auto& r : ib->structures()) {
+      std::vector<std::array<long, 2>> l;
+      const std::string sp = valve_dir + "/" + r.name + ".spring";
+      if (!valve_dir.empty() && (r.name == valve_name || r.name == scaffold_name) && fs::exists(sp))
+        for (const auto& s : read_spring_file(sp, long(r.size()))) l.push_back({s.i, s.j});
+      lines.push_back(std::move(l));
+    }
+#endif
+
+  // 3. State: fresh or from the checkpoint.
+  std::vector<std::string> extra;
+  Frames fields, lagr;
+  std::optional<aortic::SeriesCsv> series;
+  if (ck) {
+    auto& s = ns.state();
+    unflatten(*ck, "fluid/u", s.u);
+    unflatten(*ck, "fluid/h_prev", s.h_prev);
+    ck->get_doubles_into("fluid/p", s.p.data(), s.p.size());
+    s.t = ck->get_double("fluid/t");
+    s.step = long(ck->get_int("fluid/step"));
+    ac.load(*ck);
+    fields.deserialize(ck->get_string("out/fields"));
+    lagr.deserialize(ck->get_string("out/lagrangian"));
+#ifdef HV_AORTIC_HAVE_IB
+    if (ib) {
+      const std::vector<double> X = ck->get_doubles("ib/X");
+      auto& P = ib->positions();
+      if (X.size() != 3 * P.size()) throw InputError(ck->source() + ": marker count differs from this run");
+      for (size_t i = 0; i < P.size(); ++i) P[i] = Eigen::Vector3d(X[3 * i], X[3 * i + 1], X[3 * i + 2]);
+      ib->initialize(ns);
+    }
+#endif
+    series.emplace(aortic::SeriesCsv::resume(opt.out_dir + "/series.csv", extra,
+                                             acfg.circulation.series_interval_steps, s.t));
+    const long rows = long(ck->get_int("out/series_rows"));
+    if (series->rows_written() != rows)
+      throw InputError(opt.out_dir + "/series.csv: " + std::to_string(series->rows_written()) +
+                       " rows up to the checkpoint, the checkpoint recorded " + std::to_string(rows));
+    spdlog::info("resumed from {} at step {} (t = {} s)", ck->source(), s.step, s.t);
+  } else {
+    series.emplace(opt.out_dir + "/series.csv", extra, acfg.circulation.series_interval_steps);
+  }
+
+  double output_s = 0.0;
+  auto output_fields = [&]() {
+    const auto t0 = Clock::now();
+    const std::string name = "fields/fields_" + step_name(ns.state().step) + ".vti";
+    write_fields(opt.out_dir + "/" + name, ns, lumen);
+    fields.add(ns.time(), name);
+    fields.write(opt.out_dir + "/fields.pvd");
+    output_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  auto output_lagrangian = [&]() {
+#ifdef HV_AORTIC_HAVE_IB
+    if (!ib) return;
+    const auto t0 = Clock::now();
+    for (size_t si = 0; si < ib->structures().size(); ++si) {
+      const auto& r = ib->structures()[si];
+      vtk::PolyData pd;
+      pd.points.assign(ib->positions().begin() + long(r.begin), ib->positions().begin() + long(r.end));
+      pd.lines = lines[si];
+      std::vector<double> U;
+      for (size_t k = r.begin; k < r.end; ++k)
+        for (int e = 0; e < 3; ++e) U.push_back(ib->velocities()[k][e]);
+      pd.point_data.push_back({"U_cm_per_s", 3, std::move(U), true});
+      const std::string name = "lagrangian/" + r.name + "_" + step_name(ns.state().step) + ".vtp";
+      vtk::write_vtp(opt.out_dir + "/" + name, pd);
+      lagr.add(ns.time(), name);
+    }
+    lagr.write(opt.out_dir + "/lagrangian.pvd");
+    output_s += std::chrono::duration<double>(Clock::now() - t0).count();
+#endif
+  };
+  std::vector<std::string> written_ckpts;
+  auto write_checkpoint = [&]() {
+    aortic::Checkpoint c;
+    const auto& s = ns.state();
+    c.put_string("run/config", resolved);
+    c.put_doubles("fluid/u", flatten(s.u));
+    c.put_doubles("fluid/h_prev", flatten(s.h_prev));
+    c.put_doubles("fluid/p", s.p);
+    c.put_double("fluid/t", s.t);
+    c.put_int("fluid/step", s.step);
+    // The damping field's backflow part is rebuilt from u and the stored fluxes every step.
+    ac.save(c);
+#ifdef HV_AORTIC_HAVE_IB
+    if (ib) {
+      std::vector<double> X, U;
+      for (const auto& x : ib->positions()) X.insert(X.end(), {x[0], x[1], x[2]});
+      for (const auto& u : ib->velocities()) U.insert(U.end(), {u[0], u[1], u[2]});
+      c.put_doubles("ib/X", X);
+      c.put_doubles("ib/U", U);
+    }
+#endif
+    c.put_string("out/fields", fields.serialize());
+    c.put_string("out/lagrangian", lagr.serialize());
+    series->sync();
+    c.put_int("out/series_rows", series->rows_written());
+    const std::string path = aortic::checkpoint_path(ckdir, s.step);
+    c.write(path);
+    written_ckpts.push_back(path);
+    while (long(written_ckpts.size()) > keys.checkpoint_keep) {
+      std::error_code ec;
+      fs::remove(written_ckpts.front(), ec);
+      written_ckpts.erase(written_ckpts.begin());
+    }
+    spdlog::info("checkpoint {} (step {}, t = {} s)", path, s.step, s.t);
+  };
+
+  // 4. Time stepping.
+  g_stop_signal = 0;
+  auto old_int = std::signal(SIGINT, on_stop_signal);
+  auto old_term = std::signal(SIGTERM, on_stop_signal);
+  struct Restore {
+    decltype(old_int) a, b;
+    ~Restore() {
+      std::signal(SIGINT, a);
+      std::signal(SIGTERM, b);
+    }
+  } restore{old_int, old_term};
+
+  if (!ck) {
+    output_fields();
+    output_lagrangian();
+  }
+  const auto t_start = Clock::now();
+  const long step0 = ns.state().step;
+  Progress progress("fsirun", double(cfg.steps), "steps");
+  const double h = cfg.grid.h;
+  while (ns.state().step < cfg.steps) {
+    const long n = ns.state().step;
+    const double t_n = ns.time();
+    ac.begin_step(t_n);
+    ns.boundary().set_opening_pressure(ac.inlet_face(), 0, ac.inlet_pressure());
+    ns.boundary().set_opening_pressure(ac.outlet_face(), 0, ac.outlet_pressure());
+    if (ac.backflow_dofs() > 0) {
+      ac.update_backflow_damping(ns.velocity(), kappa);
+      for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+    }
+#ifdef HV_AORTIC_HAVE_IB
+    if (ib)
+      ib->step(ns, cfg.dt);  // GuardError when a marker leaves the box
+    else
+      ns.advance(cfg.dt);
+#else
+    ns.advance(cfg.dt);
+#endif
+    // Guards (before anything of this step is written).
+    const double umax = ns.max_velocity();
+    if (!std::isfinite(umax))
+      throw GuardError("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
+                       std::to_string(ns.time()) + " s)");
+    const double cfl = umax * cfg.dt / h;
+    if (cfl > keys.cfl_max)
+      throw GuardError("run guard: CFL " + std::to_string(cfl) + " > cfl_max " + std::to_string(keys.cfl_max) +
+                       " at step " + std::to_string(n + 1) + " (max |u| " + std::to_string(umax) + " cm/s)");
+    const double q_in = -ns.face_flux(ac.inlet_face(), 0);
+    const double q_out = ns.face_flux(ac.outlet_face(), 0);
+    const double q_valve = meter.flux(ns.velocity(), h);
+    ac.after_step(t_n, q_in, q_out, q_valve);
+    const long m = n + 1;
+    if (series->due(m)) series->append(ac.series_row());
+    if ((cfg.output_every > 0 && m % cfg.output_every == 0) || m == cfg.steps) output_fields();
+    if ((keys.lagrangian_every > 0 && m % keys.lagrangian_every == 0) || m == cfg.steps) output_lagrangian();
+    if (keys.checkpoint_every > 0 && m % keys.checkpoint_every == 0) write_checkpoint();
+    if (m % 16 == 0 || m == cfg.steps) {
+      const auto row = ac.series_row();
+      char status[200];
+      std::snprintf(status, sizeof status,
+                    "t %.5f s, cycle %.3f, P_LV %.1f mmHg, P_Ao %.1f mmHg, Q_out %.1f ml/s, Q_valve %.1f ml/s, CFL %.3f",
+                    row[0], std::fmod(row[0], cycle) / cycle, row[1], row[2], row[5], row[6], cfl);
+      progress.update(double(m), status);
+    }
+    if (g_stop_signal) {
+      spdlog::warn("signal {} at step {}: writing a checkpoint and stopping", int(g_stop_signal), m);
+      if (!(keys.checkpoint_every > 0 && m % keys.checkpoint_every == 0)) write_checkpoint();
+      return 128 + int(g_stop_signal);
+    }
+  }
+  const double total_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  progress.finish();
+  series->sync();
+  const long steps = ns.state().step - step0;
+  spdlog::info("{} steps in {:.2f} s: {:.2f} ms/step, {:.1f} ns per cell-step (output {:.2f} s)", steps, total_s,
+               1e3 * total_s / std::max(1L, steps), 1e9 * total_s / (double(cells) * std::max(1L, steps)),
+               output_s);
+#ifdef HV_AORTIC_HAVE_IB
+  if (ib) spdlog::info("{}", ib->timing_table());
+#endif
+  return kExitOk;
+}
+
+int run_aortic_resume(const DriverOptions& opt) {
+  ParamMap root = ParamMap::load_file(opt.config_path);
+  if (!root.has("circulation"))
+    throw InputError(opt.config_path + ": --resume needs an aortic run file (a `circulation:` section)");
+  return run_aortic(opt, root, true);
+}
+
+}  // namespace hv::fsi
