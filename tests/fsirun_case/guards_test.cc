@@ -1,0 +1,51 @@
+// Run guards of the aortic run (issue 6): CFL above guards.cfl_max and a marker leaving the
+// box stop the run with a clear message and exit 4, leaving the last checkpoint valid and
+// series.csv complete up to the last good step.
+#include <algorithm>
+
+#include "fsirun/aortic/checkpoint.h"
+#include "tests/fsirun_case/case_fixture.h"
+
+using namespace hv_case_test;
+
+TEST(FsirunCaseGuards, CflAboveBoundExits4WithOutputsIntact) {
+  const std::string dir = temp_dir("cfl");
+  // Any CFL above 4e-3 trips within the first 0.01 s (the start-up flow, mostly the leak
+  // through the damped wall); checkpoints every 2 steps.
+  const std::string yaml = write_case(dir, 600, 2, 4e-3);
+  const std::string r = dir + "/r";
+  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
+  const std::string log = slurp(dir + "/r.log");
+  EXPECT_NE(log.find("run guard: CFL"), std::string::npos) << log;
+  std::vector<std::string> skipped;
+  const auto last = hv::fsi::aortic::latest_checkpoint(r + "/checkpoints", &skipped);
+  ASSERT_TRUE(last.has_value());
+  EXPECT_TRUE(skipped.empty());
+  const auto c = hv::fsi::aortic::Checkpoint::read(*last);
+  const long ck_step = long(c.get_int("fluid/step"));
+  // series.csv holds every step before the tripping one (header + rows).
+  const std::string s = slurp(r + "/series.csv");
+  const long rows = long(std::count(s.begin(), s.end(), '\n')) - 1;
+  EXPECT_GE(rows, ck_step);
+  EXPECT_LT(rows, 600);
+  EXPECT_NE(log.find("at step " + std::to_string(rows + 1)), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(r + "/config.yaml"));
+  EXPECT_TRUE(fs::exists(r + "/fields.pvd"));
+  fs::remove_all(dir);
+}
+
+TEST(FsirunCaseGuards, MarkerLeavingTheBoxExits4) {
+  const std::string dir = temp_dir("marker");
+  // Two free markers just inside the inlet and outlet openings: the flow through the
+  // vessel carries one of them out of the box.
+  fs::create_directories(dir + "/probe");
+  std::ofstream(dir + "/probe/probe.vertex") << "2\n3.2 3.2 0.02\n3.2 3.2 12.78\n";
+  const std::string yaml = write_case(dir, 3000, 500, 0.5,
+                                      "structures:\n  - {name: probe, dir: probe, kernel: IB_4}\n");
+  const std::string r = dir + "/r";
+  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
+  const std::string log = slurp(dir + "/r.log");
+  EXPECT_NE(log.find("probe"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(r + "/series.csv"));
+  fs::remove_all(dir);
+}
