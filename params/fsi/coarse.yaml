@@ -47,7 +47,7 @@ time:
 lagrangian_every_steps: 83       # proposal: lagrangian/*.vtp cadence
 
 checkpoint:
-  interval_steps: 4000             # plus on SIGINT/SIGTERM; out/runs/<case>/checkpoints/
+  interval_steps: 1000             # plus on SIGINT/SIGTERM; <run>/checkpoints/
   keep: 3
 
 guards:
