@@ -22,7 +22,7 @@ struct NewtonSettings {
   int max_halvings = 20;
   int extra_iterations = 2;
   // Sparse LU of J: "umfpack" (SuiteSparse, when built with it) or "sparselu" (Eigen::SparseLU).
-  std::string linear_solver = "umfpack";
+  std::string linear_solver = "sparselu";
 };
 
 // Whether this build has UMFPACK.

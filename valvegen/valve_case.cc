@@ -58,7 +58,7 @@ ValveCase load_valve_case(const std::string& path, int N_override) {
 
   if (auto s = root.optional_map("solver")) {
     c.solver.method = s->choice("method", "newton", {"newton", "ceres"});
-    c.solver.linear_solver = s->choice("linear_solver", "umfpack", {"umfpack", "sparselu"});
+    c.solver.linear_solver = s->choice("linear_solver", "sparselu", {"sparselu", "umfpack"});
     c.solver.tol_dyn = s->number("tol_dyn", 1e-3, Range::positive());
     c.solver.max_iterations = int(s->integer("max_iterations", 200, Range::closed(1, 1e6)));
     c.solver.max_halvings = int(s->integer("max_halvings", 20, Range::closed(0, 60)));

@@ -17,7 +17,7 @@ namespace hv::valvegen {
 
 struct SolverConfig {
   std::string method = "newton";    // newton | ceres
-  std::string linear_solver = "umfpack";  // Newton's sparse LU: umfpack | sparselu
+  std::string linear_solver = "sparselu";  // Newton sparse LU: sparselu | umfpack
   double tol_dyn = 1e-3;            // on ||F||_2 (§2.4)
   int max_iterations = 200;         // Newton its per pressure value
   int max_halvings = 20;

@@ -29,5 +29,5 @@ free_edge:
   respacing_tol: 1.0e-10
 solver:
   method: newton             # newton (§2.4 with sparse LU) | ceres
-  linear_solver: umfpack     # umfpack | sparselu (Eigen::SparseLU)
+  linear_solver: sparselu    # sparselu (Eigen::SparseLU, least CPU time measured) | umfpack
   tol_dyn: 1.0e-3

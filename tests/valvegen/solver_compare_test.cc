@@ -26,10 +26,10 @@ TEST(ValvegenCeres, SameLoadedEquilibriumAsNewton) {
   const auto rn = solve_with_continuation(sys, Xn, cs, ns, "newton");
   const double cpu_newton = cpu() - c0;
   NewtonSettings ns_slu = ns;
-  ns_slu.linear_solver = "sparselu";
+  ns_slu.linear_solver = "umfpack";
   std::vector<Vec3> Xl = m.X;
   c0 = cpu();
-  const auto rl = solve_with_continuation(sys, Xl, cs, ns_slu, "newton-sparselu");
+  const auto rl = solve_with_continuation(sys, Xl, cs, ns_slu, "newton-umfpack");
   const double cpu_slu = cpu() - c0;
   ASSERT_TRUE(rl.converged);
   ASSERT_TRUE(rn.converged);
@@ -47,7 +47,7 @@ TEST(ValvegenCeres, SameLoadedEquilibriumAsNewton) {
   for (size_t i = 0; i < Xn.size(); ++i) diff = std::max(diff, (Xn[i] - Xc[i]).norm());
   // Both meet ||F|| < 1e-3 dyn; the stiffness is ~1e4-1e6 dyn/cm, so positions agree to << 1e-6 cm.
   EXPECT_LT(diff, 1e-6);
-  std::printf("N=96 1.57d: newton/%s %d its %.3f s wall %.3f s cpu; newton/sparselu %d its %.3f s wall %.3f s cpu; "
+  std::printf("N=96 1.57d: newton/%s %d its %.3f s wall %.3f s cpu; newton/umfpack %d its %.3f s wall %.3f s cpu; "
               "ceres (SPARSE_NORMAL_CHOLESKY) %d its %.3f s wall %.3f s cpu; max |dX| %.3e cm\n",
               ns.linear_solver.c_str(), rn.iterations, rn.seconds, cpu_newton, rl.iterations, rl.seconds, cpu_slu,
               rc.iterations, rc.seconds, cpu_ceres, diff);
