@@ -19,7 +19,10 @@ std::string ck(const std::string& run, long step) { return hv::fsi::aortic::chec
 
 TEST(FsirunCaseRestart, StoppedAndResumedEqualsUninterruptedBitForBit) {
   const std::string dir = temp_dir("restart");
-  const std::string yaml = write_case(dir, kSteps, 100);
+  // Three free markers in the lumen: the IB state (X, U) is part of the checkpoint.
+  fs::create_directories(dir + "/probe");
+  std::ofstream(dir + "/probe/probe.vertex") << "3\n3.2 3.2 6.0\n3.0 3.3 4.0\n3.5 3.1 8.0\n";
+  const std::string yaml = write_case(dir, kSteps, 100, 0.5, "structures:\n  - {name: probe, dir: probe, kernel: IB_4}\n");
   const std::string a = dir + "/a", b = dir + "/b";
   ASSERT_EQ(run(fsirun_exe() + " " + yaml + " -o " + a + " --threads 2 > " + dir + "/a.log 2>&1"), 0) << slurp(dir + "/a.log");
   ASSERT_TRUE(fs::exists(ck(a, 300)));
@@ -34,6 +37,12 @@ TEST(FsirunCaseRestart, StoppedAndResumedEqualsUninterruptedBitForBit) {
   EXPECT_TRUE(ca == cb) << "final checkpoints differ";
   EXPECT_EQ(slurp(a + "/series.csv"), slurp(b + "/series.csv"));
   EXPECT_EQ(slurp(a + "/fields/fields_000300.vti"), slurp(b + "/fields/fields_000300.vti"));
+  ASSERT_TRUE(fs::exists(a + "/lagrangian/probe_000300.vtp"));
+  ASSERT_TRUE(fs::exists(a + "/fields/fields_000300.vti"));
+  EXPECT_NE(slurp(a + "/lagrangian/probe_000000.vtp"), slurp(a + "/lagrangian/probe_000300.vtp"));  // markers moved
+  EXPECT_EQ(slurp(a + "/lagrangian/probe_000300.vtp"), slurp(b + "/lagrangian/probe_000300.vtp"));
+  EXPECT_EQ(slurp(a + "/lagrangian.pvd"), slurp(b + "/lagrangian.pvd"));
+  EXPECT_EQ(slurp(a + "/fields.pvd"), slurp(b + "/fields.pvd"));
   // series.csv: header + one row per step, the contract columns first.
   const std::string s = slurp(a + "/series.csv");
   EXPECT_EQ(s.rfind("t_s,P_LV_mmHg,P_Ao_mmHg,P_Wk_mmHg,Q_inlet_ml_per_s,Q_outlet_ml_per_s,Q_valve_ml_per_s", 0), 0u);
