@@ -48,6 +48,7 @@ struct AorticRunKeys {
   long checkpoint_every = 0;  // 0: only on a signal
   long checkpoint_keep = 3;
   double cfl_max = 0.5;
+  double closed_valve_wall_cm = 0.0;  // > 0: a damped disc of this thickness at the annulus
 };
 
 AorticRunKeys read_run_keys(ParamMap& root) {
@@ -57,6 +58,12 @@ AorticRunKeys read_run_keys(ParamMap& root) {
     k.checkpoint_every = c->integer("interval_steps", 0, Range::at_least(0));
     k.checkpoint_keep = c->integer("keep", 3, Range::at_least(1));
     c->done();
+  }
+  // Leak measurement: the leaflets replaced by a damped wall (kappa0 = 0.25 rho/dt on every
+  // DOF within thickness/2 of the annulus plane and inside the annulus radius + h).
+  if (auto w = root.optional_map("closed_valve_wall")) {
+    k.closed_valve_wall_cm = w->number("thickness_cm", Range::positive());
+    w->done();
   }
   if (auto g = root.optional_map("guards")) {
     k.cfl_max = g->number("cfl_max", 0.5, Range::positive());
@@ -134,14 +141,24 @@ void write_fields(const std::string& path, const NavierStokes& ns, const std::ve
   vtk::write_vti(path, im);
 }
 
-// A .pvd collection that can be saved in a checkpoint and rebuilt on resume.
+// A .pvd collection that can be saved in a checkpoint and rebuilt on resume. Files at the
+// same time are numbered as parts 0, 1, ... (one per structure) so ParaView shows them all.
 struct Frames {
   std::vector<std::pair<double, std::string>> list;
   void add(double t, const std::string& f) { list.emplace_back(t, f); }
   void write(const std::string& pvd) const {
-    vtk::Collection c;
-    for (const auto& [t, f] : list) c.add(t, f);
-    c.write(pvd);
+    std::ostringstream os;
+    os.precision(17);
+    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+       << "  <Collection>\n";
+    int part = 0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      part = (i > 0 && list[i].first == list[i - 1].first) ? part + 1 : 0;
+      os << "    <DataSet timestep=\"" << list[i].first << "\" group=\"\" part=\"" << part << "\" file=\""
+         << list[i].second << "\"/>\n";
+    }
+    os << "  </Collection>\n</VTKFile>\n";
+    write_file_atomic(pvd, os.str());
   }
   std::string serialize() const {
     std::ostringstream os;
@@ -194,6 +211,25 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   NavierStokes ns(cfg.grid, bc, cfg.fluid, cfg.pressure);
   DampingField kappa = ac.damping();
   for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+  if (keys.closed_valve_wall_cm > 0) {
+    const auto& vm = ac.vessel().manifest;
+    const Eigen::Vector3d c = vm.annulus_frame.origin, nrm = vm.annulus_frame.normal.normalized();
+    const double r = 0.5 * vm.annulus_diameter_cm + cfg.grid.h, k0 = 0.25 * cfg.fluid.rho / cfg.dt;
+    for (int d = 0; d < 3; ++d) {
+      const auto m = cfg.grid.face_dims(d);
+      for (int kk = 0; kk < m[2]; ++kk)
+        for (int j = 0; j < m[1]; ++j)
+          for (int i = 0; i < m[0]; ++i) {
+            const Eigen::Vector3d x = cfg.grid.face_position(d, i, j, kk) - c;
+            const double a = x.dot(nrm);
+            if (std::abs(a) <= 0.5 * keys.closed_valve_wall_cm && (x - a * nrm).norm() <= r) {
+              double& kv = kappa[d][cfg.grid.face_index(d, i, j, kk)];
+              kv = std::max(kv, k0);
+            }
+          }
+    }
+    for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+  }
   ns.state().p.assign(cfg.grid.n_cells(), 0.0);
   std::string valve_name;
   std::string valve_dir, scaffold_name;
