@@ -192,6 +192,16 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
   }
 }
 
+// True when every value is finite: x * 0 is NaN exactly for NaN and +-inf, and a NaN
+// survives the sum (NaN-ignoring max reductions do not catch it).
+bool all_finite(const FaceField& u, const CellField& p) {
+  double z = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (double v : u.c[d]) z += v * 0.0;
+  for (double v : p) z += v * 0.0;
+  return z == 0.0;
+}
+
 std::string step_name(long step) {
   char b[32];
   std::snprintf(b, sizeof b, "%06ld", step);
@@ -442,7 +452,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
 #endif
     // Guards (before anything of this step is written).
     const double umax = ns.max_velocity();
-    if (!std::isfinite(umax))
+    if (!std::isfinite(umax) || !all_finite(ns.velocity(), ns.pressure()))
       throw GuardError("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
                        std::to_string(ns.time()) + " s)");
     const double cfl = umax * cfg.dt / h;

@@ -49,3 +49,23 @@ TEST(FsirunCaseGuards, MarkerLeavingTheBoxExits4) {
   EXPECT_TRUE(fs::exists(r + "/series.csv"));
   fs::remove_all(dir);
 }
+
+TEST(FsirunCaseGuards, NonFiniteStateExits4) {
+  const std::string dir = temp_dir("nan");
+  // dt = 0.02 s (viscous number 0.005, allowed) with the CFL guard off: the explicit
+  // convection blows up to inf/NaN within 400 steps.
+  std::string yaml = write_case(dir, 400, 50, 1e300);
+  std::string text = slurp(yaml);
+  const std::string from = "dt_s: 1.0e-4", to = "dt_s: 2.0e-2";
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(yaml) << text;
+  const std::string r = dir + "/r";
+  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
+  const std::string log = slurp(dir + "/r.log");
+  EXPECT_NE(log.find("run guard: non-finite"), std::string::npos) << log;
+  // every series row written is finite (the guard runs before the row is appended)
+  const std::string s = slurp(r + "/series.csv");
+  EXPECT_EQ(s.find("nan"), std::string::npos);
+  EXPECT_EQ(s.find("inf"), std::string::npos);
+  fs::remove_all(dir);
+}
