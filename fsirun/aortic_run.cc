@@ -489,6 +489,15 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   spdlog::info("{} steps in {:.2f} s: {:.2f} ms/step, {:.1f} ns per cell-step (output {:.2f} s)", steps, total_s,
                1e3 * total_s / std::max(1L, steps), 1e9 * total_s / (double(cells) * std::max(1L, steps)),
                output_s);
+  {
+    // Fluid stages in ns per cell-step (NavierStokes::times(), summed over this process's steps).
+    const StageTimes& t = ns.times();
+    const double per = 1e9 / (double(cells) * double(std::max(1L, t.steps)));
+    spdlog::info("fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, convection {:.1f}, viscous+update {:.1f}, "
+                 "divergence {:.1f}, pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
+                 t.steps, t.ghosts * per, t.convection * per, t.viscous * per, t.divergence * per, t.pressure * per,
+                 t.projection * per, t.total() * per, 1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
+  }
 #ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());
 #endif
