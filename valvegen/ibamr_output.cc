@@ -24,7 +24,7 @@ Spring make_spring(int a, int b, double kappa, double rest, int fn, bool flag) {
   s.kappa = kappa;
   s.rest = rest;
   s.fn = fn;
-  s.comment = flag ? "1" : "0";
+  s.comment.assign(1, flag ? '1' : '0');  // assign(count, char): GCC 12 -Wrestrict false positive on literals
   return s;
 }
 }  // namespace

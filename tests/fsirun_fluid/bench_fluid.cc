@@ -16,7 +16,7 @@ namespace {
 
 Opening circle(double c0, double c1, double r, double p) {
   Opening o;
-  o.name = "o";
+  o.name.assign(1, 'o');
   o.pressure = p;
   for (int i = 0; i < 64; ++i) {
     const double t = 2 * M_PI * i / 64;

@@ -58,7 +58,9 @@ TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out)) << b.what;
     // file:line:col (the line number is a positive integer)
     const auto p = r.out.find(file + ":");
-    if (p != std::string::npos) EXPECT_TRUE(std::isdigit(r.out[p + file.size() + 1])) << r.out;
+    if (p != std::string::npos) {
+      EXPECT_TRUE(std::isdigit(r.out[p + file.size() + 1])) << r.out;
+    }
   }
   // Nothing else appeared next to the outputs (no temporary directories left).
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
