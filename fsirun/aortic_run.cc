@@ -255,8 +255,35 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     const auto mount = ac.valve_mount();
     ib = ib::IBMethod::from_params(root, ns, cfg.base_dir, mount ? &mount->T : nullptr);
   }
+  // vessel.wall: targets - the reference's wall model: layered target points on the vessel
+  // surface, a structure "vessel_wall" after the listed ones.
+  if (acfg.vessel.wall == "targets") {
+    if (!ib) ib = std::make_unique<ib::IBMethod>(cfg.grid, ib::ghost_rules_of(ns));
+    ib::StructureOptions so;
+    so.name = "vessel_wall";
+    so.kernel = ib::Kernel::kIB5;
+    // Points within h/2 of a bounded box face are left out (the face conditions hold the
+    // fluid there, and the IB refuses markers on or beyond the box).
+    const Structure all = aortic::wall_targets(ac.vessel().wall, acfg.vessel, so.name);
+    Structure kept;
+    kept.name = all.name;
+    const auto lo = cfg.grid.lo, hi = cfg.grid.hi();
+    for (const auto& tg : all.targets) {
+      const Eigen::Vector3d x = all.vertices[size_t(tg.idx)];
+      bool inside = true;
+      for (int e = 0; e < 3; ++e)
+        if (!cfg.grid.periodic[e] && (x[e] < lo[e] + 0.5 * cfg.grid.h || x[e] > hi[e] - 0.5 * cfg.grid.h)) inside = false;
+      if (!inside) continue;
+      kept.vertices.push_back(x);
+      auto t2 = tg;
+      t2.idx = int(kept.vertices.size() - 1);
+      kept.targets.push_back(t2);
+    }
+    ib->add_structure(kept, so);
+  }
 #else
   if (cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
+  if (acfg.vessel.wall == "targets") throw InputError("vessel.wall: targets needs the IB method");
 #endif
   root.done();
   const std::string resolved = root.resolved_yaml();
