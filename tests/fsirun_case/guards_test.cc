@@ -69,3 +69,33 @@ TEST(FsirunCaseGuards, NonFiniteStateExits4) {
   EXPECT_EQ(s.find("inf"), std::string::npos);
   fs::remove_all(dir);
 }
+
+// The wall models (issue 6, "a damped vessel holds"): in the first 0.005 s the start-up
+// pressure (P_LV ~ 15-21 mmHg inside, 0 on the lower box faces) drives flow out through the
+// vessel wall. With the damping-only wall that leak is ~126 ml/s at the inlet (h = 4 mm,
+// dt = 1e-4 s, measured); layered target points (the reference's wall) hold it to a few ml/s.
+TEST(FsirunCaseGuards, WallTargetsHoldTheVesselBetterThanDamping) {
+  const std::string dir = temp_dir("wall");
+  auto q_inlet_at = [&](const std::string& name, const std::string& vessel_extra) {
+    std::string yaml = write_case(dir, 50, 0, 0.5);
+    std::string text = slurp(yaml);
+    const std::string from = "mask: flood_fill}";
+    text.replace(text.find(from), from.size(), "mask: flood_fill" + vessel_extra + "}");
+    std::ofstream(yaml) << text;
+    const std::string r = dir + "/" + name;
+    EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/" + name + ".log 2>&1"), 0)
+        << slurp(dir + "/" + name + ".log");
+    std::ifstream f(r + "/series.csv");
+    std::string line, last;
+    while (std::getline(f, line)) last = line;
+    std::stringstream ss(last);
+    std::string v;
+    for (int c = 0; c < 5; ++c) std::getline(ss, v, ',');  // Q_inlet_ml_per_s is column 5
+    return std::stod(v);
+  };
+  const double q_damped = q_inlet_at("damped", "");
+  const double q_targets = q_inlet_at("targets", ", wall: targets, targets: {layers: 2, layer_spacing_cm: 0.2}");
+  EXPECT_GT(std::abs(q_damped), 50.0) << "the damping-only wall leaks (known, fsi-spec §2.5)";
+  EXPECT_LT(std::abs(q_targets), 0.2 * std::abs(q_damped)) << q_targets << " vs " << q_damped;
+  fs::remove_all(dir);
+}
