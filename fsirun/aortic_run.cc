@@ -459,6 +459,10 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   const long step0 = ns.state().step;
   Progress progress("fsirun", double(cfg.steps), "steps");
   const double h = cfg.grid.h;
+  auto guard_fail = [](const std::string& what) {
+    spdlog::error("{}", what);  // run.log; the outputs and checkpoints written so far stay valid
+    throw GuardError(what);
+  };
   while (ns.state().step < cfg.steps) {
     const long n = ns.state().step;
     const double t_n = ns.time();
@@ -469,22 +473,27 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
       ac.update_backflow_damping(ns.velocity(), kappa);
       for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
     }
+    try {
 #ifdef HV_AORTIC_HAVE_IB
-    if (ib)
-      ib->step(ns, cfg.dt);  // GuardError when a marker leaves the box
-    else
-      ns.advance(cfg.dt);
+      if (ib)
+        ib->step(ns, cfg.dt);  // GuardError when a marker leaves the box
+      else
+        ns.advance(cfg.dt);
 #else
-    ns.advance(cfg.dt);
+      ns.advance(cfg.dt);
 #endif
+    } catch (const GuardError& e) {
+      spdlog::error("run guard at step {}: {}", n + 1, e.what());  // run.log too
+      throw;
+    }
     // Guards (before anything of this step is written).
     const double umax = ns.max_velocity();
     if (!std::isfinite(umax) || !all_finite(ns.velocity(), ns.pressure()))
-      throw GuardError("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
+      guard_fail("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
                        std::to_string(ns.time()) + " s)");
     const double cfl = umax * cfg.dt / h;
     if (cfl > keys.cfl_max)
-      throw GuardError("run guard: CFL " + std::to_string(cfl) + " > cfl_max " + std::to_string(keys.cfl_max) +
+      guard_fail("run guard: CFL " + std::to_string(cfl) + " > cfl_max " + std::to_string(keys.cfl_max) +
                        " at step " + std::to_string(n + 1) + " (max |u| " + std::to_string(umax) + " cm/s)");
     const double q_in = -ns.face_flux(ac.inlet_face(), 0);
     const double q_out = ns.face_flux(ac.outlet_face(), 0);
