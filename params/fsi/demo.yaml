@@ -88,7 +88,11 @@ vessel:                            # fsirun/aortic/vessel.h
   mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3));
                                    # side_of_mesh: CGAL on the capped surface, no lumen shrink
   damp_outside: true               # F = -kappa u outside the vessel, kappa = 0.25 rho/dt
-  wall: damping                    # damping | targets (layered target points, the reference)
+  wall: targets                    # damping | targets (layered target points, the reference).
+                                   # Measured here: the damping-only wall leaks 300-700 ml/s to
+                                   # the zero-traction faces (kappa0 = 0.25 rho/dt is weak at
+                                   # dt = 5e-5) and the run trips the CFL guard at t = 0.44 s;
+                                   # with targets Q_inlet = Q_outlet = Q_valve to ~1 %.
   targets:                         # used when wall: targets
     layers: 3
     layer_spacing_cm: 0.1          # h/2
