@@ -459,6 +459,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   const long step0 = ns.state().step;
   Progress progress("fsirun", double(cfg.steps), "steps");
   const double h = cfg.grid.h;
+  int rc = kExitOk;
   auto guard_fail = [](const std::string& what) {
     spdlog::error("{}", what);  // run.log; the outputs and checkpoints written so far stay valid
     throw GuardError(what);
@@ -515,7 +516,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     if (g_stop_signal) {
       spdlog::warn("signal {} at step {}: writing a checkpoint and stopping", int(g_stop_signal), m);
       if (!(keys.checkpoint_every > 0 && m % keys.checkpoint_every == 0)) write_checkpoint();
-      return 128 + int(g_stop_signal);
+      rc = 128 + int(g_stop_signal);
+      break;
     }
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - t_start).count();
@@ -537,7 +539,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
 #ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());
 #endif
-  return kExitOk;
+  return rc;
 }
 
 int run_aortic_resume(const DriverOptions& opt) {
