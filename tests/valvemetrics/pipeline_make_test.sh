@@ -66,6 +66,10 @@ make --no-print-directory -j2 sweep RES=coarse CASES="bicuspid_1.1d bicuspid_1.8
   || { cat make4.txt; exit 1; }
 [ "$(count fsirun)" = 2 ] || { echo "FAIL: sweep ran fsirun $(count fsirun) times"; exit 1; }
 grep -q "bicuspid_1.8d_N192" out/runs/bicuspid_1.8d-coarse.run.yaml
-grep -q "name: bicuspid_1.8d_scaffold" out/runs/bicuspid_1.8d-coarse.run.yaml
+# Every valve path of the template case was rewritten to the case's own folder (the structure
+# names are valvegen's aortic_no_partition_<N>, the same for every case).
+if grep -q "bicuspid_1.57d" out/runs/bicuspid_1.8d-coarse.run.yaml; then
+  echo "FAIL: the 1.8d run file still refers to the template case"; exit 1
+fi
 test -s out/report/report.md && grep -q "bicuspid_1.1d-coarse" out/report/report.md
 echo "pipeline make test: ok ($(($(date +%s) - start)) s for the 2-case sweep)"
