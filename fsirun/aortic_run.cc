@@ -22,6 +22,7 @@
 #include "common/structure_io.h"
 #include "common/units.h"
 #include "common/vtk_xml.h"
+#include "fsirun/cell_velocity.h"
 #include "fsirun/aortic/aortic_case.h"
 #include "fsirun/aortic/checkpoint.h"
 #include "fsirun/aortic/series_csv.h"
@@ -72,25 +73,6 @@ AorticRunKeys read_run_keys(ParamMap& root) {
   return k;
 }
 
-// Cell-centred velocity (average of each cell's two faces per component), cm/s.
-std::vector<double> cell_velocity(const NavierStokes& ns) {
-  const MacGrid& g = ns.grid();
-  const auto& u = ns.velocity();
-  std::vector<double> out(3 * g.n_cells());
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        const size_t c = g.cell_index(i, j, k);
-        const int idx[3] = {i, j, k};
-        for (int d = 0; d < 3; ++d) {
-          int hi[3] = {i, j, k};
-          hi[d] = (g.periodic[d] && idx[d] + 1 == g.n[d]) ? 0 : idx[d] + 1;
-          out[3 * c + d] = 0.5 * (u.c[d][g.face_index(d, i, j, k)] + u.c[d][g.face_index(d, hi[0], hi[1], hi[2])]);
-        }
-      }
-  return out;
-}
-
 // The annulus-plane meter: normal-component face DOFs on the face plane nearest the annulus
 // centre, within the annulus radius. Q = sign * sum u_n h^2 (ml/s).
 struct PlaneMeter {
@@ -136,7 +118,7 @@ void write_fields(const std::string& path, const NavierStokes& ns, const std::ve
   im.spacing = {g.h, g.h, g.h};
   im.cells = g.n;
   im.cell_data.push_back({"p", 1, ns.pressure(), true});     // dyn/cm^2
-  im.cell_data.push_back({"u", 3, cell_velocity(ns), true});  // cm/s
+  im.cell_data.push_back({"u", 3, cell_centred_velocity(ns), true});  // cm/s
   im.cell_data.push_back({"lumen", 1, std::vector<double>(lumen.begin(), lumen.end()), true});
   vtk::write_vti(path, im);
 }

@@ -19,6 +19,7 @@
 #include "common/progress.h"
 #include "common/vtk_xml.h"
 #include "fsirun/aortic_run.h"
+#include "fsirun/cell_velocity.h"
 #include "fsirun/damping.h"
 #include "fsirun/navier_stokes.h"
 #include "fsirun/run_config.h"
@@ -57,25 +58,6 @@ void set_initial_condition(const RunConfig& c, NavierStokes& ns) {
   }
   ns.apply_velocity_conditions(u);
   ns.state().p.assign(g.n_cells(), 0.0);
-}
-
-// Cell-centred velocity (average of the two faces of each cell), cm/s, 3 components.
-std::vector<double> cell_velocity(const NavierStokes& ns) {
-  const MacGrid& g = ns.grid();
-  const auto& u = ns.velocity();
-  std::vector<double> out(3 * g.n_cells());
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        const size_t c = g.cell_index(i, j, k);
-        const int idx[3] = {i, j, k};
-        for (int d = 0; d < 3; ++d) {
-          int hi[3] = {i, j, k};
-          hi[d] = (g.periodic[d] && idx[d] + 1 == g.n[d]) ? 0 : idx[d] + 1;
-          out[3 * c + d] = 0.5 * (u.c[d][g.face_index(d, i, j, k)] + u.c[d][g.face_index(d, hi[0], hi[1], hi[2])]);
-        }
-      }
-  return out;
 }
 
 struct Series {
@@ -118,7 +100,7 @@ void write_fields(const std::string& path, const NavierStokes& ns) {
   im.spacing = {g.h, g.h, g.h};
   im.cells = g.n;
   im.cell_data.push_back({"p_dyn_per_cm2", 1, ns.pressure(), true});
-  im.cell_data.push_back({"u_cm_per_s", 3, cell_velocity(ns), true});
+  im.cell_data.push_back({"u_cm_per_s", 3, cell_centred_velocity(ns), true});
   vtk::write_vti(path, im);
 }
 
