@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -24,10 +25,14 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 double max_abs(const std::vector<double>& a) {
   const bool par = use_threads(a.size());
   double m = 0.0;
+  bool nan = false;  // std::max drops NaN, so it is tracked apart: a NaN field must not look calm
   const size_t n = a.size();
-#pragma omp parallel for schedule(static) if (par) reduction(max : m)
-  for (size_t i = 0; i < n; ++i) m = std::max(m, std::abs(a[i]));
-  return m;
+#pragma omp parallel for schedule(static) if (par) reduction(max : m) reduction(|| : nan)
+  for (size_t i = 0; i < n; ++i) {
+    m = std::max(m, std::abs(a[i]));
+    nan = nan || std::isnan(a[i]);
+  }
+  return nan ? std::numeric_limits<double>::quiet_NaN() : m;
 }
 
 }  // namespace
