@@ -1,17 +1,18 @@
-# valvemetrics for the demo run (params/fsi/demo.yaml): 0.25 s of simulated time, the start-up
-# of the first cycle, frames every 5 ms. The reference's cycle-2 windows do not exist in such a
-# run, so the windows below are placed inside it; the numbers show the pipeline end to end and
-# are not comparable with the paper's. Keys as in default.yaml.
+# valvemetrics for the demo run (params/fsi/demo.yaml): ONE cycle of 0.8 s (the reference
+# metrics use cycle 2, t in [0.8, 1.6] s). The windows are the reference's cycle-2 windows moved
+# back by one cycle (fsi-spec.md §5): systole is at the end of the cycle. A first cycle still
+# carries the start-up (the Windkessel ramp to 0.2 s), so the numbers show the pipeline end to
+# end on a coarse 2 mm grid and are not comparable with the paper's. Keys as in default.yaml.
 time_base: absolute
 flow:
   cycle_start_s: 0.0
-  cycle_end_s: 0.25
-  systole_start_s: 0.0
-  systole_search_from_s: 0.1
-  no_crossing: window_end      # a start-up run need not close the valve
+  cycle_end_s: 0.8
+  systole_start_s: 0.45        # reference 1.25 - 0.8
+  systole_search_from_s: 0.7   # reference 1.5 - 0.8
+  no_crossing: window_end      # the run ends at 0.8 s, possibly before the valve closes
 gradient:
-  mean_window_s: [0.15, 0.24]
-  peak_window_s: [0.0, 0.25]
+  mean_window_s: [0.62, 0.72]  # reference (1.42, 1.52] - 0.8
+  peak_window_s: [0.0, 0.8]
 frames:
-  systole_s: 0.2
-  diastole_s: 0.1
+  systole_s: 0.684166          # reference 1.484166 - 0.8
+  diastole_s: 0.48805          # reference 1.28805 - 0.8

@@ -24,13 +24,23 @@ struct Frames {
   std::vector<std::string> file;
 };
 
+// "<name>_<digits>.vtp" exactly: "<name>_scaffold_000100.vtp" is another structure's frame.
+bool is_frame_file_of(const std::string& file, const std::string& name) {
+  const std::string head = name + "_", tail = ".vtp";
+  if (file.size() <= head.size() + tail.size() || file.rfind(head, 0) != 0) return false;
+  if (file.compare(file.size() - tail.size(), tail.size(), tail) != 0) return false;
+  for (size_t i = head.size(); i < file.size() - tail.size(); ++i)
+    if (file[i] < '0' || file[i] > '9') return false;
+  return true;
+}
+
 // Frames of one structure from lagrangian.pvd (group = structure name; files named
 // <name>_NNNNNN.vtp when the group is empty), or all entries of fields.pvd.
 Frames frames_of(const std::vector<PvdEntry>& entries, const std::string& group) {
   Frames f;
   for (const auto& e : entries) {
     bool take = group.empty() || e.group == group ||
-                (e.group.empty() && fs::path(e.file).filename().string().rfind(group + "_", 0) == 0);
+                (e.group.empty() && is_frame_file_of(fs::path(e.file).filename().string(), group));
     if (!take) continue;
     f.t.push_back(e.time_s);
     f.file.push_back(e.file);
