@@ -89,10 +89,10 @@ void make_directories(const std::string& dir) {
   std::string cur;
   std::stringstream ss(dir);
   std::string part;
-  if (dir[0] == '/') cur = "/";
+  if (dir[0] == '/') cur.push_back('/');  // push_back: GCC 12 -Wrestrict false positive on "/"
   while (std::getline(ss, part, '/')) {
     if (part.empty()) continue;
-    cur += part + "/";
+    cur.append(part).push_back('/');
     if (::mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST)
       throw std::runtime_error("cannot create folder " + cur + " (" + std::strerror(errno) + ")");
   }
