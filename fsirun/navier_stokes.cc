@@ -119,6 +119,7 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.dt = dt;
   ma.first_step = s_.step == 0;
   ma.f_const = const_force_;
+  ma.p_prev = props_.pressure_consistent_damping ? s_.p.data() : nullptr;  // p^n: pressure-consistent damping (viscous.h)
   viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u);
   apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);

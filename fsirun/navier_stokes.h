@@ -3,7 +3,8 @@
 //   1. ghosts of u^n from the box conditions                      (boundary_ghosts.h)
 //   2. H^n = -rho N^n + mu L u^n                                   (convection.h, viscous.h)
 //   3. (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1}  (AB2; FE on step 0;
-//      kappa implicit), u* = g on wall normal DOFs
+//      kappa implicit, and where kappa > 0 grad p^n is carried through the damping so a
+//      damped region holds pressure: viscous.h), u* = g on wall normal DOFs
 //   4. L phi = (rho/dt) div u*, phi = p_b on traction faces/openings, dphi/dn = 0 on walls
 //                                                                   (pressure_solver.h)
 //   5. u^{n+1} = u* - (dt/rho) grad phi,  p^{n+1/2} = phi           (projection)
@@ -33,6 +34,9 @@ struct FluidProperties {
   double mu = 0.04;   // P = dyn s / cm^2
   bool stokes = false;  // drop the convective term
   ConvectionScheme convection = ConvectionScheme::kUpwindBiased3;
+  // Carry grad p^n through the implicit damping (viscous.h); false = damping on the predictor
+  // only (the leak of a damped wall is then first order in dt and independent of kappa).
+  bool pressure_consistent_damping = true;
 };
 
 // Wall-clock seconds spent per stage, summed over steps.

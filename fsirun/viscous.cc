@@ -10,7 +10,12 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
   const double mu_h2 = a.mu / (g.h * g.h);
   const double rdt = a.rho / a.dt;
   const double c_new = a.first_step ? 1.0 : 1.5, c_old = a.first_step ? 0.0 : -0.5;
+  const double inv_h = 1.0 / g.h, inv_rdt = 1.0 / rdt;
+  const int nx = g.n[0], ny = g.n[1];
   for (int d = 0; d < 3; ++d) {
+    const int nd = g.n[d];
+    const bool per = g.periodic[d];
+    const long cs = d == 0 ? 1 : d == 1 ? long(nx) : long(nx) * ny;  // cell stride along d
     const PaddedComponent& q = pad.c[d];
     const long sy = q.sy(), sz = q.sz();
     const auto m = q.m;
@@ -33,7 +38,21 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
           const double hn = o[i] + mu_h2 * lap;  // H^n
           const double rhs = rdt * c[i] + fc + (fr ? fr[i] : 0.0) + c_new * hn + c_old * ho[i];
           ho[i] = hn;
-          o[i] = rhs / (rdt + (kr ? kr[i] : 0.0));
+          const double kap = kr ? kr[i] : 0.0;
+          if (kap > 0.0 && a.p_prev) {
+            // G = grad p^n at this face (interior faces; periodic wrap), 0 on boundary DOFs
+            const int idx[3] = {i, j, k};
+            const int id = idx[d];
+            double G = 0.0;
+            if ((id > 0 && id < nd) || (per && id == 0)) {
+              const size_t cp = (size_t(k) * ny + j) * nx + i;  // the cell above the face
+              const size_t cm = id == 0 ? cp + size_t(cs) * size_t(nd - 1) : cp - size_t(cs);
+              G = (a.p_prev[cp] - a.p_prev[cm]) * inv_h;
+            }
+            o[i] = (rhs - G) / (rdt + kap) + G * inv_rdt;
+          } else {
+            o[i] = rhs / (rdt + kap);
+          }
         }
       }
   }

@@ -6,6 +6,17 @@
 // and H^{n-1} <- H^n. AB2 in the viscous term keeps second order in time; it is stable for
 // nu dt / h^2 <= 1/12 (checked by the caller); kappa >= 0 is implicit, so a damped region
 // never limits dt.
+//
+// Pressure-consistent damping. The projection that follows subtracts (dt/rho) grad p^{n+1}
+// from u*, undamped. With the damping on the predictor only, a damped region under a
+// pressure gradient G would pass (dt/rho) G every step whatever kappa (a first-order
+// splitting leak: a penalized wall could not hold pressure). So where kappa > 0 the damping
+// acts on the velocity with the previous pressure's gradient G = grad p^n included and that
+// gradient is handed back to the projection:
+//   u* = (rhs - G) / (rho/dt + kappa) + G / (rho/dt)
+// which is u* = rhs / (rho/dt) where kappa = 0 (unchanged, bit for bit) and gives the
+// coupled (Darcy) balance kappa u = f + H - grad p in a steady damped region: the leak falls
+// like 1/kappa (tests/fsirun_aortic/damped_wall_leak_test.cc).
 #pragma once
 
 #include <array>
@@ -20,6 +31,9 @@ struct MomentumArgs {
   double rho = 1.0, mu = 0.04, dt = 0.0;
   bool first_step = true;
   std::array<double, 3> f_const{0, 0, 0};  // constant body force density, dyn/cm^3
+  // p^n at cell centres (the last projection's phi), for the pressure-consistent damping;
+  // nullptr = damping on the predictor only.
+  const double* p_prev = nullptr;
 };
 
 // work: in -rho N^n (or 0 for Stokes), out u*. h_old: in H^{n-1}, out H^n. f: body force

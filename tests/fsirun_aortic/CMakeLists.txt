@@ -26,9 +26,5 @@ foreach(src ${hv_aortic_tests})
   hv_add_gtest(fsirun_aortic_${stem} SOURCES ${src} LIBS ${HV_AORTIC_LIB} LABELS unit fsirun_aortic)
   target_compile_definitions(fsirun_aortic_${stem} PRIVATE HV_SOURCE_ROOT_FALLBACK="${HV_SOURCE_ROOT}")
 endforeach()
-# The leak measurement runs the fluid solver (15 s); at fsirun HEAD (22:20 UTC) it dies in
-# ~TransformPoisson when the NavierStokes object is destroyed (reported to the fluid owner),
-# so it stays out of the default set for now: ctest -L slow -R fsirun_aortic_damped.
-if(TEST fsirun_aortic_damped_wall_leak_test)
-  set_tests_properties(fsirun_aortic_damped_wall_leak_test PROPERTIES LABELS "slow;fsirun_aortic")
-endif()
+# The leak measurement runs the fluid solver 7 times (about 12 s on one core); it is in the
+# default set: it is the check that a damped (penalized) wall holds pressure.

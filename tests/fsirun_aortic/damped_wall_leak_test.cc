@@ -4,12 +4,12 @@
 // z = 1.5 and 1.7 cm (a "closed valve"), the outside of the vessel damped by the flood-fill
 // mask, the other faces walls. Q_outlet is the leak.
 //
-// Measured (see the printout): the leak does not fall like 1/kappa — it is the projection's
-// splitting error: the damping acts on the predictor only, and the correction
-// u -= (dt/rho) grad(phi) is undamped, so a damped region under a pressure gradient G passes
-// about (dt/rho) G per step: the leak is first order in dt and independent of kappa once
-// kappa >> rho/dt. A pressure-holding penalized wall needs the damping inside the Poisson
-// operator (div (rho/dt + kappa)^{-1} grad phi), or wall target points.
+// With the damping on the predictor only (FluidProperties::pressure_consistent_damping =
+// false) the leak does not fall like 1/kappa: the correction u -= (dt/rho) grad(phi) is
+// undamped, so a damped region under a pressure gradient G passes about (dt/rho) G per step,
+// first order in dt and independent of kappa once kappa >> rho/dt. With grad p^n carried
+// through the damping (the default, fsirun/viscous.h) a steady damped region obeys Darcy's
+// kappa u = -grad p: the leak falls like 1/kappa, so a strong mask holds pressure.
 #include "fsirun/aortic/aortic_case.h"
 #include "fsirun/navier_stokes.h"
 
@@ -33,7 +33,7 @@ struct Leak {
   double q_out, q_in;
 };
 
-Leak closed_pipe_leak(const fs::path& dir, double dt, double kappa_factor, int steps) {
+Leak closed_pipe_leak(const fs::path& dir, double dt, double kappa_factor, int steps, bool consistent = true) {
   const double P_in = 10.0 * units::kDynPerCm2PerMmHg;
   MacGrid g;
   g.n = {16, 16, 32};
@@ -47,7 +47,9 @@ Leak closed_pipe_leak(const fs::path& dir, double dt, double kappa_factor, int s
   faces[ac.inlet_face()].openings[0].pressure = P_in;
   faces[ac.outlet_face()].openings[0].pressure = 0.0;
   const BoxBoundary bc(g, faces);  // outlives ns
-  NavierStokes ns(g, bc, FluidProperties{});
+  FluidProperties props;
+  props.pressure_consistent_damping = consistent;
+  NavierStokes ns(g, bc, props);
   const double kappa = kappa_factor * reference_kappa(1.0, dt);
   for (int d = 0; d < 3; ++d) {
     const auto m = g.face_dims(d);
@@ -64,8 +66,7 @@ Leak closed_pipe_leak(const fs::path& dir, double dt, double kappa_factor, int s
   return {ns.face_flux(ac.outlet_face(), 0), -ns.face_flux(ac.inlet_face(), 0)};
 }
 
-TEST(DampedWallLeak, FirstOrderInDtAndNotHeldByKappa) {
-  const fs::path dir = fs::temp_directory_path() / ("hv_leak" + std::to_string(::getpid()));
+void write_pipe(const fs::path& dir) {
   fs::create_directories(dir);
   TriangleMesh m;
   const int nt = 96, nz = 96;
@@ -87,17 +88,41 @@ TEST(DampedWallLeak, FirstOrderInDtAndNotHeldByKappa) {
                                         "outlet_ring: out.vertex\n"
                                         "lvot_plane: {origin_cm: [0.8, 0.8, 0.5], normal: [0, 0, 1]}\n"
                                         "stj_plane: {origin_cm: [0.8, 0.8, 2.5], normal: [0, 0, 1]}\n";
-  // 0.008 s of flow: the leak is steady to 1e-4 relative by then (kappa x100)
-  const Leak a = closed_pipe_leak(dir, 2e-5, 100, 400);
-  const Leak b = closed_pipe_leak(dir, 1e-5, 100, 800);
-  const Leak c = closed_pipe_leak(dir, 2e-5, 1000, 400);
-  std::printf("closed pipe, 10 mmHg: leak %.4f ml/s (dt 2e-5, kappa 100 x 0.25rho/dt), %.4f (dt 1e-5), "
-              "%.4f (dt 2e-5, kappa x1000)\n",
+}
+
+// The damping on the predictor only: the leak is first order in dt and kappa does not hold it.
+TEST(DampedWallLeak, PredictorOnlyDampingLeaksFirstOrderInDt) {
+  const fs::path dir = fs::temp_directory_path() / ("hv_leak_p" + std::to_string(::getpid()));
+  write_pipe(dir);
+  const Leak a = closed_pipe_leak(dir, 2e-5, 100, 400, false);
+  const Leak b = closed_pipe_leak(dir, 1e-5, 100, 800, false);
+  const Leak c = closed_pipe_leak(dir, 2e-5, 1000, 400, false);
+  std::printf("predictor-only damping, closed pipe, 10 mmHg: leak %.4f ml/s (dt 2e-5, kappa 100 x 0.25rho/dt), "
+              "%.4f (dt 1e-5), %.4f (dt 2e-5, kappa x1000)\n",
               a.q_out, b.q_out, c.q_out);
-  EXPECT_NEAR(a.q_out, a.q_in, 1e-6 * a.q_in);       // incompressible: what enters leaves
-  EXPECT_NEAR(a.q_out / b.q_out, 2.0, 0.1);           // first order in dt
-  EXPECT_NEAR(c.q_out / a.q_out, 1.0, 0.2);           // ten times the kappa does not hold it
-  EXPECT_GT(a.q_out, 0.0);
+  EXPECT_NEAR(a.q_out, a.q_in, 1e-6 * a.q_in);  // incompressible: what enters leaves
+  EXPECT_NEAR(a.q_out / b.q_out, 2.0, 0.1);      // first order in dt
+  EXPECT_NEAR(c.q_out / a.q_out, 1.0, 0.2);      // ten times the kappa does not hold it
+  fs::remove_all(dir);
+}
+
+// The default: grad p^n carried through the damping. Darcy: the leak ~ 1/kappa.
+TEST(DampedWallLeak, PressureConsistentDampingLeakFallsLikeOneOverKappa) {
+  const fs::path dir = fs::temp_directory_path() / ("hv_leak" + std::to_string(::getpid()));
+  write_pipe(dir);
+  // 0.008 s of flow: the leak is steady by then
+  const Leak a = closed_pipe_leak(dir, 2e-5, 100, 400);
+  const Leak b = closed_pipe_leak(dir, 2e-5, 1000, 400);
+  const Leak c = closed_pipe_leak(dir, 2e-5, 10000, 400);
+  const Leak p = closed_pipe_leak(dir, 2e-5, 100, 400, false);
+  std::printf("pressure-consistent damping, closed pipe, 10 mmHg: leak %.5f ml/s (kappa 100 x 0.25rho/dt), "
+              "%.5f (x1000), %.6f (x10000); predictor-only %.4f\n",
+              a.q_out, b.q_out, c.q_out, p.q_out);
+  EXPECT_NEAR(a.q_out, a.q_in, 1e-6 * a.q_in);
+  EXPECT_NEAR(b.q_out / a.q_out, 0.1, 0.01);  // Darcy: 1/kappa
+  EXPECT_NEAR(c.q_out / b.q_out, 0.1, 0.03);  // measured 0.076: not quite steady at 0.008 s
+  EXPECT_LT(a.q_out, 0.2 * p.q_out);           // much tighter than the predictor-only wall
+  EXPECT_GT(c.q_out, 0.0);
   fs::remove_all(dir);
 }
 
