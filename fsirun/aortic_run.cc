@@ -200,6 +200,10 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   const aortic::AorticCaseConfig acfg = aortic::AorticCaseConfig::from_params(root);
   aortic::AorticCase ac(acfg, cfg.grid, cfg.dt, cfg.fluid.rho);
   BoxBoundary bc(cfg.grid, ac.face_conditions());
+  // fftw_planner: measure times the transforms; the plans chosen go to <out>/fftw.wisdom and a
+  // resumed run plans from that file, so it continues bit-identically.
+  const std::string wisdom_path = opt.out_dir + "/fftw.wisdom";
+  const bool wisdom_loaded = cfg.pressure.planner_measure && resume && import_fftw_wisdom(wisdom_path);
   NavierStokes ns(cfg.grid, bc, cfg.fluid, cfg.pressure);
   DampingField kappa = ac.damping();
   for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
@@ -293,6 +297,12 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   setup_logging(opt.out_dir + "/run.log", opt.verbose);
   spdlog::info("{} - fsirun {} (aortic case{})", version_string(), opt.config_path, resume ? ", resumed" : "");
   spdlog::info("resolved configuration:\n{}", resolved);
+  if (cfg.pressure.planner_measure) {
+    if (resume && !wisdom_loaded)
+      spdlog::warn("{}: no FFTW wisdom to resume from: the transforms were planned again and may differ in the "
+                   "last bits from the run being continued", wisdom_path);
+    if (!wisdom_loaded) write_file_atomic(wisdom_path, export_fftw_wisdom());
+  }
   write_file_atomic(opt.out_dir + "/config.yaml", "# " + std::string(version_string()) + "\n" + resolved + "\n");
   const double cycle = acfg.circulation.cycle_s;
   write_file_atomic(opt.out_dir + "/run_info.yaml",

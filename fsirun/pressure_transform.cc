@@ -99,6 +99,20 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
   if (!forward_ || !backward_) throw std::runtime_error("FFTW could not plan the Poisson transforms");
 }
 
+bool import_fftw_wisdom(const std::string& path) {
+  std::lock_guard<std::mutex> lock(planner_mutex());
+  return fftw_import_wisdom_from_filename(path.c_str()) != 0;
+}
+
+std::string export_fftw_wisdom() {
+  std::lock_guard<std::mutex> lock(planner_mutex());
+  char* w = fftw_export_wisdom_to_string();
+  if (!w) return {};
+  std::string s(w);
+  fftw_free(w);
+  return s;
+}
+
 std::vector<double> TransformPoisson::eigenvectors(int a) const {
   const int n = n_[a];
   const double pi = 3.14159265358979323846;

@@ -16,11 +16,18 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace hv::fsi {
 
 enum class AxisBc { kPeriodic, kNeumannNeumann, kDirichletDirichlet, kNeumannDirichlet, kDirichletNeumann };
+
+// FFTW wisdom (the plans FFTW_MEASURE chose), so a resumed run plans exactly as the run it
+// continues (bit-identical restart with fftw_planner: measure). import: false when the
+// file is missing or unreadable. Both hold the planner lock.
+bool import_fftw_wisdom(const std::string& path);
+std::string export_fftw_wisdom();
 
 class TransformPoisson {
  public:
