@@ -99,7 +99,8 @@ void AorticCase::update_backflow_damping(const FaceField& u, DampingField& k) co
     const double net = b.inlet ? s_in : s_out;
     const double un = u.c[d][b.index];
     const bool backflow = un * net < 0.0;  // F = -kappa0 w u only against the net flow
-    k[d][b.index] = backflow ? kappa0 * b.weight : (b.outside ? kappa0 : 0.0);
+    const double outside = b.outside ? kappa0 * cfg_.vessel.outside_kappa_factor : 0.0;
+    k[d][b.index] = backflow ? std::max(kappa0 * b.weight, outside) : outside;
   }
 }
 
@@ -152,9 +153,15 @@ DampingField AorticCase::damping() const {
               w += 0.5 * (1.0 + std::cos(kPi * dist / L));
             }
           }
-          // (3) outside the vessel, where (1) left nothing
-          if (w == 0.0 && cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x))
-            w = 1.0;
+          // (3) outside the vessel, where (1) left nothing (the reference), at least the outside
+          // factor where that is stronger than the reference's kappa0 (a damping wall)
+          const double fo = cfg_.vessel.outside_kappa_factor;
+          if (cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x)) {
+            if (w == 0.0)
+              w = fo;
+            else if (fo > 1.0)
+              w = std::max(w, fo);
+          }
           k[d][g_.face_index(d, i, j, kk)] = kappa0 * w;
         }
   }

@@ -64,7 +64,8 @@ class AorticCase {
   // kappa per face DOF (g/(cm^3 s)), kappa0 = 0.25 rho/dt:
   //   wall layer (§2.5 (1)): kappa0 * sum over faces of 0.5 (1 + cos(pi d / 0.1 cm)) for
   //     d < 0.1 cm, within 2 cells of each face, on every DOF outside the openings;
-  //   outside the vessel (§2.5 (3)): kappa0 where the layer left 0 and the mask says outside.
+  //   outside the vessel (§2.5 (3)): kappa0 x vessel.outside_kappa_factor where the layer left 0
+  //   and the mask says outside (the larger of the two where the factor exceeds 1).
   // The backflow part inside the openings (normal component, only where u disagrees with
   // the net flux's sign) changes every step and is not in this static field.
   DampingField damping() const;
@@ -73,7 +74,7 @@ class AorticCase {
   // within 2 cells (and 0.1 cm) of the inlet/outlet face and inside that opening's polygon
   // gets kappa0 * w (cosine weight) where its velocity disagrees in sign with the net flux
   // through the opening at the end of the previous step (none at step 0, when the stored
-  // fluxes are 0), else kappa0 or 0 from the outside mask. Touches only those DOFs of k.
+  // fluxes are 0), else the outside value (kappa0 x factor) or 0 from the mask. Touches only those DOFs of k.
   void update_backflow_damping(const FaceField& u, DampingField& k) const;
   size_t backflow_dofs() const { return backflow_.size(); }
 

@@ -96,6 +96,8 @@ VesselParams VesselParams::from_params(hv::ParamMap& m) {
   p.mask = m.choice("mask", p.mask, {"flood_fill", "side_of_mesh", "none"});
   p.damp_outside = m.boolean("damp_outside", p.damp_outside);
   p.wall = m.choice("wall", p.wall, {"damping", "targets"});
+  p.outside_kappa_factor =
+      m.number("outside_kappa_factor", p.wall == "damping" ? 1000.0 : 1.0, Range::positive());
   if (auto t = m.optional_map("targets")) {
     p.target_layers = int(t->integer("layers", p.target_layers, Range::closed(1, 8)));
     p.target_layer_spacing_cm = t->number("layer_spacing_cm", p.target_layer_spacing_cm, Range::positive());

@@ -60,6 +60,11 @@ struct VesselParams {
   std::string mask = "flood_fill";     // flood_fill | side_of_mesh (CGAL, capped surface) | none
   bool damp_outside = true;
   std::string wall = "damping";        // damping (mask only) | targets (+ layered targets)
+  // Damping outside the vessel, in units of the reference's kappa0 = 0.25 rho/dt. With the
+  // pressure-consistent damping (fsirun/viscous.h) a steady damped region obeys Darcy's
+  // kappa u = -grad p, so the outside mask is a wall whose leak falls like 1/kappa. Default:
+  // 1 (the reference) with wall: targets, 1000 with wall: damping (the mask is the wall).
+  double outside_kappa_factor = 1.0;
   int target_layers = 3;
   double target_layer_spacing_cm = 0.025;
   double target_kappa = 116459.09;     // dyn/cm per point (2 x 58229.54577, fsi-spec §3.3)

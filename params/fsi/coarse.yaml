@@ -8,11 +8,11 @@
 #   fsirun params/fsi/coarse.yaml -o out/runs/coarse_1.57d
 #
 # Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h; `structures` the IB
-# method (fsirun/ib/ib_method.h). `checkpoint`, `guards` and `lagrangian_every_steps` are the
-# aortic case's proposal for the driver (not read yet). `circulation`, `vessel` and `valve`
-# are read by fsirun/aortic/ (AorticCaseConfig::from_params), which validates every key
-# (unknown keys are errors, messages name file:line:col and key). The driver does not yet
-# call the aortic case, so these files do not run yet (see fsirun/aortic/aortic_case.h).
+# method (fsirun/ib/ib_method.h); `lagrangian_every_steps`, `checkpoint`, `guards`
+# fsirun/aortic_run.h; `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated,
+# unknown keys are errors naming file:line:col and key). Make target:
+#   make fsi CASE=bicuspid_1.57d RES=coarse      (out/runs/bicuspid_1.57d-coarse)
+# Fields and structures every 500 steps (0.01 s): 160 frames of ~23 MB for two cycles.
 
 box:                               # fsirun/run_config.h
   lo_cm: [0.0, 0.0, 0.0]
@@ -39,12 +39,16 @@ faces:                             # fsi-spec.md §2.1; the openings are the ves
 
 fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3}
 
+pressure_solver:
+  fftw_planner: measure            # 38 vs 87 ns/cell-step for the pressure (measured); the plans
+                                   # are kept in <run>/fftw.wisdom so --resume is bit-identical
+
 time:
   dt_s: 2.0e-5
   end_time_s: 1.6               # two cycles of 0.8 s
-  output_every_steps: 83       # fields.vti; the reference's int(1/(dt*600)) where it applies
+  output_every_steps: 500      # fields.vti every 0.01 s (the reference: int(1/(dt*600)) = 83)
 
-lagrangian_every_steps: 83       # proposal: lagrangian/*.vtp cadence
+lagrangian_every_steps: 500      # lagrangian/<structure>_NNNNNN.vtp
 
 checkpoint:
   interval_steps: 1000             # plus on SIGINT/SIGTERM; <run>/checkpoints/
@@ -86,8 +90,12 @@ vessel:                            # fsirun/aortic/vessel.h
   manifest: ../../out/vessels/idealized_bent/vessel.yaml   # written by aortagen
   mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3));
                                    # side_of_mesh: CGAL on the capped surface, no lumen shrink
-  damp_outside: true               # F = -kappa u outside the vessel, kappa = 0.25 rho/dt
-  wall: damping                    # damping | targets (layered target points, the reference)
+  damp_outside: true               # F = -kappa u outside the vessel
+  wall: damping                    # damping | targets (layered target points, the reference).
+                                   # damping: the outside mask at outside_kappa_factor (default
+                                   # 1000) x 0.25 rho/dt is the wall (Darcy: leak ~ 1/kappa,
+                                   # fsirun/viscous.h); the target wall is 206 k markers here
+                                   # (325 ms/step against 82 ms/step, measured on one thread).
   targets:                         # used when wall: targets
     layers: 3
     layer_spacing_cm: 0.05         # h/2

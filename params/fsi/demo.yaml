@@ -89,12 +89,14 @@ vessel:                            # fsirun/aortic/vessel.h
   manifest: ../../out/vessels/idealized_straight/vessel.yaml   # written by aortagen
   mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3));
                                    # side_of_mesh: CGAL on the capped surface, no lumen shrink
-  damp_outside: true               # F = -kappa u outside the vessel, kappa = 0.25 rho/dt
-  wall: targets                    # damping | targets (layered target points, the reference).
-                                   # Measured here: the damping-only wall leaks 300-700 ml/s to
-                                   # the zero-traction faces (kappa0 = 0.25 rho/dt is weak at
-                                   # dt = 5e-5) and the run trips the CFL guard at t = 0.44 s;
-                                   # with targets Q_inlet = Q_outlet = Q_valve to ~1 %.
+  damp_outside: true               # F = -kappa u outside the vessel
+  wall: damping                    # damping | targets (layered target points, the reference).
+                                   # damping: the outside mask at outside_kappa_factor (default
+                                   # 1000) x 0.25 rho/dt is the wall (Darcy, leak ~ 1/kappa;
+                                   # fsirun/viscous.h). Measured over t < 0.05 s: Q_inlet,
+                                   # Q_valve, Q_outlet agree to < 1 ml/s at 14.8 ms/step; the
+                                   # 3-layer target wall (43 k more markers) let 75 ml/s leave
+                                   # through the zero-traction faces at 64.7 ms/step.
   targets:                         # used when wall: targets
     layers: 3
     layer_spacing_cm: 0.1          # h/2

@@ -56,7 +56,9 @@ struct AorticCaseTest : ::testing::Test {
                                           "reference: [1, 0, 0]}\n"
                                           "lvot_plane: {origin_cm: [0.8, 0.8, 0.5], normal: [0, 0, 1]}\n"
                                           "stj_plane: {origin_cm: [0.8, 0.8, 2.5], normal: [0, 0, 1]}\n";
-    auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() + "}\n",
+    // the reference's outside damping (kappa0); the wall-strength default is checked below
+    auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
+                                              ", outside_kappa_factor: 1}\n",
                                           "run.yaml");
     cfg = AorticCaseConfig::from_params(root);
     root.done();
@@ -101,6 +103,26 @@ TEST_F(AorticCaseTest, StaticDampingWeights) {
   EXPECT_EQ(at(0, 16, 16, 0), 0.0);
   // outside the pipe, away from the faces: kappa0
   EXPECT_NEAR(at(2, 26, 26, 32), 1.0, 1e-12);
+}
+
+TEST_F(AorticCaseTest, DampingWallDefaultIsAThousandKappa0Outside) {
+  const double dt = 1e-3, kappa0 = 0.25 / dt;
+  auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() + "}\n",
+                                        "run.yaml");
+  const auto c = AorticCaseConfig::from_params(root);
+  EXPECT_EQ(c.vessel.wall, "damping");
+  EXPECT_EQ(c.vessel.outside_kappa_factor, 1000.0);
+  const AorticCase ac(c, g, dt, 1.0);
+  const auto k = ac.damping();
+  auto at = [&](int d, int i, int j, int kk) { return k[d][g.face_index(d, i, j, kk)] / kappa0; };
+  EXPECT_NEAR(at(2, 26, 26, 32), 1000.0, 1e-9);  // outside, away from the faces
+  EXPECT_NEAR(at(0, 1, 16, 32), 1000.0, 1e-9);   // outside within the face layer: the stronger
+  EXPECT_EQ(at(2, 16, 16, 32), 0.0);             // the lumen is free
+  // with wall: targets the reference's kappa0
+  auto root2 = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
+                                             ", wall: targets}\n",
+                                         "run.yaml");
+  EXPECT_EQ(AorticCaseConfig::from_params(root2).vessel.outside_kappa_factor, 1.0);
 }
 
 TEST_F(AorticCaseTest, CirculationStepsAndCheckpoint) {

@@ -10,9 +10,9 @@ using namespace hv_case_test;
 
 TEST(FsirunCaseGuards, CflAboveBoundExits4WithOutputsIntact) {
   const std::string dir = temp_dir("cfl");
-  // Any CFL above 4e-3 trips within the first 0.01 s (the start-up flow, mostly the leak
-  // through the damped wall); checkpoints every 2 steps.
-  const std::string yaml = write_case(dir, 600, 2, 4e-3);
+  // CFL 2e-3 (max |u| 8 cm/s at h = 4 mm, dt = 1e-4) is passed at step 465 of the start-up
+  // flow (measured); checkpoints every 2 steps.
+  const std::string yaml = write_case(dir, 600, 2, 2e-3);
   const std::string r = dir + "/r";
   EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
   const std::string log = slurp(dir + "/r.log");
@@ -70,11 +70,12 @@ TEST(FsirunCaseGuards, NonFiniteStateExits4) {
   fs::remove_all(dir);
 }
 
-// The wall models (issue 6, "a damped vessel holds"): in the first 0.005 s the start-up
-// pressure (P_LV ~ 15-21 mmHg inside, 0 on the lower box faces) drives flow out through the
-// vessel wall. With the damping-only wall that leak is ~126 ml/s at the inlet (h = 4 mm,
-// dt = 1e-4 s, measured); layered target points (the reference's wall) hold it to a few ml/s.
-TEST(FsirunCaseGuards, WallTargetsHoldTheVesselBetterThanDamping) {
+// The leak through the vessel wall at the start (P_LV = P_Ao, no valve: every ml/s at the
+// inlet is a leak to the zero-traction faces; h = 4 mm, dt = 1e-4 s). The outside mask damped
+// at the default 1000 x 0.25 rho/dt with the pressure-consistent damping (fsirun/viscous.h)
+// holds the vessel better than the reference's 0.25 rho/dt and better than layered target
+// points at this resolution.
+TEST(FsirunCaseGuards, DampingWallHoldsTheVessel) {
   const std::string dir = temp_dir("wall");
   auto q_inlet_at = [&](const std::string& name, const std::string& vessel_extra) {
     std::string yaml = write_case(dir, 50, 0, 0.5);
@@ -93,9 +94,12 @@ TEST(FsirunCaseGuards, WallTargetsHoldTheVesselBetterThanDamping) {
     for (int c = 0; c < 5; ++c) std::getline(ss, v, ',');  // Q_inlet_ml_per_s is column 5
     return std::stod(v);
   };
-  const double q_damped = q_inlet_at("damped", "");
+  const double q_strong = q_inlet_at("strong", "");
+  const double q_weak = q_inlet_at("weak", ", outside_kappa_factor: 1");
   const double q_targets = q_inlet_at("targets", ", wall: targets, targets: {layers: 2, layer_spacing_cm: 0.2}");
-  EXPECT_GT(std::abs(q_damped), 50.0) << "the damping-only wall leaks (known, fsi-spec §2.5)";
-  EXPECT_LT(std::abs(q_targets), 0.2 * std::abs(q_damped)) << q_targets << " vs " << q_damped;
+  std::printf("wall leak at the inlet, t = 5 ms: damping x1000 %.3f ml/s, damping x1 %.3f ml/s, targets %.3f ml/s\n",
+              q_strong, q_weak, q_targets);
+  EXPECT_LT(std::abs(q_strong), 0.1 * std::abs(q_weak));
+  EXPECT_LT(std::abs(q_strong), std::abs(q_targets));
   fs::remove_all(dir);
 }
