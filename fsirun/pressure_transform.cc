@@ -101,6 +101,7 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
 
 bool import_fftw_wisdom(const std::string& path) {
   std::lock_guard<std::mutex> lock(planner_mutex());
+  init_fftw_threads();  // threaded plans in the wisdom need the threads layer first
   return fftw_import_wisdom_from_filename(path.c_str()) != 0;
 }
 

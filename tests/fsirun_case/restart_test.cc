@@ -135,3 +135,21 @@ TEST(FsirunCaseRestart, SigtermWritesCheckpointAndStops) {
   EXPECT_TRUE(skipped.empty());
   fs::remove_all(dir);
 }
+
+// With fftw_planner: measure the plans are chosen by timing; the run keeps them in
+// <run>/fftw.wisdom and --resume plans from that file, so the resumed run is still bit-identical.
+TEST(FsirunCaseRestart, MeasuredPlansResumeBitForBitFromTheWisdomFile) {
+  const std::string dir = temp_dir("restart_measure");
+  const std::string yaml = write_case(dir, 200, 100, 0.5, "pressure_solver: {fftw_planner: measure}\n");
+  const std::string a = dir + "/a", b = dir + "/b";
+  ASSERT_EQ(run(fsirun_exe() + " " + yaml + " -o " + a + " --threads 2 > " + dir + "/a.log 2>&1"), 0) << slurp(dir + "/a.log");
+  ASSERT_TRUE(fs::exists(a + "/fftw.wisdom"));
+  EXPECT_NE(slurp(a + "/fftw.wisdom").find("fftw_wisdom"), std::string::npos);
+  fs::copy(a, b, fs::copy_options::recursive);
+  fs::remove(ck(b, 200));
+  ASSERT_EQ(run(fsirun_exe() + " " + yaml + " -o " + b + " --resume --threads 2 > " + dir + "/b.log 2>&1"), 0) << slurp(dir + "/b.log");
+  EXPECT_EQ(slurp(b + "/run.log").find("no FFTW wisdom"), std::string::npos);
+  EXPECT_TRUE(slurp(ck(a, 200)) == slurp(ck(b, 200))) << "final checkpoints differ";
+  EXPECT_EQ(slurp(a + "/series.csv"), slurp(b + "/series.csv"));
+  fs::remove_all(dir);
+}
