@@ -50,6 +50,7 @@ struct AorticRunKeys {
   long checkpoint_keep = 3;
   double cfl_max = 0.5;
   double closed_valve_wall_cm = 0.0;  // > 0: a damped disc of this thickness at the annulus
+  double closed_valve_kappa_factor = 1000.0;  // its damping, x 0.25 rho/dt
 };
 
 AorticRunKeys read_run_keys(ParamMap& root) {
@@ -60,10 +61,11 @@ AorticRunKeys read_run_keys(ParamMap& root) {
     k.checkpoint_keep = c->integer("keep", 3, Range::at_least(1));
     c->done();
   }
-  // Leak measurement: the leaflets replaced by a damped wall (kappa0 = 0.25 rho/dt on every
-  // DOF within thickness/2 of the annulus plane and inside the annulus radius + h).
+  // Leak measurement: the leaflets replaced by a damped wall (kappa_factor x 0.25 rho/dt on
+  // every DOF within thickness/2 of the annulus plane and inside the annulus radius + h).
   if (auto w = root.optional_map("closed_valve_wall")) {
     k.closed_valve_wall_cm = w->number("thickness_cm", Range::positive());
+    k.closed_valve_kappa_factor = w->number("kappa_factor", k.closed_valve_kappa_factor, Range::positive());
     w->done();
   }
   if (auto g = root.optional_map("guards")) {
@@ -210,7 +212,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   if (keys.closed_valve_wall_cm > 0) {
     const auto& vm = ac.vessel().manifest;
     const Eigen::Vector3d c = vm.annulus_frame.origin, nrm = vm.annulus_frame.normal.normalized();
-    const double r = 0.5 * vm.annulus_diameter_cm + cfg.grid.h, k0 = 0.25 * cfg.fluid.rho / cfg.dt;
+    const double r = 0.5 * vm.annulus_diameter_cm + cfg.grid.h,
+                 k0 = keys.closed_valve_kappa_factor * 0.25 * cfg.fluid.rho / cfg.dt;
     for (int d = 0; d < 3; ++d) {
       const auto m = cfg.grid.face_dims(d);
       for (int kk = 0; kk < m[2]; ++kk)

@@ -10,7 +10,8 @@
 //   lagrangian_every_steps: 100        # lagrangian/<structure>_NNNNNN.vtp (0: final only)
 //   checkpoint: {interval_steps: 1000, keep: 3}   # DIR/checkpoints/checkpoint_<step>.hvc
 //   guards: {cfl_max: 0.5}
-//   closed_valve_wall: {thickness_cm: 0.2}   # leak test: a damped disc replaces the leaflets
+//   closed_valve_wall: {thickness_cm: 0.2, kappa_factor: 1000}   # leak test: a damped disc
+//                                      # (kappa_factor x 0.25 rho/dt) replaces the leaflets
 // Q_valve is the flux (ml/s, along the annulus normal) through the grid face plane nearest
 // the annulus centre, over the faces within the annulus radius (an axis-aligned annulus
 // normal is required; otherwise NaN) - not the .inst meter ring.

@@ -103,3 +103,35 @@ TEST(FsirunCaseGuards, DampingWallHoldsTheVessel) {
   EXPECT_LT(std::abs(q_strong), std::abs(q_targets));
   fs::remove_all(dir);
 }
+
+// The closed-valve test of issue 6: no leaflets, a damped disc (0.8 cm = 2 cells at h = 4 mm)
+// across the annulus. After the Windkessel start-up (0.25 s) P_Ao - P_LV is tens of mmHg;
+// the flow through the vessel is the leak of the disc and the damped vessel wall together.
+TEST(FsirunCaseGuards, ClosedValveWallHoldsTheDiastolicPressure) {
+  const std::string dir = temp_dir("closed");
+  auto last_row = [&](const std::string& name, const std::string& extra) {
+    const std::string yaml = write_case(dir + "/" + name, 2500, 0, 0.5, extra);
+    const std::string r = dir + "/" + name + "/r";
+    EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/" + name + ".log 2>&1"), 0)
+        << slurp(dir + "/" + name + ".log");
+    std::ifstream f(r + "/series.csv");
+    std::string line, last;
+    while (std::getline(f, line)) last = line;
+    std::vector<double> v;
+    std::stringstream ss(last);
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+    return v;  // t, P_LV, P_Ao, P_Wk, Q_inlet, Q_outlet, Q_valve, ...
+  };
+  const auto closed = last_row("closed", "closed_valve_wall: {thickness_cm: 0.8}\n");
+  const auto open = last_row("open", "");
+  ASSERT_GE(closed.size(), 7u);
+  ASSERT_GE(open.size(), 7u);
+  std::printf("closed valve at t = %.3f s: P_Ao - P_LV = %.1f mmHg, Q_inlet %.3f, Q_valve %.3f, Q_outlet %.3f ml/s; "
+              "open vessel: P_Ao - P_LV %.1f mmHg, Q_inlet %.1f ml/s\n",
+              closed[0], closed[2] - closed[1], closed[4], closed[6], closed[5], open[2] - open[1], open[4]);
+  EXPECT_GT(closed[2] - closed[1], 30.0);  // a diastolic pressure difference
+  EXPECT_LT(std::abs(closed[6]), 1.0);     // ml/s through the annulus
+  EXPECT_LT(std::abs(closed[4]), 1.0);     // and into the vessel
+  EXPECT_GT(std::abs(open[4]), 100.0 * std::abs(closed[4]));
+  fs::remove_all(dir);
+}
