@@ -1,8 +1,9 @@
 # Aortic case, demo workload (performance.md): 32 x 32 x 64 cells, h = 2 mm, one whole
 # cycle (0.8 s; systole at the end of the cycle, t in ~[0.5, 0.8] s, so the valve opens),
-# measured 1036 s on 1 thread of the shared 2-core host (64.7 ms/step, 16000 steps; 52,356
-# markers: valve + scaffold N = 96 + 3 wall-target layers): peak Q_valve 170 ml/s at 0.72 s,
-# forward volume 30.4 ml; the N = 96 valve at h = 2 mm leaks ~60 ml/s in diastole at 63 mmHg. A straight vessel in a narrow box: inlet opening on the -z face,
+# measured 258 s on 1 thread of the shared 2-core host (16.1 ms/step, 16000 steps; 8,922
+# markers: valve + scaffold N = 96; the wall is the damped outside mask): peak Q_valve 213 ml/s,
+# forward volume 40.3 ml; at h = 2 mm the N = 96 valve does not seal (diastolic back flow
+# 70-130 ml/s at 60-80 mmHg, through the coaptation zone; measured from the fields). A straight vessel in a narrow box: inlet opening on the -z face,
 # outlet opening on the +z face, the other faces as the reference's (lower faces zero
 # traction, upper faces walls), everything outside the vessel damped (§2.5).
 #

@@ -19,6 +19,7 @@ gradient:                  # §5.2: LVOT minus STJ lumen-slice mean pressure
   lumen_array: lumen
   # lvot_plane: {origin: [x, y, z], normal: [nx, ny, nz]}   # overrides run_info.yaml vessel.lvot_plane
   # stj_plane:  {origin: [x, y, z], normal: [nx, ny, nz]}
+  stj_offset_cm: 0             # move the STJ plane along its normal (0: as the vessel gives it)
 frames:                    # nearest output frame to these times (§5)
   systole_s: 1.484166
   diastole_s: 1.28805

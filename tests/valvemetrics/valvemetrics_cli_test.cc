@@ -2,6 +2,7 @@
 // (synthetic_run.h), and its bad-input paths: one line naming the file (and key), exit 2,
 // nothing written.
 #include "tests/valvemetrics/synthetic_run.h"
+#include "common/units.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -89,6 +90,21 @@ TEST_F(ValvemetricsCli, KnownAnswersOfTheSyntheticRun) {
     EXPECT_NEAR(l["f_over_d"].as<double>(), 12 * 2 * r_edge * std::sin(M_PI / 24) / 2.5, 1e-9);
   }
   EXPECT_EQ(m["run"]["grid_n"][2].as<int>(), 44);
+}
+
+TEST_F(ValvemetricsCli, StjOffsetMovesTheStjPlaneAlongItsNormal) {
+  // p is linear along the axis: moving the STJ plane 0.3 cm downstream adds 0.3 cm of slope.
+  std::string cfg = run_->root + "/offset.yaml";
+  std::ofstream(cfg) << "gradient: {stj_offset_cm: 0.3}\n";
+  std::string out = run_->root + "/offset_metrics.yaml";
+  Result r = run(run_->run_dir + " --config " + cfg + " -o " + out, "offset");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  YAML::Node m = YAML::LoadFile(out);
+  const double t = 1.48;
+  const double expect = (SyntheticRun::kSlope0 + SyntheticRun::kSlope1 * t) *
+                        (SyntheticRun::kSlvot - SyntheticRun::kSstj - 0.3) / hv::units::kDynPerCm2PerMmHg;
+  EXPECT_NEAR(m["systole"]["mean_gradient_mmHg"].as<double>(), expect, 1e-4);
+  EXPECT_GT(std::abs(expect - SyntheticRun::gradient_mmHg(t)), 0.1);  // the offset matters
 }
 
 TEST_F(ValvemetricsCli, TimeBaseCycleScalesTheWindows) {

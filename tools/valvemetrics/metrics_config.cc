@@ -52,6 +52,7 @@ MetricsConfig from_map(ParamMap root) {
     c.lumen_array = g->string("lumen_array", c.lumen_array);
     if (auto p = g->optional_map("lvot_plane")) c.lvot_plane = read_plane(*p);
     if (auto p = g->optional_map("stj_plane")) c.stj_plane = read_plane(*p);
+    c.stj_offset_cm = g->number("stj_offset_cm", c.stj_offset_cm, Range::closed(-10.0, 10.0));
     g->done();
   }
   if (auto f = root.optional_map("frames")) {
@@ -100,6 +101,7 @@ std::string describe(const MetricsConfig& c) {
   e << YAML::Key << "lumen_array" << YAML::Value << c.lumen_array;
   plane("lvot_plane", c.lvot_plane);
   plane("stj_plane", c.stj_plane);
+  e << YAML::Key << "stj_offset_cm" << YAML::Value << c.stj_offset_cm;
   e << YAML::EndMap;
   e << YAML::Key << "frames" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "systole_s" << YAML::Value << c.systole_frame_s;

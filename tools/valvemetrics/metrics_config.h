@@ -27,6 +27,9 @@ struct MetricsConfig {
   LumenRule lumen_rule = LumenRule::kAny;
   std::string pressure_array = "p", lumen_array = "lumen";
   std::optional<Plane> lvot_plane, stj_plane;  // override run_info.yaml vessel planes
+  // Moves the STJ plane this far along its normal (downstream for > 0), e.g. above the tips of
+  // open leaflets that reach past the sinotubular junction; 0 = the plane as given (reference).
+  double stj_offset_cm = 0.0;
 
   double systole_frame_s = 1.484166, diastole_frame_s = 1.28805;
 

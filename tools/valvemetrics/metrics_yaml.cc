@@ -75,6 +75,12 @@ std::string metrics_yaml(const RunMetrics& r, const MetricsConfig& cfg) {
   o << "  peak_gradient_time_s: " << num(r.peak_gradient_time_s) << "\n";
   o << "  lvot_slice_area_cm2: " << num(r.lvot_area_cm2) << "\n";
   o << "  stj_slice_area_cm2: " << num(r.stj_area_cm2) << "\n";
+  auto plane = [&](const char* key, const Plane& p) {
+    o << "  " << key << ": {origin_cm: [" << num(p.origin.x()) << ", " << num(p.origin.y()) << ", " << num(p.origin.z())
+      << "], normal: [" << num(p.normal.x()) << ", " << num(p.normal.y()) << ", " << num(p.normal.z()) << "]}\n";
+  };
+  plane("lvot_plane", r.lvot_plane_used);
+  plane("stj_plane", r.stj_plane_used);
   o << "  stroke_window_s: " << seq(std::vector<double>{r.flow.systole_start_time_s, r.flow.systole_end_time_s}) << "\n";
   o << "  ejection_end_found: " << (r.flow.ejection_end_found ? "true" : "false") << "\n";
   o << "  cycle_window_s: " << seq(std::vector<double>{r.flow.cycle_start_time_s, r.flow.cycle_end_time_s}) << "\n";

@@ -173,9 +173,12 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
     const Plane lvot = cfg.lvot_plane ? *cfg.lvot_plane
                        : r.info.lvot_plane ? *r.info.lvot_plane
                                            : throw InputError(run_info + ": vessel.lvot_plane missing (and no gradient.lvot_plane in the config)");
-    const Plane stj = cfg.stj_plane ? *cfg.stj_plane
-                      : r.info.stj_plane ? *r.info.stj_plane
-                                         : throw InputError(run_info + ": vessel.stj_plane missing (and no gradient.stj_plane in the config)");
+    Plane stj = cfg.stj_plane ? *cfg.stj_plane
+                : r.info.stj_plane ? *r.info.stj_plane
+                                   : throw InputError(run_info + ": vessel.stj_plane missing (and no gradient.stj_plane in the config)");
+    stj.origin += cfg.stj_offset_cm * stj.normal.normalized();
+    r.lvot_plane_used = lvot;
+    r.stj_plane_used = stj;
     std::optional<LumenPlaneSlice> s_lvot, s_stj;
     CellGrid g;
     Progress progress("gradient frames", double(f1 - f0 + 1), "frames");

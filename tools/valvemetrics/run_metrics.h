@@ -32,6 +32,7 @@ struct RunMetrics {
   double peak_window_first_s = 0, peak_window_last_s = 0;
   size_t mean_window_frames = 0, peak_window_frames = 0;
   double lvot_area_cm2 = 0, stj_area_cm2 = 0;
+  Plane lvot_plane_used, stj_plane_used;  // after overrides and stj_offset_cm
   std::vector<double> gradient_times_s, gradient_mmHg;  // every field frame read
   FlowVolumes flow;
 
