@@ -3,6 +3,7 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -31,6 +33,7 @@
 
 #if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
 #include "fsirun/ib/ib_method.h"
+#include "fsirun/ib/ring_meter.h"
 #define HV_AORTIC_HAVE_IB 1
 #endif
 
@@ -317,9 +320,32 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   const std::vector<uint8_t> lumen = ac.lumen();
   const auto& vm = ac.vessel().manifest;
   const double annulus_r = 0.5 * (vm.annulus_diameter_cm > 0 ? vm.annulus_diameter_cm : 2.5);
+  std::vector<std::string> extra;  // series.csv columns after the contract's seven
   const PlaneMeter meter = annulus_meter(cfg.grid, vm.annulus_frame.origin, vm.annulus_frame.normal, annulus_r);
-  spdlog::info("Q_valve meter: {} face DOFs on the annulus plane (r = {} cm){}", meter.dofs.size(), annulus_r,
-               meter.axis < 0 ? " - annulus normal not axis aligned: Q_valve = NaN" : "");
+  // Q_valve through the valve's .inst meter 0 (its annulus ring, moving with the markers; the
+  // reference's IBInstrumentPanel, fsi-spec.md §2.4) when the valve has one; the face-plane flux
+  // at the annulus is then kept as the extra column Q_annulus_plane_ml_per_s.
+  std::vector<size_t> ring_loop;
+#ifdef HV_AORTIC_HAVE_IB
+  std::optional<ib::RingMeter> ring_meter;
+  if (ib && !valve_dir.empty()) {
+    const std::string inst = valve_dir + "/" + valve_name + ".inst";
+    for (const auto& r : ib->structures())
+      if (r.name == valve_name && fs::exists(inst)) {
+        const Instruments ins = read_inst_file(inst, long(r.size()));
+        std::vector<std::pair<int, size_t>> nodes;
+        for (const auto& q : ins.points)
+          if (q.meter == 0) nodes.push_back({q.node, r.begin + size_t(q.vertex)});
+        std::sort(nodes.begin(), nodes.end());
+        for (const auto& nd : nodes) ring_loop.push_back(nd.second);
+      }
+    if (ring_loop.size() >= 3) ring_meter.emplace(cfg.grid, ib::ghost_rules_of(ns), 0.5 * cfg.grid.h);
+  }
+#endif
+  if (!ring_loop.empty()) extra.push_back("Q_annulus_plane_ml_per_s");
+  spdlog::info("Q_valve meter: {}; annulus-plane flux: {} face DOFs (r = {} cm){}",
+               ring_loop.empty() ? std::string("the annulus plane") : fmt::format("{}.inst meter 0 ({} ring points)", valve_name, ring_loop.size()),
+               meter.dofs.size(), annulus_r, meter.axis < 0 ? " - annulus normal not axis aligned: NaN" : "");
 
   // Lagrangian output: points in .vertex order, springs as lines (valve structures).
   std::vector<std::vector<std::array<long, 2>>> lines;
@@ -335,7 +361,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
 #endif
 
   // 3. State: fresh or from the checkpoint.
-  std::vector<std::string> extra;
   Frames fields, lagr;
   std::optional<aortic::SeriesCsv> series;
   if (ck) {
@@ -493,10 +518,19 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
                        " at step " + std::to_string(n + 1) + " (max |u| " + std::to_string(umax) + " cm/s)");
     const double q_in = -ns.face_flux(ac.inlet_face(), 0);
     const double q_out = ns.face_flux(ac.outlet_face(), 0);
-    const double q_valve = meter.flux(ns.velocity(), h);
-    ac.after_step(t_n, q_in, q_out, q_valve);
+    const double q_plane = meter.flux(ns.velocity(), h);
+    double q_valve = q_plane;
     const long m = n + 1;
-    if (series->due(m)) series->append(ac.series_row());
+#ifdef HV_AORTIC_HAVE_IB
+    if (ring_meter)
+      q_valve = ring_meter->flux(ns.velocity(), ib->positions(), ring_loop, vm.annulus_frame.normal);
+#endif
+    ac.after_step(t_n, q_in, q_out, q_valve);
+    if (series->due(m)) {
+      std::vector<double> row = ac.series_row();
+      if (!ring_loop.empty()) row.push_back(q_plane);
+      series->append(row);
+    }
     if ((cfg.output_every > 0 && m % cfg.output_every == 0) || m == cfg.steps) output_fields();
     if ((keys.lagrangian_every > 0 && m % keys.lagrangian_every == 0) || m == cfg.steps) output_lagrangian();
     if (keys.checkpoint_every > 0 && m % keys.checkpoint_every == 0) write_checkpoint();

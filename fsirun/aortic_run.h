@@ -12,9 +12,11 @@
 //   guards: {cfl_max: 0.5}
 //   closed_valve_wall: {thickness_cm: 0.2, kappa_factor: 1000}   # leak test: a damped disc
 //                                      # (kappa_factor x 0.25 rho/dt) replaces the leaflets
-// Q_valve is the flux (ml/s, along the annulus normal) through the grid face plane nearest
-// the annulus centre, over the faces within the annulus radius (an axis-aligned annulus
-// normal is required; otherwise NaN) - not the .inst meter ring.
+// Q_valve is the flux (ml/s, along the annulus normal) through the valve's .inst meter 0 (the
+// annulus ring, moving with the markers; fsirun/ib/ring_meter.h), as the reference's
+// IBInstrumentPanel; the flux through the grid face plane nearest the annulus centre within
+// the annulus radius is the extra column Q_annulus_plane_ml_per_s (it is Q_valve when the run
+// has no valve .inst; NaN when the annulus normal is not axis aligned).
 #pragma once
 
 #include <string>

@@ -14,6 +14,7 @@ hv_add_gtest(fsirun_ib_kernels SOURCES kernels_test.cc LIBS ${HV_IB_LIB} LABELS 
 hv_add_gtest(fsirun_ib_transfer SOURCES spread_interpolate_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_ib_forces SOURCES lagrangian_forces_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
 hv_add_gtest(fsirun_ib_method SOURCES ib_method_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_ib_ring_meter SOURCES ring_meter_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
 
 # Lagrangian cost per marker-step on the coarse workload (make bench).
 hv_add_benchmark(bench_fsirun_ib SOURCES ib_benchmark.cc LIBS ${HV_IB_LIB} hv_common OpenMP::OpenMP_CXX)
