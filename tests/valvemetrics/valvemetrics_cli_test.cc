@@ -107,6 +107,31 @@ TEST_F(ValvemetricsCli, StjOffsetMovesTheStjPlaneAlongItsNormal) {
   EXPECT_GT(std::abs(expect - SyntheticRun::gradient_mmHg(t)), 0.1);  // the offset matters
 }
 
+TEST_F(ValvemetricsCli, ReportDrawsTheValveAtTheMetricFrames) {
+  // metrics.yaml in the run folder, then the report: valve_<case>.png from the systole and
+  // diastole frames and run_info.yaml's annulus frame.
+  const char* py = std::getenv("HV_PYTHON");
+  const char* src = std::getenv("HV_SOURCE_ROOT");
+  ASSERT_NE(py, nullptr);
+  ASSERT_NE(src, nullptr);
+  Result r = run(run_->run_dir + " -o " + run_->run_dir + "/metrics.yaml", "report");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string out = run_->root + "/report";
+  const std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py " + run_->run_dir +
+                          " --labels synth -o " + out + " > " + run_->root + "/report.log 2>&1";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  std::ifstream png(out + "/valve_synth.png", std::ios::binary);
+  std::string head(4, '\0');
+  png.read(head.data(), 4);
+  EXPECT_EQ(head.substr(1, 3), "PNG");
+  std::ifstream md(out + "/report.md");
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find("valve_synth.png"), std::string::npos);
+  fs::remove(run_->run_dir + "/metrics.yaml");
+}
+
 TEST_F(ValvemetricsCli, TimeBaseCycleScalesTheWindows) {
   // The same run read as a 1.6 s cycle with windows given for 0.8 s: every time doubles, so the
   // mid-systolic window (2.84, 3.04] lies past the run's end: too short, exit 2.

@@ -12,6 +12,9 @@ output folder:
     systole.csv, diastole.csv   the two tables alone
     waveforms_<case>.png        P_LV, P_Ao and Q over the run (+ the gradient dp(t) when
                                 metrics.yaml carries gradient_series)
+    valve_<case>.png            the leaflets at the systole and diastole frames, seen along the
+                                annulus axis and from the side (needs python3-vtk9 and
+                                run_info.yaml; left out with a note when either is missing)
     gradient_area_vs_Fd.png     mean gradient and orifice area against F/d
     billow_Eh_vs_Fd.png         billow and E_h against F/d
 Only numpy and matplotlib (Debian's /usr/bin/python3); metrics.yaml is read by the small
@@ -243,6 +246,74 @@ def plot_vs_fd(cases, specs, title, path):
     save_fig(fig, path)
 
 
+def read_vtp_points(path):
+    """Points of a .vtp file (python3-vtk9), or None when VTK is not importable."""
+    try:
+        import vtk  # noqa: F401
+        from vtk.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        return None
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    pts = r.GetOutput().GetPoints()
+    if pts is None:
+        raise ReportError(f"{path}: no points")
+    return vtk_to_numpy(pts.GetData()).astype(float)
+
+
+def plot_valve(case, run_dir, path):
+    """Leaflets at the systole and diastole frames in the annulus frame (run_info.yaml valve.frame):
+    top view (along the axis, coloured by height above the annulus) and side view. Returns False
+    when a frame, run_info.yaml or VTK is missing."""
+    info_path = os.path.join(run_dir, "run_info.yaml")
+    if not os.path.isfile(info_path):
+        return False
+    frame = get(read_metrics_yaml(info_path), "valve", "frame", default={})
+    try:
+        c = np.array(frame["centre"], float)
+        n = np.array(frame["normal"], float)
+        e1 = np.array(frame["reference"], float)
+    except (KeyError, TypeError, ValueError):
+        return False
+    n /= np.linalg.norm(n)
+    e1 -= e1.dot(n) * n
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(n, e1)
+    panels = []
+    for phase in ("systole", "diastole"):
+        f = get(case["metrics"], phase, "frame_file", default="")
+        if not isinstance(f, str) or not os.path.isfile(f):
+            return False
+        X = read_vtp_points(f)
+        if X is None:
+            return False
+        Y = X - c
+        panels.append((phase, get(case["metrics"], phase, "frame_time_s"), Y @ e1, Y @ e2, Y @ n))
+    fig, ax = plt.subplots(2, 2, figsize=(8.5, 8), gridspec_kw={"height_ratios": [1.25, 1]})
+    zmin = min(p[4].min() for p in panels)
+    zmax = max(p[4].max() for p in panels)
+    for col, (phase, t, a, b, z) in enumerate(panels):
+        top, side = ax[0][col], ax[1][col]
+        sc = top.scatter(a, b, c=z, s=0.3, cmap="viridis", vmin=zmin, vmax=zmax, rasterized=True)
+        top.set_aspect("equal")
+        top.set_title(f"{phase}, t = {t:.3f} s: along the axis")
+        top.set_xlabel("reference direction (cm)")
+        top.set_ylabel("normal x reference (cm)")
+        side.scatter(a, z, c=z, s=0.3, cmap="viridis", vmin=zmin, vmax=zmax, rasterized=True)
+        side.axhline(0.0, color="0.5", lw=0.6)
+        side.set_aspect("equal")
+        side.set_title("side view")
+        side.set_xlabel("reference direction (cm)")
+        side.set_ylabel("height above the annulus (cm)")
+        for a_ in (top, side):
+            a_.grid(alpha=0.3)
+    fig.colorbar(sc, ax=ax[0].tolist(), shrink=0.8, label="height above the annulus (cm)")
+    fig.suptitle(f"{case['name']}: valve at the metric frames")
+    save_fig(fig, path)
+    return True
+
+
 def make_report(run_dirs, out, labels=None):
     cases = load_cases(run_dirs, labels)
     os.makedirs(out, exist_ok=True)
@@ -277,10 +348,13 @@ def make_report(run_dirs, out, labels=None):
     md += ["## Run settings", "", md_table(set_headers, set_rows), "", "## Plots", ""]
 
     pngs = []
-    for c in cases:
+    for c, d in zip(cases, run_dirs):
         if c["series"] is not None:
             p = f"waveforms_{c['name']}.png"
             plot_waveforms(c, os.path.join(out, p))
+            pngs.append(p)
+        p = f"valve_{c['name']}.png"
+        if plot_valve(c, d, os.path.join(out, p)):
             pngs.append(p)
     plot_vs_fd(cases, [(("systole", "mean_gradient_mmHg"), "mean gradient (mmHg)", "mean gradient"),
                        (("systole", "orifice_area_cm2"), r"orifice area (cm$^2$)", "orifice area")],
