@@ -88,8 +88,12 @@ circulation:                       # fsirun/aortic/circulation_params.h
 
 vessel:                            # fsirun/aortic/vessel.h
   manifest: ../../out/vessels/idealized_bent/vessel.yaml   # written by aortagen
-  mask: flood_fill                 # the reference's lattice flood fill from the outlet (§2.5 (3));
-                                   # side_of_mesh: CGAL on the capped surface, no lumen shrink
+  mask: side_of_mesh               # CGAL side-of-mesh on the capped surface (lumen = the surface's
+                                   # volume to 1 %). The reference's flood fill shrinks the lumen by
+                                   # ~1-2 cells (coarse: 3.93 of 4.91 cm^2 at the annulus): with the
+                                   # damping wall the leaflets' base then sits in the frozen zone, and
+                                   # in the demo leaflet 2 stuck open against it (diastolic back flow
+                                   # -72 ml/s at 64 mmHg; side_of_mesh: +0.4 ml/s at 82 mmHg).
   damp_outside: true               # F = -kappa u outside the vessel
   wall: damping                    # damping | targets (layered target points, the reference).
                                    # damping: the outside mask at outside_kappa_factor (default

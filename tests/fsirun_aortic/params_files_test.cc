@@ -37,7 +37,7 @@ TEST(ParamsFiles, AorticSectionsParse) {
     auto v = root.map("vessel");
     const auto vp = VesselParams::from_params(v);
     v.done();
-    EXPECT_EQ(vp.mask, "flood_fill");
+    EXPECT_EQ(vp.mask, "side_of_mesh");  // the damping wall needs the unshrunk lumen
     auto va = root.map("valve");
     ValveParams::from_params(va);
     va.done();
