@@ -14,12 +14,12 @@ gradient:
   mean_window_s: [0.62, 0.72]  # reference (1.42, 1.52] - 0.8
   peak_window_s: [0.0, 0.8]
   # The idealized vessels put the STJ 1.9 cm above the annulus, but the open leaflets of the
-  # generated valves reach 2.3-2.5 cm: the STJ slice then cuts the leaflets and the sinus
-  # behind them, where the pressure at h = 2 mm is hundreds of mmHg above the jet's (measured:
-  # lumen-mean 116 vs 81 mmHg on the axis at t = 0.68 s), and the mean gradient came out
-  # -2.3 mmHg while P_LV - P_Ao was ~40 mmHg. One cm downstream (above the leaflet tips) the
-  # slice sees the jet: mean gradient 47.3 mmHg, consistent with the 3.5 m/s jet (4 v^2 = 48).
-  stj_offset_cm: 1.0
+  # generated valves reach 2.3-2.5 cm, so the STJ slice cuts the leaflets' tips. Measured on the
+  # demo run (side_of_mesh mask): mean 7.33 mmHg on the STJ plane (the reference's definition,
+  # kept here), 12.46 mmHg with the plane 1 cm downstream (stj_offset_cm: 1.0). With the
+  # flood-fill mask, whose shrunk lumen held a leaflet against the wall, the STJ plane gave
+  # -2.30 mmHg (sinus pressure spikes) and +1 cm gave 47.3.
+  stj_offset_cm: 0
 frames:
   systole_s: 0.684166          # reference 1.484166 - 0.8
   diastole_s: 0.48805          # reference 1.28805 - 0.8
