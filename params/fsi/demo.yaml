@@ -1,9 +1,9 @@
 # Aortic case, demo workload (performance.md): 32 x 32 x 64 cells, h = 2 mm, one whole
 # cycle (0.8 s; systole at the end of the cycle, t in ~[0.5, 0.8] s, so the valve opens),
-# measured 258 s on 1 thread of the shared 2-core host (16.1 ms/step, 16000 steps; 8,922
-# markers: valve + scaffold N = 96; the wall is the damped outside mask): peak Q_valve 213 ml/s,
-# forward volume 40.3 ml; at h = 2 mm the N = 96 valve does not seal (diastolic back flow
-# 70-130 ml/s at 60-80 mmHg, through the coaptation zone; measured from the fields). A straight vessel in a narrow box: inlet opening on the -z face,
+# measured 311 s on 1 thread of the shared 2-core host (19.4 ms/step, 16000 steps; 8,922
+# markers: valve + scaffold N = 96; the wall is the damped outside mask): the valve is closed
+# in diastole (mean Q_valve +0.14 ml/s at a mean 78 mmHg back-pressure over [0.3, 0.5) s) and
+# opens in systole (peak Q_valve 153 ml/s at 0.688 s, forward volume 26.5 ml). A straight vessel in a narrow box: inlet opening on the -z face,
 # outlet opening on the +z face, the other faces as the reference's (lower faces zero
 # traction, upper faces walls), everything outside the vessel damped (§2.5).
 #
