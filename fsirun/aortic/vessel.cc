@@ -93,9 +93,11 @@ VesselManifest read_vessel_manifest(const std::string& path) {
 VesselParams VesselParams::from_params(hv::ParamMap& m) {
   VesselParams p;
   p.manifest = resolve(m.file_dir(), m.string("manifest"));
-  p.mask = m.choice("mask", p.mask, {"flood_fill", "side_of_mesh", "none"});
-  p.damp_outside = m.boolean("damp_outside", p.damp_outside);
   p.wall = m.choice("wall", p.wall, {"damping", "targets"});
+  // The damping wall needs the unshrunk lumen (the flood fill's lumen is 1-2 cells short of the
+  // surface, which froze the leaflets' base and held a leaflet open in the demo).
+  p.mask = m.choice("mask", p.wall == "damping" ? "side_of_mesh" : "flood_fill", {"flood_fill", "side_of_mesh", "none"});
+  p.damp_outside = m.boolean("damp_outside", p.damp_outside);
   p.outside_kappa_factor =
       m.number("outside_kappa_factor", p.wall == "damping" ? 1000.0 : 1.0, Range::positive());
   if (auto t = m.optional_map("targets")) {

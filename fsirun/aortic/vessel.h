@@ -57,7 +57,9 @@ VesselManifest read_vessel_manifest(const std::string& path);
 // The `vessel:` section of a run file.
 struct VesselParams {
   std::string manifest;                // path to vessel.yaml (resolved against the run file)
-  std::string mask = "flood_fill";     // flood_fill | side_of_mesh (CGAL, capped surface) | none
+  std::string mask = "side_of_mesh";   // flood_fill | side_of_mesh (CGAL, capped surface) | none;
+                                       // default side_of_mesh with wall: damping, flood_fill (the
+                                       // reference's) with wall: targets
   bool damp_outside = true;
   std::string wall = "damping";        // damping (mask only) | targets (+ layered targets)
   // Damping outside the vessel, in units of the reference's kappa0 = 0.25 rho/dt. With the

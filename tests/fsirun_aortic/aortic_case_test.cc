@@ -58,7 +58,7 @@ struct AorticCaseTest : ::testing::Test {
                                           "stj_plane: {origin_cm: [0.8, 0.8, 2.5], normal: [0, 0, 1]}\n";
     // the reference's outside damping (kappa0); the wall-strength default is checked below
     auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
-                                              ", outside_kappa_factor: 1}\n",
+                                              ", mask: flood_fill, outside_kappa_factor: 1}\n",
                                           "run.yaml");
     cfg = AorticCaseConfig::from_params(root);
     root.done();
@@ -107,7 +107,8 @@ TEST_F(AorticCaseTest, StaticDampingWeights) {
 
 TEST_F(AorticCaseTest, DampingWallDefaultIsAThousandKappa0Outside) {
   const double dt = 1e-3, kappa0 = 0.25 / dt;
-  auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() + "}\n",
+  auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
+                                            ", mask: flood_fill}\n",
                                         "run.yaml");
   const auto c = AorticCaseConfig::from_params(root);
   EXPECT_EQ(c.vessel.wall, "damping");
@@ -122,7 +123,12 @@ TEST_F(AorticCaseTest, DampingWallDefaultIsAThousandKappa0Outside) {
   auto root2 = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
                                              ", wall: targets}\n",
                                          "run.yaml");
-  EXPECT_EQ(AorticCaseConfig::from_params(root2).vessel.outside_kappa_factor, 1.0);
+  const auto c2 = AorticCaseConfig::from_params(root2);
+  EXPECT_EQ(c2.vessel.outside_kappa_factor, 1.0);
+  EXPECT_EQ(c2.vessel.mask, "flood_fill");  // the reference's mask with the reference's wall
+  // the damping wall's default mask is the unshrunk side-of-mesh lumen
+  auto v = hv::ParamMap::load_string("manifest: " + (dir / "vessel.yaml").string() + "\n", "vessel.yaml");
+  EXPECT_EQ(VesselParams::from_params(v).mask, "side_of_mesh");
 }
 
 TEST_F(AorticCaseTest, CirculationStepsAndCheckpoint) {

@@ -38,7 +38,7 @@ Leak closed_pipe_leak(const fs::path& dir, double dt, double kappa_factor, int s
   MacGrid g;
   g.n = {16, 16, 32};
   g.h = 0.1;
-  auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() + "}\n",
+  auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() + ", mask: flood_fill}\n",
                                         "leak.yaml");
   const auto cfg = AorticCaseConfig::from_params(root);
   const AorticCase ac(cfg, g, dt, 1.0);
