@@ -1,10 +1,10 @@
 // Flow meter through a closed loop of markers (an IBAMR `.inst` meter, fsi-spec.md §2.4): the
 // flux of u through the surface the loop spans, Q = sum u(x_q) . dA_q.
 //
-// The surface is the fan of triangles (centroid, X_i, X_{i+1}) over the loop, each split into
-// m^2 similar sub-triangles (m from the longest edge and `spacing`); one sample per
-// sub-triangle at its centroid, weighted by its vector area (midpoint rule: exact for a
-// velocity linear over each sub-triangle). u at the samples is interpolated with the IB kernel
+// The surface is the fan of wedges (centroid, X_i, X_{i+1}) over the loop (edges longer than
+// `spacing` cut into pieces), each cut into m radial bands (m = max centroid distance /
+// spacing); one sample per band at its centroid, weighted by its vector area (exact for a
+// velocity linear over each band). About n m samples for n loop points. u at the samples is interpolated with the IB kernel
 // (fsirun/ib/spread_interpolate.h), so the meter sees the same velocity the markers do. The
 // loop moves with the markers: the web is rebuilt at every call, without allocating after the
 // first call for a given loop. The sign follows the loop's orientation (right-hand rule);

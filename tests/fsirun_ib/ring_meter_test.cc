@@ -72,7 +72,7 @@ TEST(RingMeter, UniformFlowThroughAPlanarRing) {
   const double q = meter.flux(u, X, iota(X.size()), Vec::UnitZ());
   EXPECT_NEAR(meter.area_cm2(), ngon_area(1.25, 192), 1e-12);
   EXPECT_NEAR(q, 50.0 * ngon_area(1.25, 192), 1e-9);
-  EXPECT_GT(meter.samples(), 192u * 4);
+  EXPECT_EQ(meter.samples(), 192u * 13);  // n loop points x ceil(1.25 / 0.1) bands: cheap per step
   // orientation: along -z the same flow counts negative
   EXPECT_NEAR(meter.flux(u, X, iota(X.size()), -Vec::UnitZ()), -q, 1e-9);
 }
