@@ -48,7 +48,7 @@ std::string Progress::format_duration(double seconds) {
   return buf;
 }
 
-// rate = done / elapsed; ETA = (total - done) / rate.
+// rate = (done - done0) / elapsed; ETA = (total - done) / rate.
 std::string Progress::line(double done, const std::string& status) const {
   const double elapsed = seconds_between(start_, std::chrono::steady_clock::now());
   const std::string u = unit_.empty() ? "" : " " + unit_;
@@ -57,7 +57,7 @@ std::string Progress::line(double done, const std::string& status) const {
   std::snprintf(buf, sizeof buf, "%s %5.1f%% (%.6g/%.6g%s)", label_.c_str(), percent, done, total_,
                 u.c_str());
   std::string s = buf;
-  const double rate = (elapsed > 0 && done > 0) ? done / elapsed : 0.0;
+  const double rate = (elapsed > 0 && done > done0_) ? (done - done0_) / elapsed : 0.0;
   if (rate > 0) {
     std::snprintf(buf, sizeof buf, ", %.4g%s/s", rate, unit_.empty() ? "" : (" " + unit_).c_str());
     s += buf;

@@ -14,6 +14,9 @@ class Progress {
   // Report that `done` units are complete; `status` is appended (e.g. "P_LV 12.3 mmHg").
   // Cheap when nothing is printed: call it every iteration.
   void update(double done, const std::string& status = "");
+  // Units already done before this process began (a resumed run): the rate and ETA count
+  // only the work done since the Progress was made.
+  void set_already_done(double done0) { done0_ = done0; }
   // Final line with the total time.
   void finish(const std::string& status = "");
   // Formatting helpers (public for tests).
@@ -26,6 +29,7 @@ class Progress {
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_print_;
   double last_done_ = 0.0;
+  double done0_ = 0.0;
   bool printed_ = false;
 };
 

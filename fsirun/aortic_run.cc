@@ -478,6 +478,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   const auto t_start = Clock::now();
   const long step0 = ns.state().step;
   Progress progress("fsirun", double(cfg.steps), "steps");
+  progress.set_already_done(double(step0));
   const double h = cfg.grid.h;
   int rc = kExitOk;
   auto guard_fail = [](const std::string& what) {
