@@ -81,7 +81,10 @@ void AorticCase::build_backflow_dofs() {
           const Eigen::Vector3d x = g_.face_position(d, idx[0], idx[1], idx[2]);
           const double dist = o.side ? hi[d] - x[d] : x[d] - g_.lo[d];
           if (dist >= L || !o.contains(x[ta[0]], x[ta[1]])) continue;
-          const bool out = cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x);
+          // Inside the opening's polygon is inside the vessel's cross-section: never outside-damped
+          // (the lattice mask calls the DOFs on an upper box face outside, and 1000 kappa0 there
+          // would turn the opening into a porous plug: measured 32 mmHg lost at 161 ml/s).
+          const bool out = false;
           backflow_.push_back({g_.face_index(d, idx[0], idx[1], idx[2]), 0.5 * (1.0 + std::cos(kPi * dist / L)), out,
                                is_inlet});
         }
@@ -135,6 +138,7 @@ DampingField AorticCase::damping() const {
           const Eigen::Vector3d x = g_.face_position(d, i, j, kk);
           const int idx[3] = {i, j, kk};
           double w = 0.0;
+          bool in_opening = false;  // within the layer of an opening's face and inside its polygon
           // (1) wall layer: within 2 cells of each face, cosine weight in the distance
           for (int axis = 0; axis < 3; ++axis) {
             if (g_.periodic[axis]) continue;
@@ -148,7 +152,10 @@ DampingField AorticCase::damping() const {
               const RingOpening* o = f == inlet_face() ? &vessel_.inlet : f == outlet_face() ? &vessel_.outlet : nullptr;
               if (o) {
                 const auto ta = tangential_axes(axis);
-                if (o->contains(x[ta[0]], x[ta[1]])) continue;
+                if (o->contains(x[ta[0]], x[ta[1]])) {
+                  in_opening = true;
+                  continue;
+                }
               }
               w += 0.5 * (1.0 + std::cos(kPi * dist / L));
             }
@@ -156,7 +163,7 @@ DampingField AorticCase::damping() const {
           // (3) outside the vessel, where (1) left nothing (the reference), at least the outside
           // factor where that is stronger than the reference's kappa0 (a damping wall)
           const double fo = cfg_.vessel.outside_kappa_factor;
-          if (cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x)) {
+          if (!in_opening && cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x)) {
             if (w == 0.0)
               w = fo;
             else if (fo > 1.0)

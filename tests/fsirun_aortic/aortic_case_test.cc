@@ -119,6 +119,16 @@ TEST_F(AorticCaseTest, DampingWallDefaultIsAThousandKappa0Outside) {
   EXPECT_NEAR(at(2, 26, 26, 32), 1000.0, 1e-9);  // outside, away from the faces
   EXPECT_NEAR(at(0, 1, 16, 32), 1000.0, 1e-9);   // outside within the face layer: the stronger
   EXPECT_EQ(at(2, 16, 16, 32), 0.0);             // the lumen is free
+  // The openings' own DOFs are never outside-damped, also on the upper (outlet) face, which the
+  // lattice mask calls outside (a 1000 kappa0 plug there cost 32 mmHg at the coarse inlet).
+  EXPECT_EQ(at(2, 16, 16, 64), 0.0);
+  EXPECT_EQ(at(2, 16, 16, 63), 0.0);
+  EXPECT_EQ(at(2, 16, 16, 0), 0.0);
+  auto kb = k;
+  FaceField u;
+  u.resize(g);
+  ac.update_backflow_damping(u, kb);
+  EXPECT_EQ(kb[2][g.face_index(2, 16, 16, 64)], 0.0);
   // with wall: targets the reference's kappa0
   auto root2 = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
                                              ", wall: targets}\n",
