@@ -290,14 +290,14 @@ def plot_valve(case, run_dir, path):
             return False
         Y = X - c
         panels.append((phase, get(case["metrics"], phase, "frame_time_s"), Y @ e1, Y @ e2, Y @ n))
-    fig, ax = plt.subplots(2, 2, figsize=(8.5, 8), gridspec_kw={"height_ratios": [1.25, 1]})
+    fig, ax = plt.subplots(2, 2, figsize=(10.5, 8.5), gridspec_kw={"height_ratios": [1.25, 1]})
     zmin = min(p[4].min() for p in panels)
     zmax = max(p[4].max() for p in panels)
     for col, (phase, t, a, b, z) in enumerate(panels):
         top, side = ax[0][col], ax[1][col]
         sc = top.scatter(a, b, c=z, s=0.3, cmap="viridis", vmin=zmin, vmax=zmax, rasterized=True)
         top.set_aspect("equal")
-        top.set_title(f"{phase}, t = {t:.3f} s: along the axis")
+        top.set_title(f"{phase}, t = {t:.3f} s (along the axis)", fontsize=10)
         top.set_xlabel("reference direction (cm)")
         top.set_ylabel("normal x reference (cm)")
         side.scatter(a, z, c=z, s=0.3, cmap="viridis", vmin=zmin, vmax=zmax, rasterized=True)
