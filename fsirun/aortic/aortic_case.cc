@@ -84,8 +84,7 @@ void AorticCase::build_backflow_dofs() {
           // Inside the opening's polygon is inside the vessel's cross-section: never outside-damped
           // (the lattice mask calls the DOFs on an upper box face outside, and 1000 kappa0 there
           // would turn the opening into a porous plug: measured 32 mmHg lost at 161 ml/s).
-          const bool out = false;
-          backflow_.push_back({g_.face_index(d, idx[0], idx[1], idx[2]), 0.5 * (1.0 + std::cos(kPi * dist / L)), out,
+          backflow_.push_back({g_.face_index(d, idx[0], idx[1], idx[2]), 0.5 * (1.0 + std::cos(kPi * dist / L)),
                                is_inlet});
         }
     }
@@ -102,8 +101,7 @@ void AorticCase::update_backflow_damping(const FaceField& u, DampingField& k) co
     const double net = b.inlet ? s_in : s_out;
     const double un = u.c[d][b.index];
     const bool backflow = un * net < 0.0;  // F = -kappa0 w u only against the net flow
-    const double outside = b.outside ? kappa0 * cfg_.vessel.outside_kappa_factor : 0.0;
-    k[d][b.index] = backflow ? std::max(kappa0 * b.weight, outside) : outside;
+    k[d][b.index] = backflow ? kappa0 * b.weight : 0.0;
   }
 }
 

@@ -74,7 +74,8 @@ class AorticCase {
   // within 2 cells (and 0.1 cm) of the inlet/outlet face and inside that opening's polygon
   // gets kappa0 * w (cosine weight) where its velocity disagrees in sign with the net flux
   // through the opening at the end of the previous step (none at step 0, when the stored
-  // fluxes are 0), else the outside value (kappa0 x factor) or 0 from the mask. Touches only those DOFs of k.
+  // fluxes are 0), else 0 (an opening's DOFs lie in the vessel's cross-section, never outside-
+  // damped). Touches only those DOFs of k.
   void update_backflow_damping(const FaceField& u, DampingField& k) const;
   size_t backflow_dofs() const { return backflow_.size(); }
 
@@ -114,7 +115,6 @@ class AorticCase {
   struct BackflowDof {
     size_t index;     // face DOF of the opening's normal component
     double weight;    // 0.5 (1 + cos(pi d / L))
-    bool outside;     // mask value where the layer does not act
     bool inlet;       // which opening
   };
   std::vector<BackflowDof> backflow_;
