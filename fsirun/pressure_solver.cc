@@ -141,6 +141,7 @@ void PressureSolver::build_capacitance() {
   cap_llt_ = std::make_unique<Eigen::LLT<Eigen::MatrixXd>>(C);
   if (cap_llt_->info() != Eigen::Success) throw hv::ConvergenceError("capacitance matrix is not positive definite");
   cap_rhs_.resize(long(k));
+  setup_spectral_correction();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -219,6 +220,193 @@ void PressureSolver::capacitance_by_eigenvectors(Eigen::MatrixXd& C) const {
   }
 }
 
+// The dense 1-D transforms of each capacitance plane, restricted to the openings' bounding box.
+void PressureSolver::setup_spectral_correction() {
+  const auto& n = g_.n;
+  std::array<std::vector<double>, 3> F, B;  // per axis, n x n row-major
+  for (int a = 0; a < 3; ++a) {
+    F[a] = precond_->transform_matrix(a, /*forward=*/true);
+    B[a] = precond_->transform_matrix(a, /*forward=*/false);
+  }
+  for (const auto& [f, rows] : cap_face_rows_) {
+    CapPlane pl;
+    pl.axis = f / 2;
+    pl.index = f % 2 ? n[pl.axis] - 1 : 0;
+    const auto ta = tangential_axes(pl.axis);
+    pl.b = ta[0];
+    pl.c = ta[1];
+    const int na = n[pl.axis], nb = n[pl.b], nc = n[pl.c];
+    // Tangential coordinates of the plane's capacitance cells and their bounding box.
+    int b_lo = nb, b_hi = -1, c_lo = nc, c_hi = -1;
+    std::vector<std::array<int, 2>> q;
+    for (size_t r : rows) {
+      const size_t cell = cap_cells_[r];
+      const std::array<int, 3> ijk{int(cell % n[0]), int((cell / n[0]) % n[1]), int(cell / (size_t(n[0]) * n[1]))};
+      q.push_back({ijk[pl.b], ijk[pl.c]});
+      b_lo = std::min(b_lo, ijk[pl.b]);
+      b_hi = std::max(b_hi, ijk[pl.b]);
+      c_lo = std::min(c_lo, ijk[pl.c]);
+      c_hi = std::max(c_hi, ijk[pl.c]);
+    }
+    pl.b0 = b_lo;
+    pl.c0 = c_lo;
+    pl.mb = b_hi - b_lo + 1;
+    pl.mc = c_hi - c_lo + 1;
+    pl.rows = rows;
+    for (const auto& qq : q) pl.cell.push_back({qq[0] - pl.b0, qq[1] - pl.c0});
+    pl.back_row.resize(na);
+    pl.fwd_col.resize(na);
+    for (int k = 0; k < na; ++k) {
+      pl.back_row[k] = B[pl.axis][size_t(pl.index) * na + k];
+      pl.fwd_col[k] = F[pl.axis][size_t(k) * na + pl.index];
+    }
+    pl.Bb.resize(pl.mb, nb);
+    pl.Fb.resize(nb, pl.mb);
+    for (int i = 0; i < pl.mb; ++i)
+      for (int k = 0; k < nb; ++k) {
+        pl.Bb(i, k) = B[pl.b][size_t(pl.b0 + i) * nb + k];
+        pl.Fb(k, i) = F[pl.b][size_t(k) * nb + pl.b0 + i];
+      }
+    pl.Bc.resize(pl.mc, nc);
+    pl.Fc.resize(nc, pl.mc);
+    for (int i = 0; i < pl.mc; ++i)
+      for (int k = 0; k < nc; ++k) {
+        pl.Bc(i, k) = B[pl.c][size_t(pl.c0 + i) * nc + k];
+        pl.Fc(k, i) = F[pl.c][size_t(k) * nc + pl.c0 + i];
+      }
+    pl.R.setZero(nb, nc);
+    pl.Zhat.setZero(nb, nc);
+    pl.Y.setZero(pl.mb, pl.mc);
+    pl.Z.setZero(pl.mb, pl.mc);
+    cap_planes_.push_back(std::move(pl));
+  }
+  if (cap_planes_.size() > 6) throw std::logic_error("capacitance: more than six planes");
+  cap_work_.resize(size_t(std::max(n[0], std::max(n[1], n[2]))) * std::max(n[0], std::max(n[1], n[2])));
+}
+
+// phi = A0^{-1} (b_ - P z), z = C^{-1} P^T A0^{-1} b_ with one forward and one backward transform
+// (header). Every sum runs in a fixed order whatever the thread count.
+void PressureSolver::solve_capacitance(double* phi) {
+  const size_t k = cap_cells_.size();
+  if (opt_.capacitance_two_solves) {
+    precond_->solve(b_.data(), phi);
+    for (size_t i = 0; i < k; ++i) cap_rhs_[long(i)] = phi[cap_cells_[i]];
+    cap_llt_->solveInPlace(cap_rhs_);
+    for (size_t i = 0; i < k; ++i) b_[cap_cells_[i]] -= cap_rhs_[long(i)];
+    precond_->solve(b_.data(), phi);
+    return;
+  }
+  const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
+  const bool par = use_threads(g_.n_cells());
+  precond_->forward_scaled(b_.data());
+  double* yh = precond_->spectrum();
+  // 1. R = sum_a B_a(I, k_a) yhat(k_a, ., .) per plane.
+  for (CapPlane& pl : cap_planes_) {
+    double* R = pl.R.data();  // column-major n_b x n_c
+    const double* w = pl.back_row.data();
+    if (pl.axis == 0) {  // R(ky, kz): one dot product per x row
+#pragma omp parallel for schedule(static) if (par)
+      for (int r = 0; r < ny * nz; ++r) {
+        const double* row = yh + size_t(r) * nx;
+        double sum = 0.0;
+        for (int i = 0; i < nx; ++i) sum += w[i] * row[i];
+        R[r] = sum;
+      }
+    } else if (pl.axis == 1) {  // R(kx, kz)
+#pragma omp parallel for schedule(static) if (par)
+      for (int kz = 0; kz < nz; ++kz) {
+        double* out = R + size_t(kz) * nx;
+        std::fill(out, out + nx, 0.0);
+        for (int ky = 0; ky < ny; ++ky) {
+          const double* row = yh + (size_t(kz) * ny + ky) * nx;
+          for (int i = 0; i < nx; ++i) out[i] += w[ky] * row[i];
+        }
+      }
+    } else {  // R(kx, ky)
+#pragma omp parallel for schedule(static) if (par)
+      for (int ky = 0; ky < ny; ++ky) {
+        double* out = R + size_t(ky) * nx;
+        std::fill(out, out + nx, 0.0);
+        for (int kz = 0; kz < nz; ++kz) {
+          const double* row = yh + (size_t(kz) * ny + ky) * nx;
+          for (int i = 0; i < nx; ++i) out[i] += w[kz] * row[i];
+        }
+      }
+    }
+    // 2. Y = B_b R B_c^T on the box (T = R B_c^T first: n_b x m_c in cap_work_).
+    const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
+    double* T = cap_work_.data();
+    for (int j = 0; j < pl.mc; ++j)
+      for (int i = 0; i < nb; ++i) {
+        double sum = 0.0;
+        for (int kc = 0; kc < nc; ++kc) sum += pl.R(i, kc) * pl.Bc(j, kc);
+        T[size_t(j) * nb + i] = sum;
+      }
+    for (int j = 0; j < pl.mc; ++j)
+      for (int i = 0; i < pl.mb; ++i) {
+        double sum = 0.0;
+        for (int kb = 0; kb < nb; ++kb) sum += pl.Bb(i, kb) * T[size_t(j) * nb + kb];
+        pl.Y(i, j) = sum;
+      }
+    for (size_t t = 0; t < pl.rows.size(); ++t) cap_rhs_[long(pl.rows[t])] = pl.Y(pl.cell[t][0], pl.cell[t][1]);
+  }
+  // 3. z = C^{-1} P^T y.
+  cap_llt_->solveInPlace(cap_rhs_);
+  // 4. Zhat = F_b Z F_c^T per plane (Z: z on the plane's cells).
+  for (CapPlane& pl : cap_planes_) {
+    pl.Z.setZero();
+    for (size_t t = 0; t < pl.rows.size(); ++t) pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_rhs_[long(pl.rows[t])];
+    const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
+    double* T = cap_work_.data();  // T = F_b Z: n_b x m_c
+    for (int j = 0; j < pl.mc; ++j)
+      for (int i = 0; i < nb; ++i) {
+        double sum = 0.0;
+        for (int q = 0; q < pl.mb; ++q) sum += pl.Fb(i, q) * pl.Z(q, j);
+        T[size_t(j) * nb + i] = sum;
+      }
+    for (int kc = 0; kc < nc; ++kc)
+      for (int i = 0; i < nb; ++i) {
+        double sum = 0.0;
+        for (int j = 0; j < pl.mc; ++j) sum += T[size_t(j) * nb + i] * pl.Fc(kc, j);
+        pl.Zhat(i, kc) = sum;
+      }
+  }
+  // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c); then phi = B yhat.
+  const double s = precond_->scale();
+  const double* lx = precond_->eigenvalues(0).data();
+  const double* ly = precond_->eigenvalues(1).data();
+  const double* lz = precond_->eigenvalues(2).data();
+  const int np = int(cap_planes_.size());
+#pragma omp parallel for schedule(static) if (par)
+  for (int kz = 0; kz < nz; ++kz)
+    for (int ky = 0; ky < ny; ++ky) {
+      // Per plane the row's correction is coef * vec[kx].
+      const double* vec[6];
+      double coef[6];
+      for (int p = 0; p < np; ++p) {
+        const CapPlane& pl = cap_planes_[p];
+        if (pl.axis == 0) {
+          vec[p] = pl.fwd_col.data();
+          coef[p] = pl.Zhat(ky, kz);
+        } else if (pl.axis == 1) {
+          vec[p] = pl.Zhat.data() + size_t(kz) * nx;
+          coef[p] = pl.fwd_col[ky];
+        } else {
+          vec[p] = pl.Zhat.data() + size_t(ky) * nx;
+          coef[p] = pl.fwd_col[kz];
+        }
+      }
+      double* row = yh + (size_t(kz) * ny + ky) * nx;
+      const double lyz = ly[ky] + lz[kz];
+      for (int i = 0; i < nx; ++i) {
+        double corr = 0.0;
+        for (int p = 0; p < np; ++p) corr += coef[p] * vec[p][i];
+        row[i] -= s * corr / (lx[i] + lyz);
+      }
+    }
+  precond_->backward(phi);
+}
+
 // y = A x = -L x: the 7-point stencil with a missing neighbour replaced by the centre value
 // (homogeneous Neumann), plus 2 x / h^2 at boundary cells where phi is Dirichlet
 // (ghost = -x_0 instead of +x_0).
@@ -294,13 +482,7 @@ PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, co
     for (size_t c = 0; c < n; ++c) b_[c] -= mean;
   }
   if (capacitance_) {
-    // phi = A0^{-1} (b - P z),  z = C^{-1} P^T A0^{-1} b
-    precond_->solve(b_.data(), phi.data());
-    const size_t k = cap_cells_.size();
-    for (size_t i = 0; i < k; ++i) cap_rhs_[long(i)] = phi[cap_cells_[i]];
-    const Eigen::VectorXd z = cap_llt_->solve(cap_rhs_);
-    for (size_t i = 0; i < k; ++i) b_[cap_cells_[i]] -= z[long(i)];
-    precond_->solve(b_.data(), phi.data());
+    solve_capacitance(phi.data());
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rep;
   }

@@ -8,8 +8,13 @@
 // D = 2/h^2, the Dirichlet ghost). Two methods:
 //   kCapacitance (default where A0 is nonsingular): Woodbury / capacitance matrix,
 //       y = A0^{-1} b,  z = C^{-1} P^T y,  phi = A0^{-1} (b - P z),  C = D^{-1} + P^T A0^{-1} P,
-//     exact (round-off) with two transform solves per step; C (k x k, SPD) is built once from
-//     k transform solves and Cholesky-factored.
+//     exact (round-off); C (k x k, SPD) is built once (separable eigenvector sums) and
+//     Cholesky-factored. Per step one forward and one backward 3-D transform: with
+//     A0^{-1} = s B Lambda^{-1} F and yhat = s Lambda^{-1} F b, the opening values
+//     P^T y = (B yhat) on the opening's plane are a sum along the normal axis and a 2-D
+//     backward transform (dense, over the openings' bounding box), and the correction
+//     A0^{-1} P z = s B Lambda^{-1} (F_a e_I) (x) (F_b Z F_c^T) is added in the spectrum, so
+//     phi = B (yhat - s Lambda^{-1} F P z) needs no second solve.
 //   kPcg: conjugate gradients on A preconditioned by the transform solve with each mixed face
 //     treated as a whole wall (zero mode regularised) or a whole traction face; M^{-1} A =
 //     I + low rank, warm started from the previous phi.
@@ -39,6 +44,8 @@ struct PressureSolverOptions {
   bool planner_measure = false;  // FFTW_MEASURE instead of FFTW_ESTIMATE
   bool capacitance_by_transforms = false;  // build C by k 3-D solves (reference, slow) instead
                                            // of the separable eigenvector sums
+  bool capacitance_two_solves = false;     // reference path (tests): the correction by a second
+                                           // transform solve instead of in the spectrum
 };
 
 struct PressureSolveReport {
@@ -70,7 +77,25 @@ class PressureSolver {
   std::unique_ptr<Eigen::LLT<Eigen::MatrixXd>> cap_llt_;
   Eigen::VectorXd cap_rhs_;
   std::map<int, std::vector<size_t>> cap_face_rows_;  // their rows in cap_cells_
+  // One mixed face's plane (normal axis a at index I, tangential axes b < c) with the dense
+  // 1-D transforms the spectral correction needs, restricted to the openings' bounding box
+  // [b0, b0 + mb) x [c0, c0 + mc).
+  struct CapPlane {
+    int axis = 0, index = 0, b = 0, c = 0, b0 = 0, c0 = 0, mb = 0, mc = 0;
+    std::vector<double> back_row;  // B_a(I, k), k < n_a
+    std::vector<double> fwd_col;   // F_a(k, I), k < n_a
+    Eigen::MatrixXd Bb, Bc;        // B_b rows b0.., (mb x n_b); B_c rows c0.. (mc x n_c)
+    Eigen::MatrixXd Fb, Fc;        // F_b columns b0.. (n_b x mb); F_c columns c0.. (n_c x mc)
+    Eigen::MatrixXd R, Zhat;       // spectral planes (n_b x n_c)
+    Eigen::MatrixXd Y, Z;          // cell values on the box (mb x mc)
+    std::vector<size_t> rows;      // capacitance rows on this plane
+    std::vector<std::array<int, 2>> cell;  // their (b - b0, c - c0)
+  };
+  std::vector<CapPlane> cap_planes_;
+  std::vector<double> cap_work_;  // n_b x m_c products
   void build_capacitance();
+  void setup_spectral_correction();
+  void solve_capacitance(double* phi);
   void capacitance_by_eigenvectors(Eigen::MatrixXd& C) const;
   bool singular_ = false;  // no Dirichlet cell anywhere: A has the constant null space
   std::unique_ptr<TransformPoisson> precond_;

@@ -4,6 +4,7 @@
 #include <fftw3.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -150,6 +151,11 @@ TransformPoisson::~TransformPoisson() {
 }
 
 void TransformPoisson::solve(const double* b, double* x) {
+  forward_scaled(b);
+  backward(x);
+}
+
+void TransformPoisson::forward_scaled(const double* b) {
   const bool par = use_threads(size_t(n_[0]) * n_[1] * n_[2]);
   const int nx = n_[0], ny = n_[1], nz = n_[2];
   const size_t total = size_t(nx) * ny * nz;
@@ -170,8 +176,41 @@ void TransformPoisson::solve(const double* b, double* x) {
     }
   // The zero mode of a singular operator: 0 (mean-free x) or regularised by 1/lambda_min.
   if (singular_) buf_[0] = zero_mode * s * zero_mode_inverse_;
+}
+
+void TransformPoisson::backward(double* x) {
+  const size_t total = size_t(n_[0]) * n_[1] * n_[2];
   fftw_execute(static_cast<fftw_plan>(backward_));
-  std::memcpy(x, buf_, total * sizeof(double));
+  if (x != buf_) std::memcpy(x, buf_, total * sizeof(double));
+}
+
+std::vector<double> TransformPoisson::transform_matrix(int a, bool forward) const {
+  const int n = n_[a];
+  std::vector<double> m(size_t(n) * n);
+  double* v = fftw_alloc_real(size_t(n));
+  if (!v) throw std::bad_alloc();
+  fftw_plan p;
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    fftw_plan_with_nthreads(1);
+    p = fftw_plan_r2r_1d(n, v, v, forward ? forward_kind(bc_[a]) : backward_kind(bc_[a]), FFTW_ESTIMATE);
+  }
+  if (!p) {
+    fftw_free(v);
+    throw std::runtime_error("FFTW could not plan a 1-D transform");
+  }
+  for (int j = 0; j < n; ++j) {
+    std::fill(v, v + n, 0.0);
+    v[j] = 1.0;
+    fftw_execute(p);
+    for (int k = 0; k < n; ++k) m[size_t(k) * n + j] = v[k];
+  }
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    fftw_destroy_plan(p);
+  }
+  fftw_free(v);
+  return m;
 }
 
 }  // namespace hv::fsi

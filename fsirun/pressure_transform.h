@@ -39,8 +39,21 @@ class TransformPoisson {
   TransformPoisson(const TransformPoisson&) = delete;
   TransformPoisson& operator=(const TransformPoisson&) = delete;
 
-  // x = A^{-1} b (x fastest layout); b and x may alias.
+  // x = A^{-1} b (x fastest layout); b and x may alias. Equals forward_scaled(b) then
+  // backward(x), bit for bit.
   void solve(const double* b, double* x);
+  // The two halves of solve(), for callers that edit the spectrum in between (the capacitance
+  // correction, pressure_solver.h): spectrum() = scale() Lambda^{-1} F b after forward_scaled,
+  // x = B spectrum() after backward. F and B are the unnormalised FFTW transforms (B F =
+  // I / scale()), tensor products of the 1-D transforms of transform_matrix().
+  void forward_scaled(const double* b);
+  void backward(double* x);
+  double* spectrum() { return buf_; }
+  const double* spectrum() const { return buf_; }
+  double scale() const { return scale_; }
+  // The dense 1-D transform of axis a as an n x n row-major matrix M[k * n + j]: forward
+  // (F: spectrum index k, cell j) or backward (B: cell index k, spectrum j).
+  std::vector<double> transform_matrix(int a, bool forward) const;
   bool singular() const { return singular_; }
   // The 1-D eigenvalues (2 - 2 cos theta_k) / h^2 of axis a, and the matching orthonormal
   // eigenvectors psi_k(i) (row k: psi[k * n + i]), so that A^{-1} = sum_k psi_k psi_k^T / lambda_k

@@ -124,5 +124,47 @@ TEST(FluidPressureTransform, SeparableCapacitanceMatchesTransformBuilt) {
   a.apply(pa.data(), ax.data());
 }
 
+// The capacitance correction applied in the spectrum (one forward and one backward transform)
+// equals the two-solve form and inverts the true operator, with openings on three faces of
+// three axes (+x, the lower y face, +z) and nonzero opening pressures.
+TEST(FluidPressureTransform, SpectralCapacitanceCorrectionEqualsTwoSolves) {
+  std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
+                                     test::mixed({test::circle_opening(0.7, 0.4, 0.3, -2)}), test::wall(),
+                                     test::traction(0), test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
+  const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
+  BoxBoundary bc(g, faces);
+  PressureSolverOptions one, two;
+  one.method = two.method = MixedFaceMethod::kCapacitance;
+  two.capacitance_two_solves = true;
+  PressureSolver a(g, bc, one), b(g, bc, two);
+  ASSERT_GT(a.capacitance_size(), 20u);
+  const size_t n = g.n_cells();
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> dist(-1, 1);
+  CellField r(n), pa(n, 0.0), pb(n, 0.0), zero(n, 0.0), p0(n, 0.0);
+  for (auto& x : r) x = dist(gen);
+  a.solve(r, pa, bc);
+  b.solve(r, pb, bc);
+  double d = 0, m = 0;
+  for (size_t c = 0; c < n; ++c) d = std::max(d, std::abs(pa[c] - pb[c])), m = std::max(m, std::abs(pb[c]));
+  std::cout << "spectral vs two-solve capacitance correction: max |dphi| / max |phi| = " << d / m << " (k = "
+            << a.capacitance_size() << ")\n";
+  EXPECT_LT(d / m, 1e-13);
+  // A phi = b = -r + b_0, where b_0 = A phi_0 carries the opening pressures (phi_0 solves the
+  // problem with r = 0); relative to max |b|.
+  a.solve(zero, p0, bc);
+  std::vector<double> ax(n), b0(n);
+  a.apply(pa.data(), ax.data());
+  a.apply(p0.data(), b0.data());
+  double err = 0, bmax = 0;
+  for (size_t c = 0; c < n; ++c)
+    err = std::max(err, std::abs(ax[c] - (b0[c] - r[c]))), bmax = std::max(bmax, std::abs(b0[c] - r[c]));
+  std::cout << "spectral capacitance correction: max |A phi - b| / max |b| = " << err / bmax << "\n";
+  EXPECT_LT(err / bmax, 1e-13);
+  double p0max = 0;
+  for (double v : p0) p0max = std::max(p0max, std::abs(v));
+  EXPECT_GT(p0max, 0.5);  // the opening pressures reach the solution
+}
+
 }  // namespace
 }  // namespace hv::fsi
