@@ -190,7 +190,7 @@ void IBMethod::compute_forces() {
 void IBMethod::spread_forces() {
   prepare_stencils(X_half_);
   const auto t0 = Clock::now();
-  for (auto& a : f_.c) std::fill(a.begin(), a.end(), 0.0);
+  transfer_.clear_last_spread(f_);  // f_ is zero outside what the last spread wrote
   transfer_.spread(F_, f_);
   times_.spreading += seconds_since(t0);
 }

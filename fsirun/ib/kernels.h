@@ -48,6 +48,10 @@ struct Stencil1D {
   double w[kMaxStencil] = {0, 0, 0, 0, 0};
 };
 inline void stencil_weights(Kernel k, double s, Stencil1D& out);
+// IB_5 stencils of kBatch points at once (the same formulas lane by lane, so the compiler
+// vectorises the square roots): out[i] = stencil_weights(kIB5, s[i]) to round-off.
+constexpr int kBatch = 8;
+inline void stencil_weights_ib5_batch(const double (&s)[kBatch], Stencil1D (&out)[kBatch]);
 
 // ---- inline implementation (the per-marker hot path) ---------------------------------------
 
@@ -103,6 +107,30 @@ inline void stencil_weights(Kernel k, double s, Stencil1D& out) {
   out.w[2] = p;          // point c   at distance |r|
   out.w[3] = inner(-r);  // point c+1 at distance 1 - r
   out.w[4] = outer(-r);  // point c+2 at distance 2 - r
+}
+
+inline void stencil_weights_ib5_batch(const double (&s)[kBatch], Stencil1D (&out)[kBatch]) {
+  constexpr double K = detail::kK5;
+  double c[kBatch], r[kBatch], p[kBatch], w[5][kBatch];
+  for (int i = 0; i < kBatch; ++i) {
+    c[i] = std::floor(s[i] + 0.5);
+    r[i] = s[i] - c[i];
+  }
+  for (int i = 0; i < kBatch; ++i) p[i] = detail::psi5(r[i]);
+  for (int i = 0; i < kBatch; ++i) {
+    const double t = r[i];
+    // as stencil_weights: outer(+-t), inner(+-t), p
+    w[0][i] = (-2.0 + 2.0 * p[i] + 2.0 * K + t * ((1.0 - 3.0 * K) + t * (2.0 - t))) * (1.0 / 12.0);
+    w[1][i] = (4.0 - 4.0 * p[i] - K + t * ((3.0 * K - 4.0) + t * (t - 1.0))) * (1.0 / 6.0);
+    w[2][i] = p[i];
+    w[3][i] = (4.0 - 4.0 * p[i] - K - t * ((3.0 * K - 4.0) - t * (-t - 1.0))) * (1.0 / 6.0);
+    w[4][i] = (-2.0 + 2.0 * p[i] + 2.0 * K - t * ((1.0 - 3.0 * K) - t * (2.0 + t))) * (1.0 / 12.0);
+  }
+  for (int i = 0; i < kBatch; ++i) {
+    out[i].first = int(c[i]) - 2;
+    out[i].width = 5;
+    for (int q = 0; q < 5; ++q) out[i].w[q] = w[q][i];
+  }
 }
 
 }  // namespace hv::fsi::ib

@@ -50,7 +50,9 @@ SpreadInterpolate::SpreadInterpolate(const MacGrid& grid, const GhostRules& rule
   if (grid.periodic[2] && n_slabs_ > 1 && n_slabs_ % 2 == 1) --n_slabs_;  // wrap: last slab odd
   slab_of_z_.resize(nz);
   for (int k = 0; k < nz; ++k) slab_of_z_[k] = std::min(k / slab_width_, n_slabs_ - 1);
-  column_count_.assign(size_t(grid.n[1]) * nz + 1, 0);
+  n_tiles_y_ = (grid.n[1] + kTile - 1) / kTile;
+  n_tiles_x_ = (grid.n[0] + kTile - 1) / kTile;
+  tile_count_.assign(size_t(n_slabs_) * n_tiles_y_ * n_tiles_x_ + 1, 0);
   slab_begin_.assign(n_slabs_ + 1, 0);
 }
 
@@ -61,12 +63,11 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   if (stencils_.size() != n) {
     stencils_.resize(n);
     order_.resize(n);
-    column_of_.resize(n);
+    tile_of_.resize(n);
   }
   const double inv_h = 1.0 / grid_.h;
   const auto hi = grid_.hi();
-  const int ny = grid_.n[1], nz = grid_.n[2];
-  // Stencils (the only place the kernel is evaluated) and the (z, y) column of each marker.
+  // Stencils (the only place the kernel is evaluated) and the tile of each marker.
   bool bad = false;
   size_t first_bad = n;
 #pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
@@ -74,14 +75,29 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     const Eigen::Vector3d& x = X[k];
     int cell[3];
     bool ok = true;
+    double sg[3];  // grid coordinate of the faces along e
     for (int e = 0; e < 3; ++e) {
       if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e]))) {
         ok = false;
         break;
       }
-      const double s = (x[e] - grid_.lo[e]) * inv_h;  // grid coordinate of the faces along e
-      stencil_weights(kernel[k], s - 0.5, stencils_[k].st[e][0]);  // cell centres
-      stencil_weights(kernel[k], s, stencils_[k].st[e][1]);        // faces
+      sg[e] = (x[e] - grid_.lo[e]) * inv_h;
+    }
+    if (ok && kernel[k] == Kernel::kIB5) {
+      // The six stencils in one batch: lanes 2e (cell centres, s - 1/2) and 2e + 1 (faces).
+      double sb[kBatch] = {};
+      Stencil1D out[kBatch];
+      for (int e = 0; e < 3; ++e) sb[2 * e] = sg[e] - 0.5, sb[2 * e + 1] = sg[e];
+      stencil_weights_ib5_batch(sb, out);
+      for (int e = 0; e < 3; ++e) stencils_[k].st[e][0] = out[2 * e], stencils_[k].st[e][1] = out[2 * e + 1];
+    } else if (ok) {
+      for (int e = 0; e < 3; ++e) {
+        stencil_weights(kernel[k], sg[e] - 0.5, stencils_[k].st[e][0]);  // cell centres
+        stencil_weights(kernel[k], sg[e], stencils_[k].st[e][1]);        // faces
+      }
+    }
+    for (int e = 0; e < 3 && ok; ++e) {
+      const double s = sg[e];
       int c = int(std::floor(s));
       if (grid_.periodic[e]) {
         c %= grid_.n[e];
@@ -93,12 +109,14 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     }
     if (!ok) {
       bad = true;
-      column_of_[k] = 0;
+      tile_of_[k] = 0;
 #pragma omp critical(hv_ib_first_bad)
       first_bad = std::min(first_bad, k);
       continue;
     }
-    column_of_[k] = uint32_t(cell[2]) * uint32_t(ny) + uint32_t(cell[1]);
+    tile_of_[k] = (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
+                      uint32_t(n_tiles_x_) +
+                  uint32_t(cell[0] / kTile);
   }
   if (bad) {
     std::ostringstream os;
@@ -106,17 +124,15 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
        << ") is outside the fluid box or not finite";
     throw std::out_of_range(os.str());
   }
-  // Stable counting sort by column: order_ is sorted by (z, y), ties by marker index.
-  std::fill(column_count_.begin(), column_count_.end(), 0u);
-  for (size_t k = 0; k < n; ++k) ++column_count_[column_of_[k] + 1];
-  for (size_t c = 1; c < column_count_.size(); ++c) column_count_[c] += column_count_[c - 1];
-  for (int s = 0; s < n_slabs_; ++s) {
-    int z0 = s * slab_width_;
-    slab_begin_[s] = column_count_[size_t(z0) * ny];
-  }
+  // Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
+  // index; a tile's markers touch one small block of faces (cache reuse).
+  std::fill(tile_count_.begin(), tile_count_.end(), 0u);
+  for (size_t k = 0; k < n; ++k) ++tile_count_[tile_of_[k] + 1];
+  for (size_t c = 1; c < tile_count_.size(); ++c) tile_count_[c] += tile_count_[c - 1];
+  const size_t tiles_per_slab = size_t(n_tiles_y_) * n_tiles_x_;
+  for (int s = 0; s < n_slabs_; ++s) slab_begin_[s] = tile_count_[size_t(s) * tiles_per_slab];
   slab_begin_[n_slabs_] = uint32_t(n);
-  (void)nz;
-  for (size_t k = 0; k < n; ++k) order_[column_count_[column_of_[k]]++] = uint32_t(k);
+  for (size_t k = 0; k < n; ++k) order_[tile_count_[tile_of_[k]]++] = uint32_t(k);
 }
 
 void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out) {
@@ -176,34 +192,37 @@ inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, c
   }
 }
 
-// sum u wz wy wx over a W^3 block (optionally of a u + b v). Two interleaved partial sums per
-// direction shorten the dependency chains (a fixed order: deterministic).
+// sum u wz wy wx over a W^3 block (optionally a sum_u + b sum_v). The W-wide x rows are
+// accumulated with their wz wy weight first (a vector of W partial sums, W independent
+// chains), then contracted with wx: a fixed order, so deterministic.
 template <int W, bool kTwo>
 inline double interpolate_block(const double* u, const double* v, double a, double b, size_t mx,
                                 size_t my, const Stencil1D& sx, const Stencil1D& sy,
                                 const Stencil1D& sz) {
-  double sum = 0.0;
+  double acc_u[W] = {}, acc_v[W] = {};
   for (int c = 0; c < W; ++c) {
     const size_t oz = size_t(sz.first + c) * my;
-    double s_z0 = 0.0, s_z1 = 0.0;
     for (int bb = 0; bb < W; ++bb) {
+      const double wzy = sz.w[c] * sy.w[bb];
       const size_t row = (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
-      double s0 = 0.0, s1 = 0.0;
-      for (int q = 0; q < W; ++q) {
-        const double val = kTwo ? a * u[row + q] + b * v[row + q] : u[row + q];
-        if (q % 2 == 0)
-          s0 += sx.w[q] * val;
-        else
-          s1 += sx.w[q] * val;
+      const double* ur = u + row;
+      for (int q = 0; q < W; ++q) acc_u[q] += wzy * ur[q];
+      if constexpr (kTwo) {
+        const double* vr = v + row;
+        for (int q = 0; q < W; ++q) acc_v[q] += wzy * vr[q];
       }
-      if (bb % 2 == 0)
-        s_z0 += sy.w[bb] * (s0 + s1);
-      else
-        s_z1 += sy.w[bb] * (s0 + s1);
     }
-    sum += sz.w[c] * (s_z0 + s_z1);
   }
-  return sum;
+  double su = 0.0, sv = 0.0;
+  for (int q = 0; q < W; ++q) su += sx.w[q] * acc_u[q];
+  if constexpr (kTwo) {
+    for (int q = 0; q < W; ++q) sv += sx.w[q] * acc_v[q];
+    return a * su + b * sv;
+  }
+  (void)a;
+  (void)b;
+  (void)v;
+  return su;
 }
 
 }  // namespace
@@ -245,6 +264,20 @@ void SpreadInterpolate::spread_marker(size_t k, const Eigen::Vector3d& F, FaceFi
 
 void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const {
   if (F.size() != order_.size()) throw std::invalid_argument("IB spread: force count != markers");
+  // The z planes this spread can touch: slab [z0, z1] of a marker reaches faces z0 - 2 ..
+  // z1 + 3, folded weight lands within 3 of a bounded face inside that range.
+  const int nz = grid_.n[2];
+  for (int s = 0; s < n_slabs_; ++s) {
+    if (slab_begin_[s] == slab_begin_[s + 1]) continue;
+    const int z0 = s * slab_width_, z1 = s + 1 == n_slabs_ ? nz - 1 : z0 + slab_width_ - 1;
+    const int lo = grid_.periodic[2] ? 0 : std::max(0, z0 - 3);
+    const int hi = grid_.periodic[2] ? nz : std::min(nz, z1 + 4);
+    if (spread_z_hi_ < spread_z_lo_) {
+      spread_z_lo_ = lo, spread_z_hi_ = hi;
+    } else {
+      spread_z_lo_ = std::min(spread_z_lo_, lo), spread_z_hi_ = std::max(spread_z_hi_, hi);
+    }
+  }
   // Two colours of slabs; within a slab the sorted order. No two slabs of one colour touch a
   // common face, so each face is summed in the same order whatever the thread count.
   for (int colour = 0; colour < 2; ++colour) {
@@ -256,6 +289,17 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
       }
     }
   }
+}
+
+void SpreadInterpolate::clear_last_spread(FaceField& f) const {
+  if (spread_z_hi_ < spread_z_lo_) return;
+  for (int d = 0; d < 3; ++d) {
+    const auto m = grid_.face_dims(d);
+    const size_t plane = size_t(m[0]) * m[1];
+    const int hi = std::min(spread_z_hi_, m[2] - 1);
+    std::fill(f.c[d].begin() + long(plane * size_t(spread_z_lo_)), f.c[d].begin() + long(plane * size_t(hi + 1)), 0.0);
+  }
+  spread_z_lo_ = 0, spread_z_hi_ = -1;
 }
 
 template <bool kTwo>

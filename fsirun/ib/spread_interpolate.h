@@ -16,8 +16,9 @@
 // mixed face (openings in a wall) the solver reports the opening's rule for the whole face,
 // since the seam (FluidInterface::ghost_rule) has no position argument.
 //
-// Determinism: prepare() buckets the markers by (z, y) cell column with a stable counting
-// sort and groups the z columns into slabs at least 5 cells thick. Markers of slabs of one
+// Determinism: prepare() buckets the markers by tile (the z cells grouped into slabs at least
+// 5 cells thick, the y and x cells into blocks of kTile) with a stable counting sort, slab
+// first (for cache reuse: one tile's markers share a small block of faces). Markers of slabs of one
 // parity never touch the same face, so spread() runs the even slabs in parallel, then the odd
 // ones; within a slab markers are summed in sorted order. Each face value is thus summed in
 // one fixed order: the result is bit-identical for any thread count. Interpolation is one
@@ -60,6 +61,10 @@ class SpreadInterpolate {
 
   // f += S F for the prepared markers (f must be sized for the grid).
   void spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const;
+  // Zeroes f where the last spread() may have written (the z planes of the slabs that held
+  // markers, widened by the kernel and its folding; all of f on a periodic z axis), for an f
+  // that is zero elsewhere: a field only this object spreads into.
+  void clear_last_spread(FaceField& f) const;
   // U = J u for the prepared markers (U resized to the marker count if needed).
   void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
   // U = J (a u + b v) (the half-step average without forming the field).
@@ -100,11 +105,14 @@ class SpreadInterpolate {
   int slab_width_ = 5;
   int n_slabs_ = 1;
   std::vector<int> slab_of_z_;            // cell z index -> slab
+  mutable int spread_z_lo_ = 0, spread_z_hi_ = -1;  // z planes the last spread() wrote (face z index)
   std::vector<MarkerStencils> stencils_;  // per marker (original order)
-  std::vector<uint32_t> order_;           // markers sorted by (z, y) cell column
+  static constexpr int kTile = 4;         // y and x cells per tile
+  int n_tiles_y_ = 1, n_tiles_x_ = 1;
+  std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)
   std::vector<uint32_t> slab_begin_;      // order_ range of slab s: [slab_begin_[s], slab_begin_[s+1])
-  std::vector<uint32_t> column_count_;    // counting-sort workspace, nz*ny + 1
-  std::vector<uint32_t> column_of_;       // per marker
+  std::vector<uint32_t> tile_count_;      // counting-sort workspace, tiles + 1
+  std::vector<uint32_t> tile_of_;         // per marker
 };
 
 }  // namespace hv::fsi::ib

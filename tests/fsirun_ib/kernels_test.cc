@@ -114,6 +114,25 @@ TEST(Kernels, StencilWeightsMatchPointValues) {
   }
 }
 
+// The batched IB_5 stencils (prepare's hot path) equal the one-at-a-time ones.
+TEST(Kernels, BatchedIB5StencilsMatchSingle) {
+  double e = 0;
+  for (int t = 0; t < kShifts; t += kBatch) {
+    double s[kBatch];
+    for (int i = 0; i < kBatch; ++i) s[i] = -3.0 + 9.0 * (t + i) / (kShifts - 1);
+    Stencil1D out[kBatch];
+    stencil_weights_ib5_batch(s, out);
+    for (int i = 0; i < kBatch; ++i) {
+      Stencil1D one;
+      stencil_weights(Kernel::kIB5, s[i], one);
+      ASSERT_EQ(out[i].first, one.first) << s[i];
+      ASSERT_EQ(out[i].width, 5);
+      for (int q = 0; q < 5; ++q) e = std::max(e, std::fabs(out[i].w[q] - one.w[q]));
+    }
+  }
+  EXPECT_LT(e, 1e-16);
+}
+
 TEST(Kernels, Names) {
   EXPECT_EQ(kernel_from_name("IB_4"), Kernel::kIB4);
   EXPECT_EQ(kernel_from_name("IB_5"), Kernel::kIB5);

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
 
 namespace hv::fsi::ib {
@@ -287,6 +288,49 @@ TEST(Transfer, BitIdenticalAcrossRunsAndThreadCounts) {
   for (size_t k = 0; k < n; ++k) {
     ASSERT_EQ(U2[k], U2b[k]);
     ASSERT_EQ(U1[k], U2[k]);
+  }
+}
+
+// clear_last_spread() zeroes everything a spread wrote: markers clustered in a few slabs (some
+// on the lower and upper z faces, where weight folds back), bounded and periodic z, two
+// spreads accumulated before one clear; the planes far from the markers are never touched.
+TEST(Transfer, ClearLastSpreadZeroesAllItWrote) {
+  for (const bool periodic_z : {false, true}) {
+    const MacGrid g = make_grid({false, true, periodic_z});
+    SpreadInterpolate t(g, make_rules(g, 0));
+    ASSERT_GE(t.n_slabs(), 4);
+    const auto hi = g.hi();
+    for (const double z_frac : {0.0, 0.5, 1.0}) {
+      std::vector<Vec> X = random_markers(g, 300, 7);
+      for (size_t k = 0; k < X.size(); ++k) {
+        // a band two cells thick at z_frac of the height (on the face itself for 0 and 1)
+        const double z = g.lo[2] + z_frac * (hi[2] - g.lo[2]) + (z_frac == 1.0 ? -1.0 : 1.0) * (k % 3) * g.h;
+        X[k][2] = std::clamp(z, g.lo[2], hi[2]);
+      }
+      const std::vector<Kernel> kern(X.size(), Kernel::kIB5);
+      FaceField f;
+      f.resize(g);
+      t.prepare(X, kern);
+      t.spread(random_vectors(X.size(), 3), f);
+      for (auto& x : X) x[2] = std::clamp(x[2] + 0.5 * g.h, g.lo[2], hi[2]);
+      t.prepare(X, kern);
+      t.spread(random_vectors(X.size(), 5), f);
+      double written = 0.0;
+      for (int d = 0; d < 3; ++d)
+        for (double v : f.c[d]) written = std::max(written, std::fabs(v));
+      ASSERT_GT(written, 0.0);
+      t.clear_last_spread(f);
+      for (int d = 0; d < 3; ++d)
+        for (size_t i = 0; i < f.c[d].size(); ++i)
+          ASSERT_EQ(f.c[d][i], 0.0) << "component " << d << " index " << i << " z_frac " << z_frac
+                                    << " periodic " << periodic_z;
+      // Nothing left to clear: a second call is a no-op on a field that is not zero.
+      FaceField ones;
+      ones.resize(g);
+      for (auto& a : ones.c) std::fill(a.begin(), a.end(), 1.0);
+      t.clear_last_spread(ones);
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(ones.c[d][0], 1.0);
+    }
   }
 }
 
