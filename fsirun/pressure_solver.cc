@@ -83,7 +83,7 @@ PressureSolver::PressureSolver(const MacGrid& g, const BoxBoundary& bc, Pressure
     if (want_cap) pre = walls;
   }
   precond_ = std::make_unique<TransformPoisson>(g.n, g.h, pre, /*regularize_zero_mode=*/iterative_ && !want_cap,
-                                                opt.planner_measure);
+                                                opt.planner_measure, opt.type4_transform);
   const size_t n = g.n_cells();
   b_.resize(n);
   if (want_cap) {

@@ -44,6 +44,7 @@ struct PressureSolverOptions {
   bool planner_measure = false;  // FFTW_MEASURE instead of FFTW_ESTIMATE
   bool capacitance_by_transforms = false;  // build C by k 3-D solves (reference, slow) instead
                                            // of the separable eigenvector sums
+  bool type4_transform = true;             // Type4Transform3D where it applies (else FFTW r2r plans)
   bool capacitance_two_solves = false;     // reference path (tests): the correction by a second
                                            // transform solve instead of in the spectrum
 };

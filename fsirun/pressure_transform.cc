@@ -67,7 +67,7 @@ double theta(AxisBc b, int k, int n) {
 }  // namespace
 
 TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc, bool regularize_zero_mode,
-                                   bool planner_measure)
+                                   bool planner_measure, bool type4)
     : n_(n), bc_(bc) {
   double norm = 1.0;
   bool any_zero = true;
@@ -92,6 +92,17 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
   buf_ = fftw_alloc_real(total);
   if (!buf_) throw std::bad_alloc();
   const unsigned flags = planner_measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+  bool all_type4 = type4 && Type4Transform3D::supported(n);
+  for (int a = 0; a < 3; ++a)
+    all_type4 = all_type4 && (bc[a] == AxisBc::kNeumannDirichlet || bc[a] == AxisBc::kDirichletNeumann);
+  if (all_type4) {
+    fftw_plan_with_nthreads(1);  // the line plans run inside the transform's own threads
+    type4_ = std::make_unique<Type4Transform3D>(
+        n, std::array<bool, 3>{bc[0] == AxisBc::kDirichletNeumann, bc[1] == AxisBc::kDirichletNeumann,
+                               bc[2] == AxisBc::kDirichletNeumann},
+        planner_measure);
+    return;
+  }
   // FFTW is row-major: the last dimension is the fastest, so (nz, ny, nx) with kinds (z, y, x).
   forward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, forward_kind(bc[2]), forward_kind(bc[1]),
                               forward_kind(bc[0]), flags);
@@ -145,6 +156,7 @@ std::vector<double> TransformPoisson::eigenvectors(int a) const {
 
 TransformPoisson::~TransformPoisson() {
   std::lock_guard<std::mutex> lock(planner_mutex());
+  type4_.reset();
   if (forward_) fftw_destroy_plan(static_cast<fftw_plan>(forward_));
   if (backward_) fftw_destroy_plan(static_cast<fftw_plan>(backward_));
   fftw_free(buf_);
@@ -160,7 +172,10 @@ void TransformPoisson::forward_scaled(const double* b) {
   const int nx = n_[0], ny = n_[1], nz = n_[2];
   const size_t total = size_t(nx) * ny * nz;
   if (b != buf_) std::memcpy(buf_, b, total * sizeof(double));
-  fftw_execute(static_cast<fftw_plan>(forward_));
+  if (type4_)
+    type4_->execute(buf_);
+  else
+    fftw_execute(static_cast<fftw_plan>(forward_));
   // Divide by the eigenvalue of each mode: xhat = bhat / lambda.
   const double* lx = lambda_[0].data();
   const double* ly = lambda_[1].data();
@@ -180,7 +195,10 @@ void TransformPoisson::forward_scaled(const double* b) {
 
 void TransformPoisson::backward(double* x) {
   const size_t total = size_t(n_[0]) * n_[1] * n_[2];
-  fftw_execute(static_cast<fftw_plan>(backward_));
+  if (type4_)
+    type4_->execute(buf_);
+  else
+    fftw_execute(static_cast<fftw_plan>(backward_));
   if (x != buf_) std::memcpy(x, buf_, total * sizeof(double));
 }
 

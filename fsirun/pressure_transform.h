@@ -16,8 +16,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "fsirun/type4_transform.h"
 
 namespace hv::fsi {
 
@@ -33,8 +36,10 @@ class TransformPoisson {
  public:
   // planner_measure: FFTW_MEASURE (faster plans, chosen by timing, so not bit-reproducible
   // from run to run) instead of FFTW_ESTIMATE (deterministic).
+  // type4: where every axis is Neumann-Dirichlet or Dirichlet-Neumann with an even length,
+  // transform with Type4Transform3D (type4_transform.h, 3-4x faster than FFTW's r2r plans).
   TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc, bool regularize_zero_mode = false,
-                   bool planner_measure = false);
+                   bool planner_measure = false, bool type4 = true);
   ~TransformPoisson();
   TransformPoisson(const TransformPoisson&) = delete;
   TransformPoisson& operator=(const TransformPoisson&) = delete;
@@ -61,6 +66,7 @@ class TransformPoisson {
   const std::vector<double>& eigenvalues(int a) const { return lambda_[a]; }
   std::vector<double> eigenvectors(int a) const;
   std::array<AxisBc, 3> bc() const { return bc_; }
+  bool uses_type4() const { return type4_ != nullptr; }
 
  private:
   std::array<int, 3> n_;
@@ -72,6 +78,7 @@ class TransformPoisson {
   double* buf_ = nullptr;
   void* forward_ = nullptr;
   void* backward_ = nullptr;
+  std::unique_ptr<Type4Transform3D> type4_;  // replaces both plans where it applies
 };
 
 }  // namespace hv::fsi

@@ -1,6 +1,7 @@
 # Fluid-solver tests (issue 5): known answers from validation.md.
 set(HV_FLUID_TEST_LIBS hv_fsirun)
 hv_add_gtest(fsirun_fluid_pressure SOURCES pressure_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_fluid_type4 SOURCES type4_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_divergence SOURCES divergence_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_taylor_green SOURCES taylor_green_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
 hv_add_gtest(fsirun_fluid_taylor_green_centred SOURCES taylor_green_fine_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 600)

@@ -1,0 +1,141 @@
+#include "fsirun/type4_transform.h"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <stdexcept>
+
+#include "fsirun/deterministic_sum.h"
+
+namespace hv::fsi {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// z[m * zs + i] (complex, i < width) from the two real lines 2m and n-1-2m (line stride ls,
+// i contiguous), for m < M.
+inline void pre_twiddle(const double* x, long ls, int n, bool sine, int width, const double* pc, const double* ps,
+                        double* z, long zs) {
+  const int M = n / 2;
+  for (int m = 0; m < M; ++m) {
+    const double* lo = x + long(2 * m) * ls;
+    const double* hi = x + long(n - 1 - 2 * m) * ls;
+    const double* a = sine ? hi : lo;
+    const double* b = sine ? lo : hi;
+    const double c = pc[m], s = ps[m];
+    double* out = z + 2 * long(m) * zs;
+    for (int i = 0; i < width; ++i) {
+      // (a - i b)(c + i s)
+      out[2 * i] = a[i] * c + b[i] * s;
+      out[2 * i + 1] = a[i] * s - b[i] * c;
+    }
+  }
+}
+
+// The real lines 2p and n-1-2p from W_p = post_p Z_p.
+inline void post_twiddle(const double* z, long zs, int n, bool sine, int width, const double* pc, const double* ps,
+                         double* x, long ls) {
+  const int M = n / 2;
+  const double sign = sine ? -1.0 : 1.0;
+  for (int p = 0; p < M; ++p) {
+    double* lo = x + long(2 * p) * ls;
+    double* hi = x + long(n - 1 - 2 * p) * ls;
+    const double c = pc[p], s = ps[p];
+    const double* in = z + 2 * long(p) * zs;
+    for (int i = 0; i < width; ++i) {
+      const double zr = in[2 * i], zi = in[2 * i + 1];
+      lo[i] = c * zr - s * zi;
+      hi[i] = sign * (s * zr + c * zi);
+    }
+  }
+}
+
+}  // namespace
+
+bool Type4Transform3D::supported(std::array<int, 3> n) {
+  for (int a = 0; a < 3; ++a)
+    if (n[a] < 2 || n[a] % 2 != 0) return false;
+  return true;
+}
+
+Type4Transform3D::Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sine, bool planner_measure)
+    : n_(n), sine_(sine) {
+  if (!supported(n)) throw std::invalid_argument("type-IV transform: every axis needs an even length >= 2");
+  for (int a = 0; a < 3; ++a) {
+    const int M = n[a] / 2;
+    Twiddles& t = tw_[a];
+    t.pre_c.resize(M), t.pre_s.resize(M), t.post_c.resize(M), t.post_s.resize(M);
+    for (int m = 0; m < M; ++m) {
+      const double th = kPi * m / n[a];
+      t.pre_c[m] = std::cos(th), t.pre_s[m] = std::sin(th);
+      const double ph = kPi * (m + 0.25) / n[a];
+      t.post_c[m] = 2.0 * std::cos(ph), t.post_s[m] = 2.0 * std::sin(ph);  // FFTW's factor 2
+    }
+  }
+  const int nx = n[0], ny = n[1], nz = n[2];
+  const size_t len = std::max(size_t(nx) * ny, size_t(nz) * nx);  // doubles: M_y nx or M_z nx complex
+  threads_ = std::max(1, omp_get_max_threads());
+  buf_.assign(threads_, nullptr);
+  for (auto& b : buf_) {
+    b = fftw_alloc_real(len);
+    if (!b) throw std::bad_alloc();
+  }
+  const unsigned flags = planner_measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+  auto* c = reinterpret_cast<fftw_complex*>(buf_[0]);
+  const int mx = nx / 2, my = ny / 2, mz = nz / 2;
+  plan_x_ = fftw_plan_many_dft(1, &mx, ny, c, nullptr, 1, mx, c, nullptr, 1, mx, FFTW_BACKWARD, flags);
+  plan_y_ = fftw_plan_many_dft(1, &my, nx, c, nullptr, nx, 1, c, nullptr, nx, 1, FFTW_BACKWARD, flags);
+  plan_z_ = fftw_plan_many_dft(1, &mz, nx, c, nullptr, nx, 1, c, nullptr, nx, 1, FFTW_BACKWARD, flags);
+  if (!plan_x_ || !plan_y_ || !plan_z_) throw std::runtime_error("FFTW could not plan the type-IV line transforms");
+}
+
+Type4Transform3D::~Type4Transform3D() {
+  for (void* p : {plan_x_, plan_y_, plan_z_})
+    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+  for (double* b : buf_) fftw_free(b);
+}
+
+// The x rows, then the y lines, of one z plane (nx * ny doubles, x fastest).
+void Type4Transform3D::plane_pass(double* plane, double* buf) const {
+  const int nx = n_[0], ny = n_[1], mx = nx / 2;
+  auto* c = reinterpret_cast<fftw_complex*>(buf);
+  const Twiddles& tx = tw_[0];
+  // x: row j -> buf[j * mx + m]; the row's two "lines" are single elements (width 1).
+  for (int j = 0; j < ny; ++j)
+    pre_twiddle(plane + size_t(j) * nx, 1, nx, sine_[0], 1, tx.pre_c.data(), tx.pre_s.data(), buf + 2 * size_t(j) * mx, 1);
+  fftw_execute_dft(static_cast<fftw_plan>(plan_x_), c, c);
+  for (int j = 0; j < ny; ++j)
+    post_twiddle(buf + 2 * size_t(j) * mx, 1, nx, sine_[0], 1, tx.post_c.data(), tx.post_s.data(), plane + size_t(j) * nx, 1);
+  // y: lines of nx contiguous values, stride nx.
+  const Twiddles& ty = tw_[1];
+  pre_twiddle(plane, nx, ny, sine_[1], nx, ty.pre_c.data(), ty.pre_s.data(), buf, nx);
+  fftw_execute_dft(static_cast<fftw_plan>(plan_y_), c, c);
+  post_twiddle(buf, nx, ny, sine_[1], nx, ty.post_c.data(), ty.post_s.data(), plane, nx);
+}
+
+// The z lines of the x-z slice at y index j.
+void Type4Transform3D::row_pass(double* a, int j, double* buf) const {
+  const int nx = n_[0], ny = n_[1], nz = n_[2];
+  auto* c = reinterpret_cast<fftw_complex*>(buf);
+  const Twiddles& tz = tw_[2];
+  const long plane = long(nx) * ny;
+  double* x = a + size_t(j) * nx;
+  pre_twiddle(x, plane, nz, sine_[2], nx, tz.pre_c.data(), tz.pre_s.data(), buf, nx);
+  fftw_execute_dft(static_cast<fftw_plan>(plan_z_), c, c);
+  post_twiddle(buf, nx, nz, sine_[2], nx, tz.post_c.data(), tz.post_s.data(), x, plane);
+}
+
+void Type4Transform3D::execute(double* a) const {
+  const int nx = n_[0], ny = n_[1], nz = n_[2];
+  const bool par = use_threads(size_t(nx) * ny * nz) && threads_ > 1;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
+  for (int k = 0; k < nz; ++k) plane_pass(a + size_t(k) * nx * ny, buf_[omp_get_thread_num()]);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
+  for (int j = 0; j < ny; ++j) row_pass(a, j, buf_[omp_get_thread_num()]);
+}
+
+}  // namespace hv::fsi

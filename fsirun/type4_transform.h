@@ -1,0 +1,56 @@
+// Three-dimensional type-IV cosine / sine transform (FFTW's REDFT11 / RODFT11 on every axis),
+// the pressure solve's transform when every axis is Neumann-Dirichlet or Dirichlet-Neumann
+// (the aortic box: traction on the lower faces, walls or openings on the upper ones).
+//
+// FFTW's own r2r plans for these kinds run 3-4x slower than a real FFT of the same size (4.85
+// vs 1.36 ms for 96 x 48 x 128 here). This builds each 1-D transform of even length n = 2M from
+// one complex FFT of length M with pre- and post-twiddles:
+//   DCT-IV  C_k = sum_j x_j cos(pi (j + 1/2)(k + 1/2) / n):
+//     z_m = (x_{2m} - i x_{n-1-2m}) e^{i pi m / n},  Z_p = sum_m z_m e^{2 pi i m p / M},
+//     W_p = e^{i pi (p + 1/4) / n} Z_p,  C_{2p} = Re W_p,  C_{n-1-2p} = Im W_p;
+//   DST-IV  S_k = (-1)^k DCT-IV(x reversed)_k: the same with x_{2m} and x_{n-1-2m} swapped
+//     and S_{n-1-2p} = -Im W_p;
+// and FFTW's REDFT11 / RODFT11 are 2 C and 2 S (so the result equals FFTW's to round-off
+// and the solver's normalisation is unchanged). Each transform is self-inverse up to 2n.
+//
+// Memory passes: one over z planes (the x rows, then the y lines, of a plane held in cache)
+// and one over y rows (the z lines of an x-z slice), each line set going through a per-thread
+// complex buffer and one batched FFTW plan. Threads take whole planes or rows, so the result
+// does not depend on the thread count.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace hv::fsi {
+
+class Type4Transform3D {
+ public:
+  // sine[a]: RODFT11 along axis a (else REDFT11); n[a] even and >= 2 (supported() says).
+  // planner_measure: FFTW_MEASURE for the batched complex plans (else FFTW_ESTIMATE).
+  Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sine, bool planner_measure);
+  ~Type4Transform3D();
+  Type4Transform3D(const Type4Transform3D&) = delete;
+  Type4Transform3D& operator=(const Type4Transform3D&) = delete;
+
+  static bool supported(std::array<int, 3> n);
+  // In place, x fastest: a = (T_z (x) T_y (x) T_x) a.
+  void execute(double* a) const;
+
+ private:
+  struct Twiddles {
+    std::vector<double> pre_c, pre_s, post_c, post_s;  // e^{i pi m / n}, 2 e^{i pi (p + 1/4) / n}
+  };
+  std::array<int, 3> n_;
+  std::array<bool, 3> sine_;
+  std::array<Twiddles, 3> tw_;
+  int threads_ = 1;
+  std::vector<double*> buf_;  // per thread, interleaved complex
+  void* plan_x_ = nullptr;    // ny rows of M_x, contiguous
+  void* plan_y_ = nullptr;    // nx lines of M_y, stride nx
+  void* plan_z_ = nullptr;    // nx lines of M_z, stride nx
+  void plane_pass(double* plane, double* buf) const;
+  void row_pass(double* a, int j, double* buf) const;
+};
+
+}  // namespace hv::fsi
