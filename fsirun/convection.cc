@@ -1,21 +1,25 @@
 #include "fsirun/deterministic_sum.h"
 #include "fsirun/convection.h"
 
+#include <algorithm>
+
 namespace hv::fsi {
 
 namespace {
 
-// c dq/dx with the scheme's difference (q at the DOF, stride s along the axis).
+// c dq/dx with the scheme's difference (q at the DOF, stride s along the axis). The upwind
+// choice c (c > 0 ? dp : dm) is written max(c, 0) dp + min(c, 0) dm (the same value for
+// finite fields) so that the row loop has no branch and vectorises.
 template <ConvectionScheme S>
 inline double upwind(double c, const double* q, long s, double inv6h) {
   if constexpr (S == ConvectionScheme::kUpwindBiased3) {
     const double dp = 2.0 * q[s] + 3.0 * q[0] - 6.0 * q[-s] + q[-2 * s];
     const double dm = -2.0 * q[-s] - 3.0 * q[0] + 6.0 * q[s] - q[2 * s];
-    return c * (c > 0.0 ? dp : dm) * inv6h;
+    return (std::max(c, 0.0) * dp + std::min(c, 0.0) * dm) * inv6h;
   } else if constexpr (S == ConvectionScheme::kUpwind2) {
     const double dp = 3.0 * q[0] - 4.0 * q[-s] + q[-2 * s];
     const double dm = -3.0 * q[0] + 4.0 * q[s] - q[2 * s];
-    return c * (c > 0.0 ? dp : dm) * (3.0 * inv6h);
+    return (std::max(c, 0.0) * dp + std::min(c, 0.0) * dm) * (3.0 * inv6h);
   } else {
     return c * (q[s] - q[-s]) * (3.0 * inv6h);
   }
@@ -37,22 +41,25 @@ void convective_term_t(const MacGrid& g, const PaddedField& pad, double rho, Fac
     const long s2[3] = {1, q2.sy(), q2.sz()};
     const auto m = q.m;
     double* out = out_field.c[d].data();
+    // Loop-invariant strides in locals (so the row loop vectorises).
+    const long sd = s[d], se1 = s[e1], se2 = s[e2];
+    const long t1d = s1[d], t1e = s1[e1], t2d = s2[d], t2e = s2[e2];
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         const double* qc = q.v.data() + q.at(0, j, k);
         // u_e at (d-cell -1, e-face 0) relative to the DOF; +e_d steps to d-cell 0, +e_e to e-face +1.
-        const double* p1 = q1.v.data() + q1.at(0, j, k) - s1[d];
-        const double* p2 = q2.v.data() + q2.at(0, j, k) - s2[d];
+        const double* p1 = q1.v.data() + q1.at(0, j, k) - t1d;
+        const double* p2 = q2.v.data() + q2.at(0, j, k) - t2d;
         double* o = out + (size_t(k) * m[1] + j) * m[0];
-        for (int i = 0; i < m[0]; ++i) {
-          const double* c0 = qc + i;
-          const double* a1 = p1 + i;
-          const double* a2 = p2 + i;
-          const double u1 = 0.25 * (a1[0] + a1[s1[d]] + a1[s1[e1]] + a1[s1[d] + s1[e1]]);
-          const double u2 = 0.25 * (a2[0] + a2[s2[d]] + a2[s2[e2]] + a2[s2[d] + s2[e2]]);
+        const long n0 = m[0];
+#pragma GCC ivdep
+        for (long i = 0; i < n0; ++i) {  // o does not alias the padded inputs
+          const double u1 = 0.25 * (p1[i] + p1[i + t1d] + p1[i + t1e] + p1[i + t1d + t1e]);
+          const double u2 = 0.25 * (p2[i] + p2[i + t2d] + p2[i + t2e] + p2[i + t2d + t2e]);
           // N_d = u_d dq/dx_d + u_e1 dq/dx_e1 + u_e2 dq/dx_e2
-          o[i] = -rho * (upwind<S>(c0[0], c0, s[d], inv6h) + upwind<S>(u1, c0, s[e1], inv6h) + upwind<S>(u2, c0, s[e2], inv6h));
+          o[i] = -rho * (upwind<S>(qc[i], qc + i, sd, inv6h) + upwind<S>(u1, qc + i, se1, inv6h) +
+                         upwind<S>(u2, qc + i, se2, inv6h));
         }
       }
   }

@@ -173,42 +173,50 @@ void NavierStokes::project(double dt) {
   t0 = Clock::now();
   const double c = dt / props_.rho / g_.h;
   const CellField& phi = s_.p;
+  const int nx = g_.n[0], ny = g_.n[1];
   for (int d = 0; d < 3; ++d) {
     const auto m = g_.face_dims(d);
     const bool per = g_.periodic[d];
     const int nd = g_.n[d];
-    const long cs = d == 0 ? 1 : d == 1 ? g_.n[0] : long(g_.n[0]) * g_.n[1];  // cell stride along d
+    const long cs = d == 0 ? 1 : d == 1 ? long(nx) : long(nx) * ny;  // cell stride along d
     double* ud = s_.u.c[d].data();
     const int f_lo = face_id(d, 0), f_hi = face_id(d, 1);
-    const auto ta = tangential_axes(d);
+    // Boundary DOF: only where phi is Dirichlet (traction face / opening):
+    // grad phi = (phi_0 - p_b) / (h/2) at the lower face, (p_b - phi_{n-1}) / (h/2) at the upper.
+    auto boundary = [&](double* q, bool lower, int a, int b, double p0) {
+      const int f = lower ? f_lo : f_hi;
+      if (!bc_.pressure_dirichlet(f, a, b)) return;
+      const double pb = bc_.boundary_pressure(f, a, b);
+      *q -= c * 2.0 * (lower ? p0 - pb : pb - p0);
+    };
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
-      for (int j = 0; j < m[1]; ++j)
-        for (int i = 0; i < m[0]; ++i) {
-          const int idx[3] = {i, j, k};
-          const int id = idx[d];
-          int cell[3] = {i, j, k};
-          double* q = ud + (size_t(k) * m[1] + j) * m[0] + i;
+      for (int j = 0; j < m[1]; ++j) {
+        double* q = ud + (size_t(k) * m[1] + j) * m[0];
+        if (d == 0) {  // u^{n+1} = u* - (dt/rho) grad phi along the row
+          const double* pr = phi.data() + (size_t(k) * ny + j) * nx;
+          for (int i = 1; i < nx; ++i) q[i] -= c * (pr[i] - pr[i - 1]);
           if (per) {
-            cell[d] = id;
-            const size_t cp = g_.cell_index(cell[0], cell[1], cell[2]);
-            const size_t cm = id == 0 ? cp + size_t(cs) * (nd - 1) : cp - cs;
-            *q -= c * (phi[cp] - phi[cm]);
-          } else if (id > 0 && id < nd) {
-            const size_t cp = g_.cell_index(cell[0], cell[1], cell[2]);
-            *q -= c * (phi[cp] - phi[cp - cs]);
+            q[0] -= c * (pr[0] - pr[nx - 1]);
           } else {
-            // Boundary DOF: only where phi is Dirichlet (traction face / opening):
-            // grad phi = (phi_0 - p_b) / (h/2) at the lower face, (p_b - phi_{n-1}) / (h/2) at the upper.
-            const int a = idx[ta[0]], b = idx[ta[1]];
-            const int f = id == 0 ? f_lo : f_hi;
-            if (!bc_.pressure_dirichlet(f, a, b)) continue;
-            const double pb = bc_.boundary_pressure(f, a, b);
-            cell[d] = id == 0 ? 0 : nd - 1;
-            const double p0 = phi[g_.cell_index(cell[0], cell[1], cell[2])];
-            *q -= c * 2.0 * (id == 0 ? p0 - pb : pb - p0);
+            boundary(q, true, j, k, pr[0]);
+            boundary(q + nx, false, j, k, pr[nx - 1]);
           }
+          continue;
         }
+        const int id = d == 1 ? j : k;  // face index along d
+        if ((id > 0 && id < nd) || per) {
+          const double* pp = phi.data() + (size_t(d == 2 ? (id % nd) : k) * ny + (d == 1 ? (id % nd) : j)) * nx;
+          const double* pm = id == 0 ? pp + size_t(cs) * size_t(nd - 1) : pp - cs;
+          for (int i = 0; i < nx; ++i) q[i] -= c * (pp[i] - pm[i]);
+          continue;
+        }
+        // A boundary row of faces (id = 0 or n_d): tangential indices (i, k) for y, (i, j) for z.
+        const bool lower = id == 0;
+        const int cell_d = lower ? 0 : nd - 1;
+        const double* pr = phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
+        for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
+      }
   }
   times_.projection += since(t0);
 }

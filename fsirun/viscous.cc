@@ -3,6 +3,66 @@
 
 namespace hv::fsi {
 
+namespace {
+
+struct RowArgs {
+  const double* c = nullptr;      // padded u^n row (x fastest)
+  double* o = nullptr;            // in: -rho N^n; out: u*
+  double* ho = nullptr;           // H^{n-1} in, H^n out
+  const double* f = nullptr;      // body force row or null
+  const double* kappa = nullptr;  // damping row or null
+  const double* pp = nullptr;     // pressure-consistent damping: G_i = (pp[i] - pm[i]) / h
+  const double* pm = nullptr;
+  long sy = 0, sz = 0;
+  double mu_h2 = 0, rdt = 0, inv_rdt = 0, inv_h = 0, fc = 0, c_new = 0, c_old = 0;
+};
+
+// Faces [i0, i1) of one row; kG: damped faces use G (the pressure-consistent form), else G = 0
+// (plain implicit damping, rhs / (rdt + kappa)); kF / kK: a body force / damping row exists.
+// Branch-free, so the row loop vectorises.
+template <bool kG, bool kF, bool kK>
+inline void momentum_row_t(const RowArgs& r, long i0, long i1) {
+  const double* c = r.c;
+  double* o = r.o;
+  double* ho = r.ho;
+#pragma GCC ivdep
+  for (long i = i0; i < i1; ++i) {  // the outputs alias none of the inputs
+    const double lap = c[i - 1] + c[i + 1] + c[i - r.sy] + c[i + r.sy] + c[i - r.sz] + c[i + r.sz] - 6.0 * c[i];
+    const double hn = o[i] + r.mu_h2 * lap;  // H^n
+    double f = 0.0;
+    if constexpr (kF) f = r.f[i];
+    const double rhs = r.rdt * c[i] + r.fc + f + r.c_new * hn + r.c_old * ho[i];
+    ho[i] = hn;
+    double kap = 0.0;
+    if constexpr (kK) kap = r.kappa[i];
+    const double plain = rhs / (r.rdt + kap);
+    if constexpr (kG) {
+      const double G = (r.pp[i] - r.pm[i]) * r.inv_h;
+      const double damped = (rhs - G) / (r.rdt + kap) + G * r.inv_rdt;
+      o[i] = kap > 0.0 ? damped : plain;
+    } else {
+      o[i] = plain;
+    }
+  }
+}
+
+template <bool kG>
+inline void momentum_row(const RowArgs& r, long i0, long i1) {
+  if (r.f) {
+    if (r.kappa)
+      momentum_row_t<kG, true, true>(r, i0, i1);
+    else
+      momentum_row_t<false, true, false>(r, i0, i1);
+  } else {
+    if (r.kappa)
+      momentum_row_t<kG, false, true>(r, i0, i1);
+    else
+      momentum_row_t<false, false, false>(r, i0, i1);
+  }
+}
+
+}  // namespace
+
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
                              FaceField& work) {
@@ -27,31 +87,43 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
-        const double* c = q.v.data() + q.at(0, j, k);
+        RowArgs r;
+        r.c = q.v.data() + q.at(0, j, k);
         const size_t row = (size_t(k) * m[1] + j) * m[0];
-        double* o = out + row;
-        double* ho = hd + row;
-        const double* fr = fd ? fd + row : nullptr;
-        const double* kr = kd ? kd + row : nullptr;
-        for (int i = 0; i < m[0]; ++i) {
-          const double lap = c[i - 1] + c[i + 1] + c[i - sy] + c[i + sy] + c[i - sz] + c[i + sz] - 6.0 * c[i];
-          const double hn = o[i] + mu_h2 * lap;  // H^n
-          const double rhs = rdt * c[i] + fc + (fr ? fr[i] : 0.0) + c_new * hn + c_old * ho[i];
-          ho[i] = hn;
-          const double kap = kr ? kr[i] : 0.0;
-          if (kap > 0.0 && a.p_prev) {
-            // G = grad p^n at this face (interior faces; periodic wrap), 0 on boundary DOFs
-            const int idx[3] = {i, j, k};
-            const int id = idx[d];
-            double G = 0.0;
-            if ((id > 0 && id < nd) || (per && id == 0)) {
-              const size_t cp = (size_t(k) * ny + j) * nx + i;  // the cell above the face
-              const size_t cm = id == 0 ? cp + size_t(cs) * size_t(nd - 1) : cp - size_t(cs);
-              G = (a.p_prev[cp] - a.p_prev[cm]) * inv_h;
-            }
-            o[i] = (rhs - G) / (rdt + kap) + G * inv_rdt;
+        r.o = out + row;
+        r.ho = hd + row;
+        r.f = fd ? fd + row : nullptr;
+        r.kappa = kd ? kd + row : nullptr;
+        r.sy = sy, r.sz = sz;
+        r.mu_h2 = mu_h2, r.rdt = rdt, r.inv_rdt = inv_rdt, r.inv_h = inv_h, r.fc = fc, r.c_new = c_new, r.c_old = c_old;
+        const long n0 = m[0];
+        if (!kd || !a.p_prev) {
+          momentum_row<false>(r, 0, n0);
+          continue;
+        }
+        // G = grad p^n at the row's faces: (pp[i] - pm[i]) / h on interior faces (periodic
+        // wrap), 0 on boundary DOFs.
+        if (d == 0) {
+          const double* prow = a.p_prev + (size_t(k) * ny + j) * nx;
+          r.pp = prow;
+          r.pm = prow - 1;
+          if (per) {  // face 0 wraps to cell nx - 1
+            RowArgs w = r;
+            w.pm = prow + (nx - 1);
+            momentum_row<true>(w, 0, 1);
           } else {
-            o[i] = rhs / (rdt + kap);
+            momentum_row<false>(r, 0, 1);
+          }
+          momentum_row<true>(r, 1, nx);
+          if (n0 > nx) momentum_row<false>(r, nx, n0);
+        } else {
+          const int id = d == 1 ? j : k;
+          if ((id > 0 && id < nd) || (per && id == 0)) {
+            r.pp = a.p_prev + (size_t(k) * ny + j) * nx;  // the cell above face (j or k)
+            r.pm = id == 0 ? r.pp + size_t(cs) * size_t(nd - 1) : r.pp - cs;
+            momentum_row<true>(r, 0, n0);
+          } else {
+            momentum_row<false>(r, 0, n0);
           }
         }
       }
