@@ -171,11 +171,12 @@ void TransformPoisson::forward_scaled(const double* b) {
   const bool par = use_threads(size_t(n_[0]) * n_[1] * n_[2]);
   const int nx = n_[0], ny = n_[1], nz = n_[2];
   const size_t total = size_t(nx) * ny * nz;
-  if (b != buf_) std::memcpy(buf_, b, total * sizeof(double));
-  if (type4_)
-    type4_->execute(buf_);
-  else
+  if (type4_) {
+    type4_->execute(b, buf_);  // out of place: no copy
+  } else {
+    if (b != buf_) std::memcpy(buf_, b, total * sizeof(double));
     fftw_execute(static_cast<fftw_plan>(forward_));
+  }
   // Divide by the eigenvalue of each mode: xhat = bhat / lambda.
   const double* lx = lambda_[0].data();
   const double* ly = lambda_[1].data();
@@ -195,10 +196,11 @@ void TransformPoisson::forward_scaled(const double* b) {
 
 void TransformPoisson::backward(double* x) {
   const size_t total = size_t(n_[0]) * n_[1] * n_[2];
-  if (type4_)
-    type4_->execute(buf_);
-  else
-    fftw_execute(static_cast<fftw_plan>(backward_));
+  if (type4_) {
+    type4_->execute(buf_, x);  // out of place: no copy (buf_ is left as it was when x != buf_)
+    return;
+  }
+  fftw_execute(static_cast<fftw_plan>(backward_));
   if (x != buf_) std::memcpy(x, buf_, total * sizeof(double));
 }
 

@@ -54,6 +54,29 @@ inline void post_twiddle(const double* z, long zs, int n, bool sine, int width, 
   }
 }
 
+// The same for one contiguous line of n values (the x rows): z[m] complex, m < M.
+template <bool kSine>
+inline void pre_twiddle_row(const double* x, int n, const double* pc, const double* ps, double* z) {
+  const int M = n / 2;
+  for (int m = 0; m < M; ++m) {
+    const double a = kSine ? x[n - 1 - 2 * m] : x[2 * m];
+    const double b = kSine ? x[2 * m] : x[n - 1 - 2 * m];
+    z[2 * m] = a * pc[m] + b * ps[m];
+    z[2 * m + 1] = a * ps[m] - b * pc[m];
+  }
+}
+
+template <bool kSine>
+inline void post_twiddle_row(const double* z, int n, const double* pc, const double* ps, double* x) {
+  const int M = n / 2;
+  for (int p = 0; p < M; ++p) {
+    const double zr = z[2 * p], zi = z[2 * p + 1];
+    x[2 * p] = pc[p] * zr - ps[p] * zi;
+    const double im = ps[p] * zr + pc[p] * zi;
+    x[n - 1 - 2 * p] = kSine ? -im : im;
+  }
+}
+
 }  // namespace
 
 bool Type4Transform3D::supported(std::array<int, 3> n) {
@@ -99,22 +122,35 @@ Type4Transform3D::~Type4Transform3D() {
   for (double* b : buf_) fftw_free(b);
 }
 
-// The x rows, then the y lines, of one z plane (nx * ny doubles, x fastest).
-void Type4Transform3D::plane_pass(double* plane, double* buf) const {
+// The x rows, then the y lines, of one z plane (nx * ny doubles, x fastest), read from in
+// and written to out (which may be in).
+void Type4Transform3D::plane_pass(const double* in, double* out, double* buf) const {
   const int nx = n_[0], ny = n_[1], mx = nx / 2;
   auto* c = reinterpret_cast<fftw_complex*>(buf);
   const Twiddles& tx = tw_[0];
-  // x: row j -> buf[j * mx + m]; the row's two "lines" are single elements (width 1).
-  for (int j = 0; j < ny; ++j)
-    pre_twiddle(plane + size_t(j) * nx, 1, nx, sine_[0], 1, tx.pre_c.data(), tx.pre_s.data(), buf + 2 * size_t(j) * mx, 1);
+  // x: row j -> buf[j * mx + m].
+  for (int j = 0; j < ny; ++j) {
+    const double* row = in + size_t(j) * nx;
+    double* z = buf + 2 * size_t(j) * mx;
+    if (sine_[0])
+      pre_twiddle_row<true>(row, nx, tx.pre_c.data(), tx.pre_s.data(), z);
+    else
+      pre_twiddle_row<false>(row, nx, tx.pre_c.data(), tx.pre_s.data(), z);
+  }
   fftw_execute_dft(static_cast<fftw_plan>(plan_x_), c, c);
-  for (int j = 0; j < ny; ++j)
-    post_twiddle(buf + 2 * size_t(j) * mx, 1, nx, sine_[0], 1, tx.post_c.data(), tx.post_s.data(), plane + size_t(j) * nx, 1);
+  for (int j = 0; j < ny; ++j) {
+    const double* z = buf + 2 * size_t(j) * mx;
+    double* row = out + size_t(j) * nx;
+    if (sine_[0])
+      post_twiddle_row<true>(z, nx, tx.post_c.data(), tx.post_s.data(), row);
+    else
+      post_twiddle_row<false>(z, nx, tx.post_c.data(), tx.post_s.data(), row);
+  }
   // y: lines of nx contiguous values, stride nx.
   const Twiddles& ty = tw_[1];
-  pre_twiddle(plane, nx, ny, sine_[1], nx, ty.pre_c.data(), ty.pre_s.data(), buf, nx);
+  pre_twiddle(out, nx, ny, sine_[1], nx, ty.pre_c.data(), ty.pre_s.data(), buf, nx);
   fftw_execute_dft(static_cast<fftw_plan>(plan_y_), c, c);
-  post_twiddle(buf, nx, ny, sine_[1], nx, ty.post_c.data(), ty.post_s.data(), plane, nx);
+  post_twiddle(buf, nx, ny, sine_[1], nx, ty.post_c.data(), ty.post_s.data(), out, nx);
 }
 
 // The z lines of the x-z slice at y index j.
@@ -129,13 +165,14 @@ void Type4Transform3D::row_pass(double* a, int j, double* buf) const {
   post_twiddle(buf, nx, nz, sine_[2], nx, tz.post_c.data(), tz.post_s.data(), x, plane);
 }
 
-void Type4Transform3D::execute(double* a) const {
+void Type4Transform3D::execute(const double* in, double* out) const {
   const int nx = n_[0], ny = n_[1], nz = n_[2];
   const bool par = use_threads(size_t(nx) * ny * nz) && threads_ > 1;
+  const size_t plane = size_t(nx) * ny;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int k = 0; k < nz; ++k) plane_pass(a + size_t(k) * nx * ny, buf_[omp_get_thread_num()]);
+  for (int k = 0; k < nz; ++k) plane_pass(in + size_t(k) * plane, out + size_t(k) * plane, buf_[omp_get_thread_num()]);
 #pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int j = 0; j < ny; ++j) row_pass(a, j, buf_[omp_get_thread_num()]);
+  for (int j = 0; j < ny; ++j) row_pass(out, j, buf_[omp_get_thread_num()]);
 }
 
 }  // namespace hv::fsi

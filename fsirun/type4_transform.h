@@ -13,8 +13,9 @@
 // and FFTW's REDFT11 / RODFT11 are 2 C and 2 S (so the result equals FFTW's to round-off
 // and the solver's normalisation is unchanged). Each transform is self-inverse up to 2n.
 //
-// Memory passes: one over z planes (the x rows, then the y lines, of a plane held in cache)
-// and one over y rows (the z lines of an x-z slice), each line set going through a per-thread
+// Memory passes: one over z planes (the x rows, then the y lines, of a plane held in cache;
+// read from the input, written to the output) and one over y rows (the z lines of an x-z
+// slice, in place in the output), each line set going through a per-thread
 // complex buffer and one batched FFTW plan. Threads take whole planes or rows, so the result
 // does not depend on the thread count.
 #pragma once
@@ -34,8 +35,9 @@ class Type4Transform3D {
   Type4Transform3D& operator=(const Type4Transform3D&) = delete;
 
   static bool supported(std::array<int, 3> n);
-  // In place, x fastest: a = (T_z (x) T_y (x) T_x) a.
-  void execute(double* a) const;
+  // out = (T_z (x) T_y (x) T_x) in, x fastest; in and out may be the same array (in place).
+  void execute(const double* in, double* out) const;
+  void execute(double* a) const { execute(a, a); }
 
  private:
   struct Twiddles {
@@ -49,7 +51,7 @@ class Type4Transform3D {
   void* plan_x_ = nullptr;    // ny rows of M_x, contiguous
   void* plan_y_ = nullptr;    // nx lines of M_y, stride nx
   void* plan_z_ = nullptr;    // nx lines of M_z, stride nx
-  void plane_pass(double* plane, double* buf) const;
+  void plane_pass(const double* in, double* out, double* buf) const;
   void row_pass(double* a, int j, double* buf) const;
 };
 

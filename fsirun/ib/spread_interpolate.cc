@@ -67,7 +67,7 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   }
   const double inv_h = 1.0 / grid_.h;
   const auto hi = grid_.hi();
-  // Stencils (the only place the kernel is evaluated) and the tile of each marker.
+  // 1. The tile of each marker (and the box check).
   bool bad = false;
   size_t first_bad = n;
 #pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
@@ -75,30 +75,12 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     const Eigen::Vector3d& x = X[k];
     int cell[3];
     bool ok = true;
-    double sg[3];  // grid coordinate of the faces along e
-    for (int e = 0; e < 3; ++e) {
+    for (int e = 0; e < 3 && ok; ++e) {
       if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e]))) {
         ok = false;
         break;
       }
-      sg[e] = (x[e] - grid_.lo[e]) * inv_h;
-    }
-    if (ok && kernel[k] == Kernel::kIB5) {
-      // The six stencils in one batch: lanes 2e (cell centres, s - 1/2) and 2e + 1 (faces).
-      double sb[kBatch] = {};
-      Stencil1D out[kBatch];
-      for (int e = 0; e < 3; ++e) sb[2 * e] = sg[e] - 0.5, sb[2 * e + 1] = sg[e];
-      stencil_weights_ib5_batch(sb, out);
-      for (int e = 0; e < 3; ++e) stencils_[k].st[e][0] = out[2 * e], stencils_[k].st[e][1] = out[2 * e + 1];
-    } else if (ok) {
-      for (int e = 0; e < 3; ++e) {
-        stencil_weights(kernel[k], sg[e] - 0.5, stencils_[k].st[e][0]);  // cell centres
-        stencil_weights(kernel[k], sg[e], stencils_[k].st[e][1]);        // faces
-      }
-    }
-    for (int e = 0; e < 3 && ok; ++e) {
-      const double s = sg[e];
-      int c = int(std::floor(s));
+      int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
       if (grid_.periodic[e]) {
         c %= grid_.n[e];
         if (c < 0) c += grid_.n[e];
@@ -124,7 +106,7 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
        << ") is outside the fluid box or not finite";
     throw std::out_of_range(os.str());
   }
-  // Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
+  // 2. Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
   // index; a tile's markers touch one small block of faces (cache reuse).
   std::fill(tile_count_.begin(), tile_count_.end(), 0u);
   for (size_t k = 0; k < n; ++k) ++tile_count_[tile_of_[k] + 1];
@@ -133,6 +115,29 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   for (int s = 0; s < n_slabs_; ++s) slab_begin_[s] = tile_count_[size_t(s) * tiles_per_slab];
   slab_begin_[n_slabs_] = uint32_t(n);
   for (size_t k = 0; k < n; ++k) order_[tile_count_[tile_of_[k]]++] = uint32_t(k);
+  // 3. Stencils (the only place the kernel is evaluated), stored in the sorted order, so that
+  // spread() and interpolate() read them sequentially.
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (size_t p = 0; p < n; ++p) {
+    const uint32_t k = order_[p];
+    const Eigen::Vector3d& x = X[k];
+    double sg[3];  // grid coordinate of the faces along e
+    for (int e = 0; e < 3; ++e) sg[e] = (x[e] - grid_.lo[e]) * inv_h;
+    MarkerStencils& ms = stencils_[p];
+    if (kernel[k] == Kernel::kIB5) {
+      // The six stencils in one batch: lanes 2e (cell centres, s - 1/2) and 2e + 1 (faces).
+      double sb[kBatch] = {};
+      Stencil1D out[kBatch];
+      for (int e = 0; e < 3; ++e) sb[2 * e] = sg[e] - 0.5, sb[2 * e + 1] = sg[e];
+      stencil_weights_ib5_batch(sb, out);
+      for (int e = 0; e < 3; ++e) ms.st[e][0] = out[2 * e], ms.st[e][1] = out[2 * e + 1];
+    } else {
+      for (int e = 0; e < 3; ++e) {
+        stencil_weights(kernel[k], sg[e] - 0.5, ms.st[e][0]);  // cell centres
+        stencil_weights(kernel[k], sg[e], ms.st[e][1]);        // faces
+      }
+    }
+  }
 }
 
 void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out) {
@@ -227,8 +232,8 @@ inline double interpolate_block(const double* u, const double* v, double a, doub
 
 }  // namespace
 
-void SpreadInterpolate::spread_marker(size_t k, const Eigen::Vector3d& F, FaceField& f) const {
-  const MarkerStencils& ms = stencils_[k];
+void SpreadInterpolate::spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const {
+  const MarkerStencils& ms = stencils_[p];
   const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
   for (int d = 0; d < 3; ++d) {
     const double Fd = F[d] * inv_h3;  // F delta_h = F prod phi / h^3
@@ -284,8 +289,7 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
 #pragma omp parallel for schedule(dynamic, 1) if (order_.size() > kParallelMin)
     for (int s = colour; s < n_slabs_; s += 2) {
       for (uint32_t p = slab_begin_[s]; p < slab_begin_[s + 1]; ++p) {
-        const uint32_t k = order_[p];
-        spread_marker(k, F[k], f);
+        spread_marker(p, F[order_[p]], f);
       }
     }
   }
@@ -310,7 +314,7 @@ void SpreadInterpolate::interpolate_impl(double a, const FaceField& u, double b,
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t p = 0; p < n; ++p) {
     const uint32_t k = order_[p];
-    const MarkerStencils& ms = stencils_[k];
+    const MarkerStencils& ms = stencils_[p];
     Eigen::Vector3d Uk;
     for (int d = 0; d < 3; ++d) {
       const Stencil1D& sx = ms.st[0][d == 0];

@@ -25,7 +25,8 @@
 // independent sum per marker.
 //
 // Weights are computed once per marker in prepare() (two 1-D stencils per axis: the
-// cell-centred and the face positions); spread() and interpolate() reuse them. Nothing is
+// cell-centred and the face positions), stored in the sorted order; spread() and
+// interpolate() reuse them. Nothing is
 // allocated after the first prepare() for a given marker count.
 #pragma once
 
@@ -95,7 +96,7 @@ class SpreadInterpolate {
   };
   static void fold(const Stencil1D& s, const AxisRule& a, Folded& out);
 
-  void spread_marker(size_t k, const Eigen::Vector3d& F, FaceField& f) const;
+  void spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const;  // p: sorted position
   template <bool kTwo>
   void interpolate_impl(double a, const FaceField& u, double b, const FaceField* v,
                         std::vector<Eigen::Vector3d>& U) const;
@@ -106,7 +107,7 @@ class SpreadInterpolate {
   int n_slabs_ = 1;
   std::vector<int> slab_of_z_;            // cell z index -> slab
   mutable int spread_z_lo_ = 0, spread_z_hi_ = -1;  // z planes the last spread() wrote (face z index)
-  std::vector<MarkerStencils> stencils_;  // per marker (original order)
+  std::vector<MarkerStencils> stencils_;  // per marker, in the sorted order (order_)
   static constexpr int kTile = 4;         // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;
   std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)

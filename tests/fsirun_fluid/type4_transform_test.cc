@@ -74,6 +74,23 @@ TEST(Type4Transform, IsItsOwnInverseUpToScale) {
   EXPECT_LT(err, 1e-14);
 }
 
+// Out of place: the same numbers, the input untouched.
+TEST(Type4Transform, OutOfPlaceEqualsInPlace) {
+  const std::array<int, 3> n{10, 6, 8};
+  const size_t total = size_t(n[0]) * n[1] * n[2];
+  std::mt19937_64 gen(19);
+  std::uniform_real_distribution<double> dist(-1, 1);
+  std::vector<double> x(total);
+  for (auto& v : x) v = dist(gen);
+  Type4Transform3D t(n, {false, true, true}, false);
+  const std::vector<double> x0 = x;
+  std::vector<double> y(total, 7.0), z = x;
+  t.execute(x.data(), y.data());
+  t.execute(z.data());
+  EXPECT_EQ(x, x0);
+  EXPECT_EQ(y, z);
+}
+
 TEST(Type4Transform, RejectsOddLengths) {
   EXPECT_FALSE(Type4Transform3D::supported({8, 7, 4}));
   EXPECT_FALSE(Type4Transform3D::supported({8, 4, 1}));
