@@ -180,13 +180,19 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
 }
 
 // True when every value is finite: x * 0 is NaN exactly for NaN and +-inf, and a NaN
-// survives the sum (NaN-ignoring max reductions do not catch it).
-bool all_finite(const FaceField& u, const CellField& p) {
-  double z = 0.0;
-  for (int d = 0; d < 3; ++d)
-    for (double v : u.c[d]) z += v * 0.0;
-  for (double v : p) z += v * 0.0;
-  return z == 0.0;
+// survives the sum (NaN-ignoring max reductions do not catch it). Eight partial sums so the
+// loop runs at memory speed (one pass over p per step). The velocity is covered by
+// NavierStokes::max_velocity (NaN tracked apart, an infinity is its maximum).
+bool all_finite(const CellField& p) {
+  double z[8] = {};
+  const size_t n = p.size();
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int l = 0; l < 8; ++l) z[l] += p[i + l] * 0.0;
+  for (; i < n; ++i) z[0] += p[i] * 0.0;
+  double s = 0.0;
+  for (double v : z) s += v;
+  return s == 0.0;
 }
 
 std::string step_name(long step) {
@@ -510,7 +516,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     }
     // Guards (before anything of this step is written).
     const double umax = ns.max_velocity();
-    if (!std::isfinite(umax) || !all_finite(ns.velocity(), ns.pressure()))
+    if (!std::isfinite(umax) || !all_finite(ns.pressure()))
       guard_fail("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
                        std::to_string(ns.time()) + " s)");
     const double cfl = umax * cfg.dt / h;

@@ -21,14 +21,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Max of |a[i]| with the deterministic chunking (max is order-independent anyway).
+// Max of |a[i]| (max is order-independent), NaN if any a[i] is NaN: std::max drops NaN, so a
+// NaN is tracked apart (a NaN field must not look calm). Four lanes so the loop vectorises.
 double max_abs(const std::vector<double>& a) {
   const bool par = use_threads(a.size());
   double m = 0.0;
-  bool nan = false;  // std::max drops NaN, so it is tracked apart: a NaN field must not look calm
-  const size_t n = a.size();
+  bool nan = false;
+  const size_t n = a.size(), n4 = n / 4 * 4;
 #pragma omp parallel for schedule(static) if (par) reduction(max : m) reduction(|| : nan)
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < n4; i += 4) {
+    double l[4];
+    for (int q = 0; q < 4; ++q) l[q] = std::abs(a[i + q]);
+    const bool any_nan = (l[0] != l[0]) | (l[1] != l[1]) | (l[2] != l[2]) | (l[3] != l[3]);
+    m = std::max(m, std::max(std::max(l[0], l[1]), std::max(l[2], l[3])));
+    nan = nan || any_nan;
+  }
+  for (size_t i = n4; i < n; ++i) {
     m = std::max(m, std::abs(a[i]));
     nan = nan || std::isnan(a[i]);
   }
