@@ -197,37 +197,24 @@ inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, c
   }
 }
 
-// sum u wz wy wx over a W^3 block (optionally a sum_u + b sum_v). The W-wide x rows are
-// accumulated with their wz wy weight first (a vector of W partial sums, W independent
-// chains), then contracted with wx: a fixed order, so deterministic.
-template <int W, bool kTwo>
-inline double interpolate_block(const double* u, const double* v, double a, double b, size_t mx,
-                                size_t my, const Stencil1D& sx, const Stencil1D& sy,
+// sum u wz wy wx over a W^3 block. The W-wide x rows are accumulated with their wz wy weight
+// first (a vector of W partial sums, W independent chains), then contracted with wx: a fixed
+// order, so deterministic.
+template <int W>
+inline double interpolate_block(const double* u, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
                                 const Stencil1D& sz) {
-  double acc_u[W] = {}, acc_v[W] = {};
+  double acc[W] = {};
   for (int c = 0; c < W; ++c) {
     const size_t oz = size_t(sz.first + c) * my;
     for (int bb = 0; bb < W; ++bb) {
       const double wzy = sz.w[c] * sy.w[bb];
-      const size_t row = (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
-      const double* ur = u + row;
-      for (int q = 0; q < W; ++q) acc_u[q] += wzy * ur[q];
-      if constexpr (kTwo) {
-        const double* vr = v + row;
-        for (int q = 0; q < W; ++q) acc_v[q] += wzy * vr[q];
-      }
+      const double* ur = u + (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
+      for (int q = 0; q < W; ++q) acc[q] += wzy * ur[q];
     }
   }
-  double su = 0.0, sv = 0.0;
-  for (int q = 0; q < W; ++q) su += sx.w[q] * acc_u[q];
-  if constexpr (kTwo) {
-    for (int q = 0; q < W; ++q) sv += sx.w[q] * acc_v[q];
-    return a * su + b * sv;
-  }
-  (void)a;
-  (void)b;
-  (void)v;
-  return su;
+  double sum = 0.0;
+  for (int q = 0; q < W; ++q) sum += sx.w[q] * acc[q];
+  return sum;
 }
 
 }  // namespace
@@ -269,14 +256,9 @@ void SpreadInterpolate::spread_marker(size_t p, const Eigen::Vector3d& F, FaceFi
 
 void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const {
   if (F.size() != order_.size()) throw std::invalid_argument("IB spread: force count != markers");
-  // The z planes this spread can touch: slab [z0, z1] of a marker reaches faces z0 - 2 ..
-  // z1 + 3, folded weight lands within 3 of a bounded face inside that range.
-  const int nz = grid_.n[2];
-  for (int s = 0; s < n_slabs_; ++s) {
-    if (slab_begin_[s] == slab_begin_[s + 1]) continue;
-    const int z0 = s * slab_width_, z1 = s + 1 == n_slabs_ ? nz - 1 : z0 + slab_width_ - 1;
-    const int lo = grid_.periodic[2] ? 0 : std::max(0, z0 - 3);
-    const int hi = grid_.periodic[2] ? nz : std::min(nz, z1 + 4);
+  int lo = 0, hi = -1;
+  marker_z_reach(lo, hi);
+  if (hi >= lo) {
     if (spread_z_hi_ < spread_z_lo_) {
       spread_z_lo_ = lo, spread_z_hi_ = hi;
     } else {
@@ -295,6 +277,23 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
   }
 }
 
+// A marker of slab [z0, z1] reaches faces z0 - 2 .. z1 + 3; folded weight lands within 3 of a
+// bounded face, inside that range.
+void SpreadInterpolate::marker_z_reach(int& lo, int& hi) const {
+  lo = 0, hi = -1;
+  const int nz = grid_.n[2];
+  for (int s = 0; s < n_slabs_; ++s) {
+    if (slab_begin_[s] == slab_begin_[s + 1]) continue;
+    const int z0 = s * slab_width_, z1 = s + 1 == n_slabs_ ? nz - 1 : z0 + slab_width_ - 1;
+    const int l = grid_.periodic[2] ? 0 : std::max(0, z0 - 3);
+    const int h = grid_.periodic[2] ? nz : std::min(nz, z1 + 4);
+    if (hi < lo)
+      lo = l, hi = h;
+    else
+      lo = std::min(lo, l), hi = std::max(hi, h);
+  }
+}
+
 void SpreadInterpolate::clear_last_spread(FaceField& f) const {
   if (spread_z_hi_ < spread_z_lo_) return;
   for (int d = 0; d < 3; ++d) {
@@ -306,9 +305,7 @@ void SpreadInterpolate::clear_last_spread(FaceField& f) const {
   spread_z_lo_ = 0, spread_z_hi_ = -1;
 }
 
-template <bool kTwo>
-void SpreadInterpolate::interpolate_impl(double a, const FaceField& u, double b, const FaceField* v,
-                                         std::vector<Eigen::Vector3d>& U) const {
+void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
   const size_t n = order_.size();
   if (U.size() != n) U.resize(n);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -320,52 +317,50 @@ void SpreadInterpolate::interpolate_impl(double a, const FaceField& u, double b,
       const Stencil1D& sx = ms.st[0][d == 0];
       const Stencil1D& sy = ms.st[1][d == 1];
       const Stencil1D& sz = ms.st[2][d == 2];
+      const double* ud = u.c[d].data();
+      const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
       if (inside(sx, rule_[d][0].m) && inside(sy, rule_[d][1].m) && inside(sz, rule_[d][2].m)) {
-        const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
-        const double* ud = u.c[d].data();
-        const double* vd = kTwo ? v->c[d].data() : nullptr;
-        const double sum = sx.width == 5 ? interpolate_block<5, kTwo>(ud, vd, a, b, mx, my, sx, sy, sz)
-                                         : interpolate_block<4, kTwo>(ud, vd, a, b, mx, my, sx, sy, sz);
-        Uk[d] = kTwo ? sum : a * sum;
+        Uk[d] = sx.width == 5 ? interpolate_block<5>(ud, mx, my, sx, sy, sz) : interpolate_block<4>(ud, mx, my, sx, sy, sz);
         continue;
       }
       Folded fx, fy, fz;
       fold(ms.st[0][d == 0], rule_[d][0], fx);
       fold(ms.st[1][d == 1], rule_[d][1], fy);
       fold(ms.st[2][d == 2], rule_[d][2], fz);
-      const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
-      const double* ud = u.c[d].data();
-      const double* vd = kTwo ? v->c[d].data() : nullptr;
       double sum = 0.0;  // U_d = sum u phi phi phi  (h^3 delta_h = prod phi)
       for (int c = 0; c < fz.n; ++c) {
         const size_t oz = size_t(fz.idx[c]) * my;
-        double sz = 0.0;
+        double s_z = 0.0;
         for (int bb = 0; bb < fy.n; ++bb) {
           const size_t row = (oz + size_t(fy.idx[bb])) * mx;
-          double sy = 0.0;
-          for (int q = 0; q < fx.n; ++q) {
-            const size_t i = row + size_t(fx.idx[q]);
-            const double val = kTwo ? a * ud[i] + b * vd[i] : ud[i];
-            sy += fx.w[q] * val;
-          }
-          sz += fy.w[bb] * sy;
+          double s_y = 0.0;
+          for (int q = 0; q < fx.n; ++q) s_y += fx.w[q] * ud[row + size_t(fx.idx[q])];
+          s_z += fy.w[bb] * s_y;
         }
-        sum += fz.w[c] * sz;
+        sum += fz.w[c] * s_z;
       }
-      Uk[d] = kTwo ? sum : a * sum;
+      Uk[d] = sum;
     }
     U[k] = Uk;
   }
 }
 
-void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
-  interpolate_impl<false>(1.0, u, 0.0, nullptr, U);
-}
-
-void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b,
-                                                const FaceField& v,
-                                                std::vector<Eigen::Vector3d>& U) const {
-  interpolate_impl<true>(a, u, b, &v, U);
+void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,
+                                                std::vector<Eigen::Vector3d>& U) {
+  if (combination_.c[0].size() != u.c[0].size()) combination_.resize(grid_);
+  int lo = 0, hi = -1;
+  marker_z_reach(lo, hi);
+  for (int d = 0; d < 3 && hi >= lo; ++d) {
+    const auto m = grid_.face_dims(d);
+    const size_t plane = size_t(m[0]) * m[1];
+    const size_t begin = plane * size_t(std::max(lo, 0)), end = plane * size_t(std::min(hi, m[2] - 1) + 1);
+    const double* ud = u.c[d].data();
+    const double* vd = v.c[d].data();
+    double* w = combination_.c[d].data();
+#pragma omp parallel for schedule(static) if (end - begin > 65536)
+    for (size_t i = begin; i < end; ++i) w[i] = a * ud[i] + b * vd[i];
+  }
+  interpolate(combination_, U);
 }
 
 }  // namespace hv::fsi::ib

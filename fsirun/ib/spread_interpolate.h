@@ -68,9 +68,10 @@ class SpreadInterpolate {
   void clear_last_spread(FaceField& f) const;
   // U = J u for the prepared markers (U resized to the marker count if needed).
   void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
-  // U = J (a u + b v) (the half-step average without forming the field).
+  // U = J (a u + b v): the combination is formed on the z planes the prepared markers reach
+  // (a workspace field, allocated on the first call), then interpolated once.
   void interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,
-                               std::vector<Eigen::Vector3d>& U) const;
+                               std::vector<Eigen::Vector3d>& U);
 
   const MacGrid& grid() const { return grid_; }
   int n_slabs() const { return n_slabs_; }
@@ -97,9 +98,9 @@ class SpreadInterpolate {
   static void fold(const Stencil1D& s, const AxisRule& a, Folded& out);
 
   void spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const;  // p: sorted position
-  template <bool kTwo>
-  void interpolate_impl(double a, const FaceField& u, double b, const FaceField* v,
-                        std::vector<Eigen::Vector3d>& U) const;
+  // Face z planes [lo, hi] the prepared markers' stencils can touch (folding included; all
+  // planes on a periodic z axis); hi < lo when there are no markers.
+  void marker_z_reach(int& lo, int& hi) const;
 
   MacGrid grid_;
   AxisRule rule_[3][3];  // [component d][axis e]
@@ -107,6 +108,7 @@ class SpreadInterpolate {
   int n_slabs_ = 1;
   std::vector<int> slab_of_z_;            // cell z index -> slab
   mutable int spread_z_lo_ = 0, spread_z_hi_ = -1;  // z planes the last spread() wrote (face z index)
+  FaceField combination_;                           // interpolate_combination's a u + b v
   std::vector<MarkerStencils> stencils_;  // per marker, in the sorted order (order_)
   static constexpr int kTile = 4;         // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;

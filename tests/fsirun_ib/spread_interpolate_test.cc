@@ -334,6 +334,40 @@ TEST(Transfer, ClearLastSpreadZeroesAllItWrote) {
   }
 }
 
+// J (a u + b v), formed on the planes the markers reach, equals a J u + b J v: markers on
+// faces and corners (folding), bounded and periodic z, and a second call after the markers
+// moved to other planes (the workspace's stale planes must not leak in).
+TEST(Transfer, InterpolatedCombinationEqualsCombinedInterpolations) {
+  for (const bool periodic_z : {false, true}) {
+    const MacGrid g = make_grid({false, true, periodic_z});
+    SpreadInterpolate t(g, make_rules(g, 2));
+    const auto hi = g.hi();
+    for (const int band : {0, 1, 2}) {
+      const FaceField u = random_field(g, 21 + band), v = random_field(g, 31 + band);  // new fields each call
+      // band 1: the lowest and highest cells of slab 2 only (z cells 10 and 14), so the
+      // stencils reach 2-3 planes into the empty neighbouring slabs; 0 and 2: on the z faces.
+      std::vector<Vec> X = random_markers(g, 400, 9);
+      for (size_t k = 0; k < X.size(); ++k) {
+        const double z = band == 1 ? g.lo[2] + ((k % 2) ? 14.9 : 10.05) * g.h
+                                   : (band == 0 ? g.lo[2] + (k % 3) * 0.4 * g.h : hi[2] - (k % 3) * 0.4 * g.h);
+        X[k][2] = std::clamp(z, g.lo[2], hi[2]);
+      }
+      const double z_frac = band;
+      t.prepare(X, std::vector<Kernel>(X.size(), Kernel::kIB5));
+      std::vector<Vec> Uc, Uu, Uv;
+      t.interpolate_combination(0.3, u, 0.7, v, Uc);
+      t.interpolate(u, Uu);
+      t.interpolate(v, Uv);
+      double err = 0.0, scale = 0.0;
+      for (size_t k = 0; k < X.size(); ++k) {
+        err = std::max(err, (Uc[k] - (0.3 * Uu[k] + 0.7 * Uv[k])).cwiseAbs().maxCoeff());
+        scale = std::max(scale, Uu[k].cwiseAbs().maxCoeff());
+      }
+      EXPECT_LT(err, 1e-14 * std::max(1.0, scale)) << "z_frac " << z_frac << " periodic " << periodic_z;
+    }
+  }
+}
+
 TEST(Transfer, RejectsMarkersOutsideTheBox) {
   const MacGrid g = make_grid({false, false, true});
   SpreadInterpolate t(g, make_rules(g, -1));
