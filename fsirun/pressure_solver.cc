@@ -298,21 +298,43 @@ void PressureSolver::solve_capacitance(double* phi) {
   }
   const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
   const bool par = use_threads(g_.n_cells());
-  precond_->forward_scaled(b_.data());
-  double* yh = precond_->spectrum();
-  // 1. R = sum_a B_a(I, k_a) yhat(k_a, ., .) per plane.
-  for (CapPlane& pl : cap_planes_) {
-    double* R = pl.R.data();  // column-major n_b x n_c
-    const double* w = pl.back_row.data();
-    if (pl.axis == 0) {  // R(ky, kz): one dot product per x row
-#pragma omp parallel for schedule(static) if (par)
-      for (int r = 0; r < ny * nz; ++r) {
-        const double* row = yh + size_t(r) * nx;
-        double sum = 0.0;
-        for (int i = 0; i < nx; ++i) sum += w[i] * row[i];
-        R[r] = sum;
+  // 1. R = sum_a B_a(I, k_a) yhat(k_a, ., .) per plane. Planes normal to x or z take their
+  // values at y index j from the y slice j (fused into the forward transform where it can be);
+  // planes normal to y sum over all slices, after the transform.
+  auto reduce_slice = [&](int j, const double* yh) {
+    for (CapPlane& pl : cap_planes_) {
+      double* R = pl.R.data();  // column-major n_b x n_c
+      const double* w = pl.back_row.data();
+      if (pl.axis == 0) {  // R(ky, kz): one dot product per x row
+        for (int kz = 0; kz < nz; ++kz) {
+          const double* row = yh + (size_t(kz) * ny + j) * nx;
+          double sum = 0.0;
+          for (int i = 0; i < nx; ++i) sum += w[i] * row[i];
+          R[size_t(kz) * ny + j] = sum;
+        }
+      } else if (pl.axis == 2) {  // R(kx, ky)
+        double* out = R + size_t(j) * nx;
+        std::fill(out, out + nx, 0.0);
+        for (int kz = 0; kz < nz; ++kz) {
+          const double* row = yh + (size_t(kz) * ny + j) * nx;
+          for (int i = 0; i < nx; ++i) out[i] += w[kz] * row[i];
+        }
       }
-    } else if (pl.axis == 1) {  // R(kx, kz)
+    }
+  };
+  const bool fused = precond_->uses_type4() && !opt_.capacitance_unfused;
+  if (fused) {
+    precond_->forward_scaled_fused(b_.data(), [&](int j, const double* yh) { reduce_slice(j, yh); });
+  } else {
+    precond_->forward_scaled(b_.data());
+#pragma omp parallel for schedule(static) if (par)
+    for (int j = 0; j < ny; ++j) reduce_slice(j, precond_->spectrum());
+  }
+  double* yh = precond_->spectrum();
+  for (CapPlane& pl : cap_planes_) {
+    if (pl.axis == 1) {  // R(kx, kz)
+      double* R = pl.R.data();
+      const double* w = pl.back_row.data();
 #pragma omp parallel for schedule(static) if (par)
       for (int kz = 0; kz < nz; ++kz) {
         double* out = R + size_t(kz) * nx;
@@ -320,16 +342,6 @@ void PressureSolver::solve_capacitance(double* phi) {
         for (int ky = 0; ky < ny; ++ky) {
           const double* row = yh + (size_t(kz) * ny + ky) * nx;
           for (int i = 0; i < nx; ++i) out[i] += w[ky] * row[i];
-        }
-      }
-    } else {  // R(kx, ky)
-#pragma omp parallel for schedule(static) if (par)
-      for (int ky = 0; ky < ny; ++ky) {
-        double* out = R + size_t(ky) * nx;
-        std::fill(out, out + nx, 0.0);
-        for (int kz = 0; kz < nz; ++kz) {
-          const double* row = yh + (size_t(kz) * ny + ky) * nx;
-          for (int i = 0; i < nx; ++i) out[i] += w[kz] * row[i];
         }
       }
     }
@@ -371,14 +383,14 @@ void PressureSolver::solve_capacitance(double* phi) {
         pl.Zhat(i, kc) = sum;
       }
   }
-  // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c); then phi = B yhat.
+  // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c) (plane by plane, fused into
+  // the backward transform where it can be); then phi = B yhat.
   const double s = precond_->scale();
   const double* lx = precond_->eigenvalues(0).data();
   const double* ly = precond_->eigenvalues(1).data();
   const double* lz = precond_->eigenvalues(2).data();
   const int np = int(cap_planes_.size());
-#pragma omp parallel for schedule(static) if (par)
-  for (int kz = 0; kz < nz; ++kz)
+  auto correct_plane = [&](int kz, double* spec) {
     for (int ky = 0; ky < ny; ++ky) {
       // Per plane the row's correction is coef * vec[kx].
       const double* vec[6];
@@ -396,7 +408,7 @@ void PressureSolver::solve_capacitance(double* phi) {
           coef[p] = pl.fwd_col[kz];
         }
       }
-      double* row = yh + (size_t(kz) * ny + ky) * nx;
+      double* row = spec + (size_t(kz) * ny + ky) * nx;
       const double lyz = ly[ky] + lz[kz];
       for (int i = 0; i < nx; ++i) {
         double corr = 0.0;
@@ -404,7 +416,14 @@ void PressureSolver::solve_capacitance(double* phi) {
         row[i] -= s * corr / (lx[i] + lyz);
       }
     }
-  precond_->backward(phi);
+  };
+  if (fused) {
+    precond_->backward_fused(phi, correct_plane);
+  } else {
+#pragma omp parallel for schedule(static) if (par)
+    for (int kz = 0; kz < nz; ++kz) correct_plane(kz, yh);
+    precond_->backward(phi);
+  }
 }
 
 // y = A x = -L x: the 7-point stencil with a missing neighbour replaced by the centre value

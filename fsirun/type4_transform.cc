@@ -165,14 +165,14 @@ void Type4Transform3D::row_pass(double* a, int j, double* buf) const {
   post_twiddle(buf, nx, nz, sine_[2], nx, tz.post_c.data(), tz.post_s.data(), x, plane);
 }
 
+bool Type4Transform3D::parallel() const {
+  return use_threads(size_t(n_[0]) * n_[1] * n_[2]) && threads_ > 1;
+}
+
+double* Type4Transform3D::buffer() const { return buf_[omp_get_thread_num()]; }
+
 void Type4Transform3D::execute(const double* in, double* out) const {
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
-  const bool par = use_threads(size_t(nx) * ny * nz) && threads_ > 1;
-  const size_t plane = size_t(nx) * ny;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int k = 0; k < nz; ++k) plane_pass(in + size_t(k) * plane, out + size_t(k) * plane, buf_[omp_get_thread_num()]);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int j = 0; j < ny; ++j) row_pass(out, j, buf_[omp_get_thread_num()]);
+  execute_then(in, out, [](int, double*) {});
 }
 
 }  // namespace hv::fsi

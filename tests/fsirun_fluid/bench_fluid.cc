@@ -53,7 +53,8 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   f[5] = {FaceKind::kMixed, 0, 0, {circle(6.0, 2.4, 1.1, 0.0)}};  // +z: (x, y)
   // arg 0: capacitance, 1: PCG (wall preconditioner), 2: PCG (traction), 3: capacitance with
   // FFTW_MEASURE plans, 4: as 3 with the correction by a second solve (the earlier method),
-  // 5: as 3 with FFTW's r2r plans instead of the type-IV transform
+  // 5: as 3 with FFTW's r2r plans instead of the type-IV transform, 6: as 3 with the spectral
+  // correction in sweeps of its own (not fused into the transform)
   const int64_t arg = st.range(0);
   PressureSolverOptions po;
   po.method = (arg == 0 || arg >= 3) ? MixedFaceMethod::kCapacitance : MixedFaceMethod::kPcg;
@@ -61,6 +62,7 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   po.planner_measure = arg >= 3;
   po.capacitance_two_solves = arg == 4;
   po.type4_transform = arg != 5;
+  po.capacitance_unfused = arg == 6;
   NavierStokes ns(g, BoxBoundary(g, f), FluidProperties{}, po);
   const double dt = 2e-5;
   for (int s = 0; s < 3; ++s) ns.advance(dt);  // past the start-up, warm PCG start
@@ -70,7 +72,7 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   st.counters["setup_s"] = ns.pressure_solver().setup_seconds();
   st.counters["capacitance_k"] = double(ns.pressure_solver().capacitance_size());
 }
-BENCHMARK(BM_CoarseMixedFaces)->Arg(0)->Arg(3)->Arg(5)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CoarseMixedFaces)->Arg(0)->Arg(3)->Arg(6)->Arg(5)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Periodic128(benchmark::State& st) {
   MacGrid g;

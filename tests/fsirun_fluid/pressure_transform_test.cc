@@ -166,5 +166,35 @@ TEST(FluidPressureTransform, SpectralCapacitanceCorrectionEqualsTwoSolves) {
   EXPECT_GT(p0max, 0.5);  // the opening pressures reach the solution
 }
 
+// With every axis Dirichlet-Neumann (lower faces traction, openings in the upper faces of all
+// three axes) the transform is the type-IV one and the correction runs fused into its passes:
+// bit-identical to the same work in sweeps of its own, equal to the two-solve form.
+TEST(FluidPressureTransform, FusedSpectralCorrectionIsBitIdenticalToUnfused) {
+  std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
+                                     test::traction(0), test::mixed({test::circle_opening(0.8, 0.4, 0.3, -2)}),
+                                     test::traction(0), test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
+  const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
+  BoxBoundary bc(g, faces);
+  PressureSolverOptions fused, unfused, two;
+  fused.method = unfused.method = two.method = MixedFaceMethod::kCapacitance;
+  unfused.capacitance_unfused = true;
+  two.capacitance_two_solves = true;
+  PressureSolver a(g, bc, fused), b(g, bc, unfused), c(g, bc, two);
+  ASSERT_GT(a.capacitance_size(), 20u);
+  const size_t n = g.n_cells();
+  std::mt19937_64 gen(29);
+  std::uniform_real_distribution<double> dist(-1, 1);
+  CellField r(n), pa(n, 0.0), pb(n, 0.0), pc(n, 0.0);
+  for (auto& x : r) x = dist(gen);
+  a.solve(r, pa, bc);
+  b.solve(r, pb, bc);
+  c.solve(r, pc, bc);
+  EXPECT_EQ(pa, pb);
+  double d = 0, m = 0;
+  for (size_t i = 0; i < n; ++i) d = std::max(d, std::abs(pa[i] - pc[i])), m = std::max(m, std::abs(pc[i]));
+  std::cout << "fused type-IV capacitance vs two solves: max |dphi| / max |phi| = " << d / m << "\n";
+  EXPECT_LT(d / m, 1e-13);
+}
+
 }  // namespace
 }  // namespace hv::fsi
