@@ -144,10 +144,13 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
   return ib;
 }
 
-void IBMethod::prepare_stencils(const std::vector<Vec3>& X) {
+void IBMethod::prepare_stencils(const std::vector<Vec3>& X, bool keep_order) {
   const auto t0 = Clock::now();
   try {
-    transfer_.prepare(X, kernel_);
+    if (keep_order)
+      transfer_.prepare_keep_order(X, kernel_);
+    else
+      transfer_.prepare(X, kernel_);
   } catch (const std::out_of_range& e) {
     throw hv::GuardError(std::string("immersed boundary: ") + e.what());
   }
@@ -229,8 +232,9 @@ void IBMethod::step(FluidInterface& fluid, double dt) {
   }
   interpolate_half_step(fluid);
   correct_markers(dt);
-  // U^{n+1} = J(X^{n+1}) u^{n+1} for the next predictor.
-  prepare_stencils(X_);
+  // U^{n+1} = J(X^{n+1}) u^{n+1} for the next predictor (in the order sorted for X^{n+1/2},
+  // a fraction of a cell away: an interpolation's value does not depend on the order).
+  prepare_stencils(X_, /*keep_order=*/true);
   const auto t0 = Clock::now();
   transfer_.interpolate(fluid.velocity(), U_);
   times_.interpolation += seconds_since(t0);

@@ -66,20 +66,21 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     tile_of_.resize(n);
   }
   const double inv_h = 1.0 / grid_.h;
-  const auto hi = grid_.hi();
   // 1. The tile of each marker (and the box check).
   bool bad = false;
   size_t first_bad = n;
 #pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d& x = X[k];
+    if (!inside_box(x)) {
+      bad = true;
+      tile_of_[k] = 0;
+#pragma omp critical(hv_ib_first_bad)
+      first_bad = std::min(first_bad, k);
+      continue;
+    }
     int cell[3];
-    bool ok = true;
-    for (int e = 0; e < 3 && ok; ++e) {
-      if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e]))) {
-        ok = false;
-        break;
-      }
+    for (int e = 0; e < 3; ++e) {
       int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
       if (grid_.periodic[e]) {
         c %= grid_.n[e];
@@ -89,23 +90,11 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
       }
       cell[e] = c;
     }
-    if (!ok) {
-      bad = true;
-      tile_of_[k] = 0;
-#pragma omp critical(hv_ib_first_bad)
-      first_bad = std::min(first_bad, k);
-      continue;
-    }
     tile_of_[k] = (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
                       uint32_t(n_tiles_x_) +
                   uint32_t(cell[0] / kTile);
   }
-  if (bad) {
-    std::ostringstream os;
-    os << "marker " << first_bad << " at (" << X[first_bad].transpose()
-       << ") is outside the fluid box or not finite";
-    throw std::out_of_range(os.str());
-  }
+  if (bad) throw_outside(X, first_bad);
   // 2. Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
   // index; a tile's markers touch one small block of faces (cache reuse).
   std::fill(tile_count_.begin(), tile_count_.end(), 0u);
@@ -115,8 +104,50 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   for (int s = 0; s < n_slabs_; ++s) slab_begin_[s] = tile_count_[size_t(s) * tiles_per_slab];
   slab_begin_[n_slabs_] = uint32_t(n);
   for (size_t k = 0; k < n; ++k) order_[tile_count_[tile_of_[k]]++] = uint32_t(k);
-  // 3. Stencils (the only place the kernel is evaluated), stored in the sorted order, so that
-  // spread() and interpolate() read them sequentially.
+  order_stale_ = false;
+  // 3. Stencils, stored in the sorted order.
+  compute_stencils(X, kernel);
+}
+
+void SpreadInterpolate::prepare_keep_order(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel) {
+  const size_t n = X.size();
+  if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
+  if (n != order_.size() || n != stencils_.size()) {
+    prepare(X, kernel);
+    return;
+  }
+  bool bad = false;
+  size_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
+  for (size_t k = 0; k < n; ++k)
+    if (!inside_box(X[k])) {
+      bad = true;
+#pragma omp critical(hv_ib_first_bad)
+      first_bad = std::min(first_bad, k);
+    }
+  if (bad) throw_outside(X, first_bad);
+  order_stale_ = true;
+  compute_stencils(X, kernel);
+}
+
+bool SpreadInterpolate::inside_box(const Eigen::Vector3d& x) const {
+  const auto hi = grid_.hi();
+  for (int e = 0; e < 3; ++e)
+    if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e]))) return false;
+  return true;
+}
+
+void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k) {
+  std::ostringstream os;
+  os << "marker " << k << " at (" << X[k].transpose() << ") is outside the fluid box or not finite";
+  throw std::out_of_range(os.str());
+}
+
+// The stencils (the only place the kernel is evaluated) of the markers in order_, stored at
+// their sorted position, so spread() and interpolate() read them sequentially.
+void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel) {
+  const size_t n = X.size();
+  const double inv_h = 1.0 / grid_.h;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t p = 0; p < n; ++p) {
     const uint32_t k = order_[p];
@@ -256,6 +287,7 @@ void SpreadInterpolate::spread_marker(size_t p, const Eigen::Vector3d& F, FaceFi
 
 void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const {
   if (F.size() != order_.size()) throw std::invalid_argument("IB spread: force count != markers");
+  if (order_stale_) throw std::logic_error("IB spread: markers prepared with prepare_keep_order()");
   int lo = 0, hi = -1;
   marker_z_reach(lo, hi);
   if (hi >= lo) {
@@ -347,6 +379,7 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
 
 void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,
                                                 std::vector<Eigen::Vector3d>& U) {
+  if (order_stale_) throw std::logic_error("IB interpolation: markers prepared with prepare_keep_order()");
   if (combination_.c[0].size() != u.c[0].size()) combination_.resize(grid_);
   int lo = 0, hi = -1;
   marker_z_reach(lo, hi);

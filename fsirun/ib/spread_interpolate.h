@@ -59,6 +59,13 @@ class SpreadInterpolate {
   // std::out_of_range naming the first marker outside the box (a bounded axis) or with a
   // non-finite coordinate.
   void prepare(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
+  // Stencils of X in the marker order of the previous prepare() (no tile sort), for a plain
+  // interpolate() at positions near the last sorted ones (the midpoint step's X^{n+1}, a
+  // fraction of a cell from X^{n+1/2}): interpolate() gives the same numbers in any order,
+  // only its cache reuse depends on it. spread() and interpolate_combination() throw
+  // std::logic_error until the next prepare(). Same checks and exceptions as prepare(); a
+  // different marker count falls back to prepare().
+  void prepare_keep_order(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
 
   // f += S F for the prepared markers (f must be sized for the grid).
   void spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const;
@@ -101,6 +108,10 @@ class SpreadInterpolate {
   // Face z planes [lo, hi] the prepared markers' stencils can touch (folding included; all
   // planes on a periodic z axis); hi < lo when there are no markers.
   void marker_z_reach(int& lo, int& hi) const;
+  bool inside_box(const Eigen::Vector3d& x) const;  // finite, and within every bounded axis
+  void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
+  [[noreturn]] static void throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k);
+  bool order_stale_ = false;  // prepare_keep_order(): slabs and tiles are not those of X
 
   MacGrid grid_;
   AxisRule rule_[3][3];  // [component d][axis e]

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <memory>
 #include <random>
 
 namespace hv::fsi::ib {
@@ -366,6 +367,38 @@ TEST(Transfer, InterpolatedCombinationEqualsCombinedInterpolations) {
       EXPECT_LT(err, 1e-14 * std::max(1.0, scale)) << "z_frac " << z_frac << " periodic " << periodic_z;
     }
   }
+}
+
+// prepare_keep_order(): the same interpolated values as a sorted prepare() (bit for bit: each
+// marker's sum does not depend on the order), the box check kept, spreading refused until the
+// next prepare().
+TEST(Transfer, KeepOrderPrepareInterpolatesTheSame) {
+  const MacGrid g = make_grid({false, true, false});
+  SpreadInterpolate t(g, make_rules(g, 2));
+  const size_t n = 3000;
+  const auto X0 = random_markers(g, n, 51);
+  std::vector<Vec> X1 = X0;
+  const auto hi = g.hi();
+  for (size_t k = 0; k < n; ++k)
+    for (int e = 0; e < 3; ++e) X1[k][e] = std::clamp(X0[k][e] + 0.7 * g.h * std::sin(double(k + e)), g.lo[e], hi[e]);
+  const std::vector<Kernel> kern(n, Kernel::kIB5);
+  const FaceField u = random_field(g, 53);
+  std::vector<Vec> Ukeep, Usorted;
+  t.prepare(X0, kern);
+  t.prepare_keep_order(X1, kern);
+  t.interpolate(u, Ukeep);
+  EXPECT_THROW(t.spread(random_vectors(n, 1), *std::make_unique<FaceField>()), std::logic_error);
+  std::vector<Vec> Uc;
+  EXPECT_THROW(t.interpolate_combination(0.5, u, 0.5, u, Uc), std::logic_error);
+  t.prepare(X1, kern);
+  t.interpolate(u, Usorted);
+  for (size_t k = 0; k < n; ++k) ASSERT_EQ(Ukeep[k], Usorted[k]) << k;
+  FaceField f;
+  f.resize(g);
+  EXPECT_NO_THROW(t.spread(random_vectors(n, 1), f));  // sorted again
+  std::vector<Vec> Xbad = X1;
+  Xbad[17][0] = hi[0] + g.h;
+  EXPECT_THROW(t.prepare_keep_order(Xbad, kern), std::out_of_range);
 }
 
 TEST(Transfer, RejectsMarkersOutsideTheBox) {
