@@ -147,14 +147,25 @@ void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, siz
 // their sorted position, so spread() and interpolate() read them sequentially.
 void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel) {
   const size_t n = X.size();
-  const double inv_h = 1.0 / grid_.h;
+  constexpr size_t kChunk = 1024;
+  const size_t chunks = (n + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (size_t p = 0; p < n; ++p) {
-    const uint32_t k = order_[p];
+  for (size_t c = 0; c < chunks; ++c)
+    stencils_range(grid_, X, kernel, order_.data(), stencils_.data(), c * kChunk, std::min(n, (c + 1) * kChunk));
+}
+
+// An AVX2 clone is picked at load time where the CPU has it (the batched square roots and
+// polynomials run 4 wide): the same numbers, since neither clone contracts to FMA.
+__attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::stencils_range(
+    const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel, const uint32_t* order,
+    MarkerStencils* out_st, size_t p0, size_t p1) {
+  const double inv_h = 1.0 / g.h;
+  for (size_t p = p0; p < p1; ++p) {
+    const uint32_t k = order[p];
     const Eigen::Vector3d& x = X[k];
     double sg[3];  // grid coordinate of the faces along e
-    for (int e = 0; e < 3; ++e) sg[e] = (x[e] - grid_.lo[e]) * inv_h;
-    MarkerStencils& ms = stencils_[p];
+    for (int e = 0; e < 3; ++e) sg[e] = (x[e] - g.lo[e]) * inv_h;
+    MarkerStencils& ms = out_st[p];
     if (kernel[k] == Kernel::kIB5) {
       // The six stencils in one batch: lanes 2e (cell centres, s - 1/2) and 2e + 1 (faces).
       double sb[kBatch] = {};

@@ -110,6 +110,8 @@ class SpreadInterpolate {
   void marker_z_reach(int& lo, int& hi) const;
   bool inside_box(const Eigen::Vector3d& x) const;  // finite, and within every bounded axis
   void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
+  static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
+                             const uint32_t* order, MarkerStencils* out, size_t p0, size_t p1);
   [[noreturn]] static void throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k);
   bool order_stale_ = false;  // prepare_keep_order(): slabs and tiles are not those of X
 

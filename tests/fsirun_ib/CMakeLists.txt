@@ -18,6 +18,7 @@ hv_add_gtest(fsirun_ib_ring_meter SOURCES ring_meter_test.cc LIBS ${HV_IB_LIB} L
 
 # Lagrangian cost per marker-step on the coarse workload (make bench).
 hv_add_benchmark(bench_fsirun_ib SOURCES ib_benchmark.cc LIBS ${HV_IB_LIB} hv_common OpenMP::OpenMP_CXX)
+hv_add_benchmark(bench_fsirun_coarse_step SOURCES bench_coarse_step.cc LIBS ${HV_IB_LIB} hv_common OpenMP::OpenMP_CXX)
 hv_add_gtest(fsirun_ib_membrane SOURCES membrane_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 300)
 # The finer ellipse pair (h = 1/32, 1/64), outside `make test`.
 add_test(NAME fsirun_ib_membrane_slow COMMAND fsirun_ib_membrane --gtest_also_run_disabled_tests
