@@ -299,8 +299,7 @@ void PressureSolver::solve_capacitance(double* phi) {
   const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
   const bool par = use_threads(g_.n_cells());
   // 1. R = sum_a B_a(I, k_a) yhat(k_a, ., .) per plane. Planes normal to x or z take their
-  // values at y index j from the y slice j (fused into the forward transform where it can be);
-  // planes normal to y sum over all slices, after the transform.
+  // values at y index j from the y slice j; planes normal to y sum over all slices.
   auto reduce_slice = [&](int j, const double* yh) {
     for (CapPlane& pl : cap_planes_) {
       double* R = pl.R.data();  // column-major n_b x n_c
@@ -322,14 +321,12 @@ void PressureSolver::solve_capacitance(double* phi) {
       }
     }
   };
+  // (Fusing these sums into the forward transform's z pass measured slower: the x-z slices
+  // it hands over are strided; the backward correction below is fused, plane by plane.)
   const bool fused = precond_->uses_type4() && !opt_.capacitance_unfused;
-  if (fused) {
-    precond_->forward_scaled_fused(b_.data(), [&](int j, const double* yh) { reduce_slice(j, yh); });
-  } else {
-    precond_->forward_scaled(b_.data());
+  precond_->forward_scaled(b_.data());
 #pragma omp parallel for schedule(static) if (par)
-    for (int j = 0; j < ny; ++j) reduce_slice(j, precond_->spectrum());
-  }
+  for (int j = 0; j < ny; ++j) reduce_slice(j, precond_->spectrum());
   double* yh = precond_->spectrum();
   for (CapPlane& pl : cap_planes_) {
     if (pl.axis == 1) {  // R(kx, kz)
@@ -385,10 +382,7 @@ void PressureSolver::solve_capacitance(double* phi) {
   }
   // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c) (plane by plane, fused into
   // the backward transform where it can be); then phi = B yhat.
-  const double s = precond_->scale();
-  const double* lx = precond_->eigenvalues(0).data();
-  const double* ly = precond_->eigenvalues(1).data();
-  const double* lz = precond_->eigenvalues(2).data();
+  const double* sinv = precond_->scaled_inverse();  // s / lambda
   const int np = int(cap_planes_.size());
   auto correct_plane = [&](int kz, double* spec) {
     for (int ky = 0; ky < ny; ++ky) {
@@ -408,12 +402,20 @@ void PressureSolver::solve_capacitance(double* phi) {
           coef[p] = pl.fwd_col[kz];
         }
       }
-      double* row = spec + (size_t(kz) * ny + ky) * nx;
-      const double lyz = ly[ky] + lz[kz];
+      const size_t r = (size_t(kz) * ny + ky) * nx;
+      double* row = spec + r;
+      const double* si = sinv + r;
+      if (np == 2) {  // the aortic case: inlet and outlet
+        const double c0 = coef[0], c1 = coef[1];
+        const double* v0 = vec[0];
+        const double* v1 = vec[1];
+        for (int i = 0; i < nx; ++i) row[i] -= (c0 * v0[i] + c1 * v1[i]) * si[i];
+        continue;
+      }
       for (int i = 0; i < nx; ++i) {
         double corr = 0.0;
         for (int p = 0; p < np; ++p) corr += coef[p] * vec[p][i];
-        row[i] -= s * corr / (lx[i] + lyz);
+        row[i] -= corr * si[i];
       }
     }
   };

@@ -15,8 +15,7 @@
 //     backward transform (dense, over the openings' bounding box), and the correction
 //     A0^{-1} P z = s B Lambda^{-1} (F_a e_I) (x) (F_b Z F_c^T) is added in the spectrum, so
 //     phi = B (yhat - s Lambda^{-1} F P z) needs no second solve. With the type-IV transform
-//     the sums along the normal axis and the spectral correction run inside the transform's
-//     own passes (no sweep of their own).
+//     the spectral correction runs inside the backward transform's first pass.
 //   kPcg: conjugate gradients on A preconditioned by the transform solve with each mixed face
 //     treated as a whole wall (zero mode regularised) or a whole traction face; M^{-1} A =
 //     I + low rank, warm started from the previous phi.
@@ -49,8 +48,8 @@ struct PressureSolverOptions {
   bool type4_transform = true;             // Type4Transform3D where it applies (else FFTW r2r plans)
   bool capacitance_two_solves = false;     // reference path (tests): the correction by a second
                                            // transform solve instead of in the spectrum
-  bool capacitance_unfused = false;        // tests: the spectral correction in sweeps of its own
-                                           // instead of fused into the type-IV transform's passes
+  bool capacitance_unfused = false;        // tests: the spectral correction in a sweep of its own
+                                           // instead of fused into the type-IV backward transform
 };
 
 struct PressureSolveReport {

@@ -82,6 +82,14 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
     if (n[a] > 1 || !zero_here) lmin = std::min(lmin, zero_here ? lambda_[a][n[a] > 1 ? 1 : 0] : lambda_[a][0]);
   }
   scale_ = 1.0 / norm;
+  // s / lambda per mode, evaluated as the solves did (lambda_x + (lambda_y + lambda_z)).
+  sinv_.resize(size_t(n[0]) * n[1] * n[2]);
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      const double lyz = lambda_[1][j] + lambda_[2][k];
+      double* row = sinv_.data() + (size_t(k) * n[1] + j) * n[0];
+      for (int i = 0; i < n[0]; ++i) row[i] = scale_ / (lambda_[0][i] + lyz);
+    }
   singular_ = any_zero;
   zero_mode_inverse_ = (singular_ && regularize_zero_mode && std::isfinite(lmin)) ? 1.0 / lmin : 0.0;
 
@@ -178,17 +186,15 @@ void TransformPoisson::forward_scaled(const double* b) {
     fftw_execute(static_cast<fftw_plan>(forward_));
   }
   // Divide by the eigenvalue of each mode: xhat = bhat / lambda.
-  const double* lx = lambda_[0].data();
-  const double* ly = lambda_[1].data();
-  const double* lz = lambda_[2].data();
   const double s = scale_;
   const double zero_mode = buf_[0];
 #pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
-      double* row = buf_ + (size_t(k) * ny + j) * nx;
-      const double lyz = ly[j] + lz[k];
-      for (int i = 0; i < nx; ++i) row[i] *= s / (lx[i] + lyz);
+      const size_t r = (size_t(k) * ny + j) * nx;
+      double* row = buf_ + r;
+      const double* si = sinv_.data() + r;
+      for (int i = 0; i < nx; ++i) row[i] *= si[i];  // s / lambda
     }
   // The zero mode of a singular operator: 0 (mean-free x) or regularised by 1/lambda_min.
   if (singular_) buf_[0] = zero_mode * s * zero_mode_inverse_;

@@ -56,12 +56,11 @@ class TransformPoisson {
   double* spectrum() { return buf_; }
   const double* spectrum() const { return buf_; }
   double scale() const { return scale_; }
-  // uses_type4() only: forward_scaled / backward with work fused into the transform's passes
-  // (Type4Transform3D::execute_then / execute_after): after_slice(j, spectrum()) sees the
-  // scaled y slice j; before_plane(k, spectrum()) may change the spectrum's z plane k before
-  // it is transformed back. Bit-identical to the unfused calls with the same work done apart.
-  template <class AfterSlice>
-  void forward_scaled_fused(const double* b, AfterSlice after_slice);
+  // scale() / lambda per mode (spectrum layout): the division of every solve, tabulated once.
+  const double* scaled_inverse() const { return sinv_.data(); }
+  // uses_type4() only: backward() with work fused into the transform's first pass
+  // (Type4Transform3D::execute_after): before_plane(k, spectrum()) may change the spectrum's
+  // z plane k right before it is transformed back. Bit-identical to doing that work apart.
   template <class BeforePlane>
   void backward_fused(double* x, BeforePlane before_plane);
   // The dense 1-D transform of axis a as an n x n row-major matrix M[k * n + j]: forward
@@ -81,6 +80,7 @@ class TransformPoisson {
   std::array<AxisBc, 3> bc_;
   std::array<std::vector<double>, 3> lambda_;  // 1-D eigenvalues (2 - 2 cos theta) / h^2
   double scale_ = 1.0;                         // 1 / (product of the transform normalisations)
+  std::vector<double> sinv_;                   // scale_ / lambda per mode (inf at a zero mode)
   double zero_mode_inverse_ = 0.0;
   bool singular_ = false;
   double* buf_ = nullptr;
@@ -88,26 +88,6 @@ class TransformPoisson {
   void* backward_ = nullptr;
   std::unique_ptr<Type4Transform3D> type4_;  // replaces both plans where it applies
 };
-
-template <class AfterSlice>
-void TransformPoisson::forward_scaled_fused(const double* b, AfterSlice after_slice) {
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
-  const double* lx = lambda_[0].data();
-  const double* ly = lambda_[1].data();
-  const double* lz = lambda_[2].data();
-  const double s = scale_;
-  type4_->execute_then(b, buf_, [&](int j, double* out) {
-    // as forward_scaled: xhat = bhat s / lambda (the zero mode of a singular operator apart)
-    const double zero_mode = out[0];
-    for (int k = 0; k < nz; ++k) {
-      double* row = out + (size_t(k) * ny + j) * nx;
-      const double lyz = ly[j] + lz[k];
-      for (int i = 0; i < nx; ++i) row[i] *= s / (lx[i] + lyz);
-    }
-    if (singular_ && j == 0) out[0] = zero_mode * s * zero_mode_inverse_;
-    after_slice(j, out);
-  });
-}
 
 template <class BeforePlane>
 void TransformPoisson::backward_fused(double* x, BeforePlane before_plane) {

@@ -172,7 +172,13 @@ bool Type4Transform3D::parallel() const {
 double* Type4Transform3D::buffer() const { return buf_[omp_get_thread_num()]; }
 
 void Type4Transform3D::execute(const double* in, double* out) const {
-  execute_then(in, out, [](int, double*) {});
+  const int nx = n_[0], ny = n_[1], nz = n_[2];
+  const bool par = parallel();
+  const size_t plane = size_t(nx) * ny;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
+  for (int k = 0; k < nz; ++k) plane_pass(in + size_t(k) * plane, out + size_t(k) * plane, buffer());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
+  for (int j = 0; j < ny; ++j) row_pass(out, j, buffer());
 }
 
 }  // namespace hv::fsi

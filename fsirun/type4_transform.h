@@ -40,12 +40,9 @@ class Type4Transform3D {
   // out = (T_z (x) T_y (x) T_x) in, x fastest; in and out may be the same array (in place).
   void execute(const double* in, double* out) const;
   void execute(double* a) const { execute(a, a); }
-  // execute() with work fused into its passes (no extra sweep over the array):
-  // after_slice(j, out) runs on the finished x-z slice at y index j (out + j nx, plane stride
-  // nx ny), right after its z lines, on the thread that did them; before_plane(k, in) runs on
-  // the z plane k of in (which it may change) right before its x and y lines.
-  template <class AfterSlice>
-  void execute_then(const double* in, double* out, AfterSlice after_slice) const;
+  // execute() with work fused into its first pass (no sweep of its own): before_plane(k, in)
+  // runs on the z plane k of in (which it may change) right before its x and y lines, on the
+  // thread that transforms the plane.
   template <class BeforePlane>
   void execute_after(double* in, double* out, BeforePlane before_plane) const;
 
@@ -66,20 +63,6 @@ class Type4Transform3D {
   double* buffer() const;   // the calling thread's buffer
   void row_pass(double* a, int j, double* buf) const;
 };
-
-template <class AfterSlice>
-void Type4Transform3D::execute_then(const double* in, double* out, AfterSlice after_slice) const {
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
-  const bool par = parallel();
-  const std::size_t plane = std::size_t(nx) * ny;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int k = 0; k < nz; ++k) plane_pass(in + std::size_t(k) * plane, out + std::size_t(k) * plane, buffer());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int j = 0; j < ny; ++j) {
-    row_pass(out, j, buffer());
-    after_slice(j, out);
-  }
-}
 
 template <class BeforePlane>
 void Type4Transform3D::execute_after(double* in, double* out, BeforePlane before_plane) const {
