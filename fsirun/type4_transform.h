@@ -29,14 +29,15 @@ namespace hv::fsi {
 class Type4Transform3D {
  public:
   // sine[a]: RODFT11 along axis a (else REDFT11); n[a] even and >= 2 (supported() says).
-  // planner_measure: FFTW_MEASURE for the batched complex plans (else FFTW_ESTIMATE).
+  // planner_measure: FFTW_MEASURE for the batched complex plans (else FFTW_ESTIMATE). FFTW's
+  // planner is not thread-safe: construct and destroy where nothing else plans (TransformPoisson
+  // holds its planner lock).
   Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sine, bool planner_measure);
   ~Type4Transform3D();
   Type4Transform3D(const Type4Transform3D&) = delete;
   Type4Transform3D& operator=(const Type4Transform3D&) = delete;
 
   static bool supported(std::array<int, 3> n);
-  int threads() const { return threads_; }
   // out = (T_z (x) T_y (x) T_x) in, x fastest; in and out may be the same array (in place).
   void execute(const double* in, double* out) const;
   void execute(double* a) const { execute(a, a); }
