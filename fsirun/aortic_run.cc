@@ -567,10 +567,15 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     // Fluid stages in ns per cell-step (NavierStokes::times(), summed over this process's steps).
     const StageTimes& t = ns.times();
     const double per = 1e9 / (double(cells) * double(std::max(1L, t.steps)));
-    spdlog::info("fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, convection {:.1f}, viscous+update {:.1f}, "
-                 "divergence {:.1f}, pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
-                 t.steps, t.ghosts * per, t.convection * per, t.viscous * per, t.divergence * per, t.pressure * per,
-                 t.projection * per, t.total() * per, 1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
+    // With the convection fused into the momentum pass (FluidProperties::fuse_convection) its
+    // time is in the momentum figure.
+    const bool fused = t.convection * per < 0.05;
+    spdlog::info("fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, {} {:.1f}, {}divergence {:.1f}, "
+                 "pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
+                 t.steps, t.ghosts * per, fused ? "convection+viscous+damping" : "viscous+damping", t.viscous * per,
+                 fused ? std::string() : fmt::format("convection {:.1f}, ", t.convection * per), t.divergence * per,
+                 t.pressure * per, t.projection * per, t.total() * per,
+                 1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
   }
 #ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());

@@ -27,41 +27,56 @@ inline double upwind(double c, const double* q, long s, double inv6h) {
 
 }  // namespace
 
+// One row (k, j) of component d: o[i] = -rho N_d at DOF (i, j, k).
+template <ConvectionScheme S>
+inline void convective_row_t(const PaddedField& pad, double rho, double inv6h, int d, int j, int k, double* o) {
+  const PaddedComponent& q = pad.c[d];
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  const PaddedComponent& q1 = pad.c[e1];
+  const PaddedComponent& q2 = pad.c[e2];
+  const long s[3] = {1, q.sy(), q.sz()};
+  const long s1[3] = {1, q1.sy(), q1.sz()};
+  const long s2[3] = {1, q2.sy(), q2.sz()};
+  // Loop-invariant strides in locals (so the row loop vectorises).
+  const long sd = s[d], se1 = s[e1], se2 = s[e2];
+  const long t1d = s1[d], t1e = s1[e1], t2d = s2[d], t2e = s2[e2];
+  const double* qc = q.v.data() + q.at(0, j, k);
+  // u_e at (d-cell -1, e-face 0) relative to the DOF; +e_d steps to d-cell 0, +e_e to e-face +1.
+  const double* p1 = q1.v.data() + q1.at(0, j, k) - t1d;
+  const double* p2 = q2.v.data() + q2.at(0, j, k) - t2d;
+  const long n0 = q.m[0];
+#pragma GCC ivdep
+  for (long i = 0; i < n0; ++i) {  // o does not alias the padded inputs
+    const double u1 = 0.25 * (p1[i] + p1[i + t1d] + p1[i + t1e] + p1[i + t1d + t1e]);
+    const double u2 = 0.25 * (p2[i] + p2[i + t2d] + p2[i + t2e] + p2[i + t2d + t2e]);
+    // N_d = u_d dq/dx_d + u_e1 dq/dx_e1 + u_e2 dq/dx_e2
+    o[i] = -rho * (upwind<S>(qc[i], qc + i, sd, inv6h) + upwind<S>(u1, qc + i, se1, inv6h) +
+                   upwind<S>(u2, qc + i, se2, inv6h));
+  }
+}
+
 template <ConvectionScheme S>
 void convective_term_t(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out_field) {
   const bool par = use_threads(g.n_cells());
   const double inv6h = 1.0 / (6.0 * g.h);
   for (int d = 0; d < 3; ++d) {
-    const PaddedComponent& q = pad.c[d];
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    const PaddedComponent& q1 = pad.c[e1];
-    const PaddedComponent& q2 = pad.c[e2];
-    const long s[3] = {1, q.sy(), q.sz()};
-    const long s1[3] = {1, q1.sy(), q1.sz()};
-    const long s2[3] = {1, q2.sy(), q2.sz()};
-    const auto m = q.m;
+    const auto m = pad.c[d].m;
     double* out = out_field.c[d].data();
-    // Loop-invariant strides in locals (so the row loop vectorises).
-    const long sd = s[d], se1 = s[e1], se2 = s[e2];
-    const long t1d = s1[d], t1e = s1[e1], t2d = s2[d], t2e = s2[e2];
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
-      for (int j = 0; j < m[1]; ++j) {
-        const double* qc = q.v.data() + q.at(0, j, k);
-        // u_e at (d-cell -1, e-face 0) relative to the DOF; +e_d steps to d-cell 0, +e_e to e-face +1.
-        const double* p1 = q1.v.data() + q1.at(0, j, k) - t1d;
-        const double* p2 = q2.v.data() + q2.at(0, j, k) - t2d;
-        double* o = out + (size_t(k) * m[1] + j) * m[0];
-        const long n0 = m[0];
-#pragma GCC ivdep
-        for (long i = 0; i < n0; ++i) {  // o does not alias the padded inputs
-          const double u1 = 0.25 * (p1[i] + p1[i + t1d] + p1[i + t1e] + p1[i + t1d + t1e]);
-          const double u2 = 0.25 * (p2[i] + p2[i + t2d] + p2[i + t2e] + p2[i + t2d + t2e]);
-          // N_d = u_d dq/dx_d + u_e1 dq/dx_e1 + u_e2 dq/dx_e2
-          o[i] = -rho * (upwind<S>(qc[i], qc + i, sd, inv6h) + upwind<S>(u1, qc + i, se1, inv6h) +
-                         upwind<S>(u2, qc + i, se2, inv6h));
-        }
-      }
+      for (int j = 0; j < m[1]; ++j) convective_row_t<S>(pad, rho, inv6h, d, j, k, out + (size_t(k) * m[1] + j) * m[0]);
+  }
+}
+
+void convective_row(const MacGrid& g, const PaddedField& pad, double rho, int d, int j, int k, double* out_row,
+                    ConvectionScheme scheme) {
+  const double inv6h = 1.0 / (6.0 * g.h);
+  switch (scheme) {
+    case ConvectionScheme::kUpwindBiased3:
+      convective_row_t<ConvectionScheme::kUpwindBiased3>(pad, rho, inv6h, d, j, k, out_row);
+      break;
+    case ConvectionScheme::kUpwind2: convective_row_t<ConvectionScheme::kUpwind2>(pad, rho, inv6h, d, j, k, out_row); break;
+    case ConvectionScheme::kCentred2: convective_row_t<ConvectionScheme::kCentred2>(pad, rho, inv6h, d, j, k, out_row); break;
   }
 }
 

@@ -113,8 +113,8 @@ std::string timing_table(const StageTimes& t, double output_s, double total_s, s
     s += buf;
   };
   line("ghost fill", t.ghosts);
-  line("convection", t.convection);
-  line("viscous+update", t.viscous);
+  if (t.convection * per >= 0.05) line("convection", t.convection);  // else fused into the next
+  line(t.convection * per >= 0.05 ? "viscous+update" : "convection+viscous", t.viscous);
   line("divergence", t.divergence);
   line("pressure solve", t.pressure);
   line("projection", t.projection);

@@ -112,10 +112,12 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   fill_ghosts(g_, bc_, u_prev_, pad_);
   times_.ghosts += since(t0);
 
+  // -rho N^n: in the momentum pass row by row (fused), or a pass of its own.
+  const bool fused = !props_.stokes && props_.fuse_convection;
   t0 = Clock::now();
   if (props_.stokes) {
     for (auto& c : s_.u.c) std::fill(c.begin(), c.end(), 0.0);
-  } else {
+  } else if (!fused) {
     convective_term(g_, pad_, props_.rho, s_.u, props_.convection);  // s_.u = -rho N^n
   }
   times_.convection += since(t0);
@@ -128,6 +130,8 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.first_step = s_.step == 0;
   ma.f_const = const_force_;
   ma.p_prev = props_.pressure_consistent_damping ? s_.p.data() : nullptr;  // p^n: pressure-consistent damping (viscous.h)
+  ma.fused_convection = fused;
+  ma.convection = props_.convection;
   viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u);
   apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);

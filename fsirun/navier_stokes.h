@@ -37,6 +37,9 @@ struct FluidProperties {
   // Carry grad p^n through the implicit damping (viscous.h); false = damping on the predictor
   // only (the leak of a damped wall is then first order in dt and independent of kappa).
   bool pressure_consistent_damping = true;
+  // Convection computed row by row inside the momentum pass (the rows stay in cache; the same
+  // numbers): StageTimes::convection is then 0 and StageTimes::viscous holds both.
+  bool fuse_convection = true;
 };
 
 // Wall-clock seconds spent per stage, summed over steps.

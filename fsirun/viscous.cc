@@ -91,6 +91,7 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
         r.c = q.v.data() + q.at(0, j, k);
         const size_t row = (size_t(k) * m[1] + j) * m[0];
         r.o = out + row;
+        if (a.fused_convection) convective_row(g, pad, a.rho, d, j, k, r.o, a.convection);  // -rho N^n
         r.ho = hd + row;
         r.f = fd ? fd + row : nullptr;
         r.kappa = kd ? kd + row : nullptr;

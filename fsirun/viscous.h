@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fsirun/boundary_ghosts.h"
+#include "fsirun/convection.h"
 #include "fsirun/mac_grid.h"
 
 namespace hv::fsi {
@@ -34,9 +35,13 @@ struct MomentumArgs {
   // p^n at cell centres (the last projection's phi), for the pressure-consistent damping;
   // nullptr = damping on the predictor only.
   const double* p_prev = nullptr;
+  // Fused convection: work's row is first set to -rho N^n (convection.h) right before it is
+  // used, instead of a whole pass of its own writing work (false: work holds -rho N^n already).
+  bool fused_convection = false;
+  ConvectionScheme convection = ConvectionScheme::kUpwindBiased3;
 };
 
-// work: in -rho N^n (or 0 for Stokes), out u*. h_old: in H^{n-1}, out H^n. f: body force
+// work: in -rho N^n (or 0 for Stokes; computed row by row here with fused_convection), out u*. h_old: in H^{n-1}, out H^n. f: body force
 // (empty components = 0). kappa: per component, empty = no damping.
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,

@@ -54,7 +54,8 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   // arg 0: capacitance, 1: PCG (wall preconditioner), 2: PCG (traction), 3: capacitance with
   // FFTW_MEASURE plans, 4: as 3 with the correction by a second solve (the earlier method),
   // 5: as 3 with FFTW's r2r plans instead of the type-IV transform, 6: as 3 with the spectral
-  // correction in sweeps of its own (not fused into the transform)
+  // correction in sweeps of its own (not fused into the transform), 7: as 3 with the
+  // convection in a pass of its own (not fused into the momentum pass)
   const int64_t arg = st.range(0);
   PressureSolverOptions po;
   po.method = (arg == 0 || arg >= 3) ? MixedFaceMethod::kCapacitance : MixedFaceMethod::kPcg;
@@ -63,7 +64,9 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   po.capacitance_two_solves = arg == 4;
   po.type4_transform = arg != 5;
   po.capacitance_unfused = arg == 6;
-  NavierStokes ns(g, BoxBoundary(g, f), FluidProperties{}, po);
+  FluidProperties fp;
+  fp.fuse_convection = arg != 7;
+  NavierStokes ns(g, BoxBoundary(g, f), fp, po);
   const double dt = 2e-5;
   for (int s = 0; s < 3; ++s) ns.advance(dt);  // past the start-up, warm PCG start
   const StageTimes t0 = ns.times();
@@ -72,7 +75,7 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   st.counters["setup_s"] = ns.pressure_solver().setup_seconds();
   st.counters["capacitance_k"] = double(ns.pressure_solver().capacitance_size());
 }
-BENCHMARK(BM_CoarseMixedFaces)->Arg(0)->Arg(3)->Arg(6)->Arg(5)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CoarseMixedFaces)->Arg(0)->Arg(3)->Arg(7)->Arg(6)->Arg(5)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Periodic128(benchmark::State& st) {
   MacGrid g;

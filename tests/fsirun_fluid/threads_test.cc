@@ -12,14 +12,16 @@
 namespace hv::fsi {
 namespace {
 
-FaceField run(int threads) {
+FaceField run(int threads, bool fuse_convection = true) {
   using namespace test;
   omp_set_num_threads(threads);
   std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
                                      traction(0), mixed({circle_opening(1.0, 0.6, 0.4, 5.0)})};
   const MacGrid g = make_grid({40, 24, 40}, 0.05, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
-  NavierStokes ns(g, bc, FluidProperties{});
+  FluidProperties fp;
+  fp.fuse_convection = fuse_convection;
+  NavierStokes ns(g, bc, fp);
   for (int s = 0; s < 8; ++s) ns.advance(2e-4);
   return ns.velocity();
 }
@@ -37,6 +39,15 @@ TEST(FluidThreads, BitIdenticalSameThreadsRoundOffAcross) {
   std::cout << "max |u| " << umax << ", max |u(2 threads) - u(1 thread)| " << diff << "\n";
   EXPECT_GT(umax, 0.0);
   EXPECT_LT(diff, 1e-12 * umax);
+}
+
+// The convection computed row by row inside the momentum pass gives the same bits as its own
+// pass (the same arithmetic, only the order of the passes differs).
+TEST(FluidThreads, FusedConvectionIsBitIdenticalToItsOwnPass) {
+  const FaceField fused = run(2, true), apart = run(2, false);
+  for (int d = 0; d < 3; ++d)
+    ASSERT_EQ(std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)), 0)
+        << "component " << d;
 }
 
 }  // namespace

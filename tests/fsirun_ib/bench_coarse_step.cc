@@ -133,8 +133,8 @@ void BM_CoarseFullStep(benchmark::State& st) {
   st.counters["markers"] = markers;
   st.counters["ns_cell_fluid"] = (f.total() - f0.total()) * pc;
   st.counters["ns_cell_pressure"] = (f.pressure - f0.pressure) * pc;
-  st.counters["ns_cell_convection"] = (f.convection - f0.convection) * pc;
-  st.counters["ns_cell_viscous"] = (f.viscous - f0.viscous) * pc;
+  // (the convection runs inside the momentum pass: ns_cell_momentum holds both)
+  st.counters["ns_cell_momentum"] = (f.convection - f0.convection + f.viscous - f0.viscous) * pc;
   st.counters["ns_marker_stencils"] = (ib.stencils - i0.stencils) * pm;
   st.counters["ns_marker_forces"] = (ib.forces - i0.forces) * pm;
   st.counters["ns_marker_spreading"] = (ib.spreading - i0.spreading) * pm;
