@@ -21,22 +21,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Max of |a[i]| (max is order-independent), NaN if any a[i] is NaN: std::max drops NaN, so a
-// NaN is tracked apart (a NaN field must not look calm). Four lanes so the loop vectorises.
+// Max of |a[i]| with the deterministic chunking (max is order-independent anyway).
 double max_abs(const std::vector<double>& a) {
   const bool par = use_threads(a.size());
   double m = 0.0;
-  bool nan = false;
-  const size_t n = a.size(), n4 = n / 4 * 4;
+  bool nan = false;  // std::max drops NaN, so it is tracked apart: a NaN field must not look calm
+  const size_t n = a.size();
 #pragma omp parallel for schedule(static) if (par) reduction(max : m) reduction(|| : nan)
-  for (size_t i = 0; i < n4; i += 4) {
-    double l[4];
-    for (int q = 0; q < 4; ++q) l[q] = std::abs(a[i + q]);
-    const bool any_nan = (l[0] != l[0]) | (l[1] != l[1]) | (l[2] != l[2]) | (l[3] != l[3]);
-    m = std::max(m, std::max(std::max(l[0], l[1]), std::max(l[2], l[3])));
-    nan = nan || any_nan;
-  }
-  for (size_t i = n4; i < n; ++i) {
+  for (size_t i = 0; i < n; ++i) {
     m = std::max(m, std::abs(a[i]));
     nan = nan || std::isnan(a[i]);
   }
@@ -218,7 +210,7 @@ void NavierStokes::project(double dt) {
         }
         const int id = d == 1 ? j : k;  // face index along d
         if ((id > 0 && id < nd) || per) {
-          const double* pp = phi.data() + (size_t(d == 2 ? (id % nd) : k) * ny + (d == 1 ? (id % nd) : j)) * nx;
+          const double* pp = phi.data() + (size_t(d == 2 ? id : k) * ny + (d == 1 ? id : j)) * nx;  // cell above
           const double* pm = id == 0 ? pp + size_t(cs) * size_t(nd - 1) : pp - cs;
           for (int i = 0; i < nx; ++i) q[i] -= c * (pp[i] - pm[i]);
           continue;

@@ -260,20 +260,19 @@ void PressureSolver::setup_spectral_correction() {
       pl.back_row[k] = B[pl.axis][size_t(pl.index) * na + k];
       pl.fwd_col[k] = F[pl.axis][size_t(k) * na + pl.index];
     }
-    pl.Bb.resize(pl.mb, nb);
-    pl.Fb.resize(nb, pl.mb);
-    for (int i = 0; i < pl.mb; ++i)
-      for (int k = 0; k < nb; ++k) {
-        pl.Bb(i, k) = B[pl.b][size_t(pl.b0 + i) * nb + k];
-        pl.Fb(k, i) = F[pl.b][size_t(k) * nb + pl.b0 + i];
-      }
-    pl.Bc.resize(pl.mc, nc);
-    pl.Fc.resize(nc, pl.mc);
-    for (int i = 0; i < pl.mc; ++i)
-      for (int k = 0; k < nc; ++k) {
-        pl.Bc(i, k) = B[pl.c][size_t(pl.c0 + i) * nc + k];
-        pl.Fc(k, i) = F[pl.c][size_t(k) * nc + pl.c0 + i];
-      }
+    // Rows first.. of B_t (m x n_t) and columns first.. of F_t (n_t x m) of tangential axis t.
+    auto restrict_to_box = [&](int t, int first, int m, Eigen::MatrixXd& Bt, Eigen::MatrixXd& Ft) {
+      const int nt = n[t];
+      Bt.resize(m, nt);
+      Ft.resize(nt, m);
+      for (int i = 0; i < m; ++i)
+        for (int k = 0; k < nt; ++k) {
+          Bt(i, k) = B[t][size_t(first + i) * nt + k];
+          Ft(k, i) = F[t][size_t(k) * nt + first + i];
+        }
+    };
+    restrict_to_box(pl.b, pl.b0, pl.mb, pl.Bb, pl.Fb);
+    restrict_to_box(pl.c, pl.c0, pl.mc, pl.Bc, pl.Fc);
     pl.R.setZero(nb, nc);
     pl.Zhat.setZero(nb, nc);
     pl.Y.setZero(pl.mb, pl.mc);
@@ -405,17 +404,10 @@ void PressureSolver::solve_capacitance(double* phi) {
       const size_t r = (size_t(kz) * ny + ky) * nx;
       double* row = spec + r;
       const double* si = sinv + r;
-      if (np == 2) {  // the aortic case: inlet and outlet
-        const double c0 = coef[0], c1 = coef[1];
-        const double* v0 = vec[0];
-        const double* v1 = vec[1];
-        for (int i = 0; i < nx; ++i) row[i] -= (c0 * v0[i] + c1 * v1[i]) * si[i];
-        continue;
-      }
-      for (int i = 0; i < nx; ++i) {
-        double corr = 0.0;
-        for (int p = 0; p < np; ++p) corr += coef[p] * vec[p][i];
-        row[i] -= corr * si[i];
+      for (int p = 0; p < np; ++p) {  // one plane at a time: each loop vectorises
+        const double cp = coef[p];
+        const double* v = vec[p];
+        for (int i = 0; i < nx; ++i) row[i] -= cp * v[i] * si[i];
       }
     }
   };
