@@ -182,7 +182,7 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
 // True when every value is finite: x * 0 is NaN exactly for NaN and +-inf, and a NaN
 // survives the sum (NaN-ignoring max reductions do not catch it). Eight partial sums so the
 // loop runs at memory speed (one pass over p per step). The velocity is covered by
-// NavierStokes::max_velocity (NaN tracked apart, an infinity is its maximum).
+// NavierStokes::max_velocity (NaN for any NaN or infinite value).
 bool all_finite(const CellField& p) {
   double z[8] = {};
   const size_t n = p.size();
@@ -247,6 +247,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     scaffold_name = vm.scaffold_name;
     valve_dir = acfg.valve->dir;
   }
+  std::vector<std::string> held_log;
 #ifdef HV_AORTIC_HAVE_IB
   std::unique_ptr<ib::IBMethod> ib;
   if (cfg.has_structures) {
@@ -279,6 +280,11 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     }
     ib->add_structure(kept, so);
   }
+  // Structures listed with `hold: damping` (the scaffold, for one) are held by the damping.
+  if (ib && !ib->held_structures().empty()) {
+    held_log = ib::apply_held_damping(*ib, cfg.fluid.rho, cfg.dt, kappa);
+    for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+  }
 #else
   if (cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
   if (acfg.vessel.wall == "targets") throw InputError("vessel.wall: targets needs the IB method");
@@ -309,6 +315,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   setup_logging(opt.out_dir + "/run.log", opt.verbose);
   spdlog::info("{} - fsirun {} (aortic case{})", version_string(), opt.config_path, resume ? ", resumed" : "");
   spdlog::info("resolved configuration:\n{}", resolved);
+  for (const auto& l : held_log) spdlog::info("{}", l);
   if (cfg.pressure.planner_measure) {
     if (resume && !wisdom_loaded)
       spdlog::warn("{}: no FFTW wisdom to resume from: the transforms were planned again and may differ in the "
@@ -498,8 +505,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     ns.boundary().set_opening_pressure(ac.inlet_face(), 0, ac.inlet_pressure());
     ns.boundary().set_opening_pressure(ac.outlet_face(), 0, ac.outlet_pressure());
     if (ac.backflow_dofs() > 0) {
-      ac.update_backflow_damping(ns.velocity(), kappa);
-      for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+      ac.update_backflow_damping(ns.velocity(), ns.damping_in_place());  // a few DOFs, in place
     }
     try {
 #ifdef HV_AORTIC_HAVE_IB

@@ -23,4 +23,11 @@ DampingField damping_from_mask(const MacGrid& g, double kappa, const std::functi
 DampingField damping_outside_cylinder(const MacGrid& g, int axis, const Eigen::Vector3d& centre, double radius,
                                       double kappa);
 
+// Raises kappa to at least `kappa` at every face DOF within `radius` of one of the points
+// (periodic axes wrap): a rigid structure held by the fluid's damping instead of target
+// markers (performance.md: "no marker work where nothing moves"). Empty components of k are
+// first filled with zeros. Returns the number of DOFs it raised.
+size_t hold_near_points(const MacGrid& g, const std::vector<Eigen::Vector3d>& points, double radius, double kappa,
+                        DampingField& k);
+
 }  // namespace hv::fsi

@@ -147,7 +147,13 @@ int run_fsirun(const DriverOptions& opt) {
   set_initial_condition(cfg, ns);
 #ifdef HV_HAVE_IB
   std::unique_ptr<ib::IBMethod> ib;
+  std::vector<std::string> held_log;
   if (cfg.has_structures) ib = ib::IBMethod::from_params(root, ns, cfg.base_dir);
+  if (ib && !ib->held_structures().empty()) {
+    DampingField k = ns.damping();
+    held_log = ib::apply_held_damping(*ib, cfg.fluid.rho, cfg.dt, k);
+    for (int c = 0; c < 3; ++c) ns.set_damping(c, k[c]);
+  }
 #else
   if (cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
 #endif
@@ -164,6 +170,9 @@ int run_fsirun(const DriverOptions& opt) {
   setup_logging(opt.out_dir + "/run.log", opt.verbose);
   spdlog::info("{} - fsirun {}", version_string(), opt.config_path);
   spdlog::info("resolved configuration:\n{}", resolved);
+#ifdef HV_HAVE_IB
+  for (const auto& l : held_log) spdlog::info("{}", l);
+#endif
   write_file_atomic(opt.out_dir + "/config.yaml", "# " + std::string(version_string()) + "\n" + resolved + "\n");
   const size_t cells = cfg.grid.n_cells();
   {

@@ -21,18 +21,21 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Max of |a[i]| with the deterministic chunking (max is order-independent anyway).
+// Max of |a[i]|, NaN when some a[i] is NaN or infinite (max is order-independent, so any
+// chunking gives the same value). Non-finite values are caught by z = sum a[i] * 0, which is
+// NaN exactly then; with max and a plain sum the loop is an OpenMP simd reduction and runs at
+// memory speed (the per-step CFL guard reads the whole velocity).
 double max_abs(const std::vector<double>& a) {
   const bool par = use_threads(a.size());
-  double m = 0.0;
-  bool nan = false;  // std::max drops NaN, so it is tracked apart: a NaN field must not look calm
+  double m = 0.0, z = 0.0;
   const size_t n = a.size();
-#pragma omp parallel for schedule(static) if (par) reduction(max : m) reduction(|| : nan)
+  const double* p = a.data();
+#pragma omp parallel for simd schedule(static) if (par) reduction(max : m) reduction(+ : z)
   for (size_t i = 0; i < n; ++i) {
-    m = std::max(m, std::abs(a[i]));
-    nan = nan || std::isnan(a[i]);
+    m = std::max(m, std::abs(p[i]));
+    z += p[i] * 0.0;
   }
-  return nan ? std::numeric_limits<double>::quiet_NaN() : m;
+  return z == 0.0 ? m : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace

@@ -80,6 +80,10 @@ class NavierStokes : public FluidInterface {
   // Brinkman damping coefficient kappa (g/(cm^3 s)) per face DOF of component d; empty = off.
   void set_damping(int d, std::vector<double> kappa);
   const std::array<std::vector<double>, 3>& damping() const { return kappa_; }
+  // The same arrays for an in-place update of a few DOFs between steps (the aortic case's
+  // backflow damping): set_damping takes a whole field, which is a 14 MB copy on the coarse
+  // grid. Sizes must not change; an empty component stays off.
+  std::array<std::vector<double>, 3>& damping_in_place() { return kappa_; }
   // A constant body force density (dyn/cm^3), added to any force given to advance().
   void set_constant_force(std::array<double, 3> f) { const_force_ = f; }
 
@@ -91,7 +95,7 @@ class NavierStokes : public FluidInterface {
   void apply_velocity_conditions(FaceField& u) const;
 
   // Diagnostics.
-  double max_velocity() const;
+  double max_velocity() const;   // max |u| over the DOFs (cm/s); NaN if some value is NaN or infinite
   double max_divergence() const;  // max |div u| over cells (1/s)
   double kinetic_energy() const;  // 1/2 rho sum u^2 h^3 (erg), face-DOF quadrature
   // Outward flux (ml/s) through face f, or through its opening o (o >= 0, mixed faces).

@@ -99,6 +99,7 @@ void AorticCase::update_backflow_damping(const FaceField& u, DampingField& k) co
   for (const BackflowDof& b : backflow_) {
     const int d = b.inlet ? vessel_.inlet.axis : vessel_.outlet.axis;
     const double net = b.inlet ? s_in : s_out;
+    if (k[d].empty()) k[d].assign(g_.n_faces(d), 0.0);
     const double un = u.c[d][b.index];
     const bool backflow = un * net < 0.0;  // F = -kappa0 w u only against the net flow
     k[d][b.index] = backflow ? kappa0 * b.weight : 0.0;

@@ -117,11 +117,41 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
       opt.transform.R = hv::rotation_axis_angle(a.normalized(), deg * std::numbers::pi / 180.0);
       opt.transform.t = Vec3(t[0], t[1], t[2]);
     }
+    // hold: markers (IB markers, the reference) | damping (a rigid all-target structure held
+    // by the fluid's damping on the DOFs within hold_radius_h x h of its vertices).
+    const bool held = item.choice("hold", "markers", {"markers", "damping"}) == "damping";
+    HeldStructure hs;
+    if (held) {
+      hs.radius_cm = item.number("hold_radius_h", 0.5, hv::Range::closed(0.5, 4.0)) * ib->grid_.h;
+      hs.kappa_factor = item.number("hold_kappa_factor", 1000.0, hv::Range::positive());
+    }
     opt.enable_springs = item.boolean("enable_springs", true);
     opt.enable_targets = item.boolean("enable_targets", true);
     opt.enable_beams = item.boolean("enable_beams", true);
     item.done();
     const hv::Structure s = hv::read_structure(opt.dir, opt.name);  // InputError file:line
+    if (held) {
+      std::vector<char> is_target(s.vertices.size(), 0);
+      for (const auto& t : s.targets)
+        if (t.idx >= 0 && size_t(t.idx) < is_target.size()) is_target[size_t(t.idx)] = 1;
+      for (size_t k = 0; k < is_target.size(); ++k)
+        if (!is_target[k])
+          item.fail("hold", "structure '" + opt.name + "': vertex " + std::to_string(k) +
+                                " is not a target point; only a rigid structure (every vertex a target) can be held by damping");
+      hs.name = opt.name;
+      for (const auto& v : s.vertices) hs.vertices.push_back(opt.transform.apply(v));
+      for (size_t k = 0; k < hs.vertices.size(); ++k)
+        for (int e = 0; e < 3; ++e)
+          if (!std::isfinite(hs.vertices[k][e]) || (!ib->grid_.periodic[e] && (hs.vertices[k][e] < ib->grid_.lo[e] ||
+                                                                                hs.vertices[k][e] > ib->grid_.hi()[e]))) {
+            std::ostringstream os;
+            os << "vertex " << k << " of structure '" << opt.name << "' at (" << hs.vertices[k].transpose()
+               << ") lies outside the fluid box";
+            item.fail("name", os.str());
+          }
+      ib->held_.push_back(std::move(hs));
+      continue;
+    }
     try {
       ib->add_structure(s, opt);
     } catch (const std::invalid_argument& e) {
@@ -255,6 +285,19 @@ std::string IBMethod::timing_table() const {
      << row("spreading", times_.spreading) << row("interpolation", times_.interpolation)
      << row("predict+corr", times_.predict + times_.correct) << row("fluid", times_.fluid);
   return os.str();
+}
+
+std::vector<std::string> apply_held_damping(const IBMethod& ib, double rho, double dt, DampingField& k) {
+  std::vector<std::string> lines;
+  for (const HeldStructure& hs : ib.held_structures()) {
+    const double kappa = hs.kappa_factor * reference_kappa(rho, dt);
+    const size_t n = hold_near_points(ib.grid(), hs.vertices, hs.radius_cm, kappa, k);
+    std::ostringstream os;
+    os << "structure '" << hs.name << "' held by damping (no markers): " << hs.vertices.size() << " vertices, " << n
+       << " face DOFs within " << hs.radius_cm << " cm raised to kappa = " << kappa << " g/(cm^3 s)";
+    lines.push_back(os.str());
+  }
+  return lines;
 }
 
 }  // namespace hv::fsi::ib

@@ -24,11 +24,16 @@
 //       enable_springs: true        # default true
 //       enable_targets: true        # default true
 //       enable_beams: true          # default true
+//       hold: markers               # markers (default) | damping: a rigid structure (every
+//                                   # vertex a target) held by the fluid's damping instead of
+//       hold_radius_h: 0.5          # markers, on the face DOFs within this x h of a vertex
+//       hold_kappa_factor: 1000     # at this x 0.25 rho/dt (HeldStructure below)
 //
 // The hot path (step) allocates nothing after the first step.
 #pragma once
 
 #include "common/geometry.h"
+#include "fsirun/damping.h"
 #include "fsirun/fluid_interface.h"
 #include "fsirun/ib/kernels.h"
 #include "fsirun/ib/lagrangian_forces.h"
@@ -61,6 +66,17 @@ struct StructureRange {
   Kernel kernel = Kernel::kIB5;
   size_t n_springs = 0, n_targets = 0, n_beams = 0;
   size_t size() const { return end - begin; }
+};
+
+// A rigid structure held by the fluid's damping instead of markers (`hold: damping` in the
+// structures list; performance.md: "no marker work where nothing moves"). Every vertex of such
+// a structure is a target point; the caller raises the damping to kappa_factor x 0.25 rho/dt
+// on every face DOF within radius_cm of a placed vertex (hold_near_points, fsirun/damping.h).
+struct HeldStructure {
+  std::string name;
+  std::vector<Vec3> vertices;  // placed (the structure's transform applied)
+  double radius_cm = 0.0;
+  double kappa_factor = 1000.0;
 };
 
 // Wall-clock seconds per IB stage, summed over steps.
@@ -99,6 +115,7 @@ class IBMethod {
 
   // State and diagnostics.
   size_t n_markers() const { return X_.size(); }
+  const MacGrid& grid() const { return grid_; }
   const std::vector<Vec3>& positions() const { return X_; }      // X^n
   // Writable for setting an initial state; call initialize() afterwards (U^n is derived from X^n).
   std::vector<Vec3>& positions() { return X_; }
@@ -107,6 +124,7 @@ class IBMethod {
   const std::vector<Vec3>& half_step_velocities() const { return U_half_; }  // U^{n-1/2}
   const FaceField& body_force() const { return f_; }             // f^{n-1/2}, dyn/cm^3
   const std::vector<StructureRange>& structures() const { return structures_; }
+  const std::vector<HeldStructure>& held_structures() const { return held_; }
   const StructureRange& structure(const std::string& name) const;
   const LagrangianForces& lagrangian_forces() const { return forces_; }
   const std::vector<Kernel>& marker_kernels() const { return kernel_; }
@@ -128,11 +146,16 @@ class IBMethod {
   SpreadInterpolate transfer_;
   LagrangianForces forces_;
   std::vector<StructureRange> structures_;
+  std::vector<HeldStructure> held_;
   std::vector<Kernel> kernel_;  // per marker
   std::vector<Vec3> X_, U_, X_half_, U_half_, F_, F_ext_;
   FaceField f_;
   bool initialized_ = false;
   IBStageTimes times_;
 };
+
+// Raises k to kappa_factor x 0.25 rho/dt on the DOFs of every held structure of `ib`
+// (hold_near_points); returns one line per structure for the run log.
+std::vector<std::string> apply_held_damping(const IBMethod& ib, double rho, double dt, DampingField& k);
 
 }  // namespace hv::fsi::ib

@@ -172,6 +172,13 @@ class StructuresYaml : public ::testing::Test {
       if (sp.i > sp.j) std::swap(sp.i, sp.j);
     s.targets = {{0, 5.0, 0.0}};
     hv::write_structure((dir_ / "files").string(), s);
+    // A rigid "cage": every vertex a target; one vertex near a corner of the periodic box.
+    hv::Structure c;
+    c.name = "cage";
+    c.vertices = {Vec3(0.3, 0.3, 0.3), Vec3(0.34, 0.3, 0.3), Vec3(0.02, 0.5, 0.98), Vec3(0.7, 0.6, 0.5)};
+    c.springs.push_back({0, 1, 1.0, 0.04, 0, {}, ""});
+    for (int k = 0; k < 4; ++k) c.targets.push_back({k, 10.0, 0.0});
+    hv::write_structure((dir_ / "files").string(), c);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::unique_ptr<IBMethod> build(const std::string& yaml) {
@@ -226,6 +233,62 @@ TEST_F(StructuresYaml, ExponentialRatesFromTheValveManifest) {
   for (const auto& g : groups) EXPECT_EQ(g.b, g.fn == 2 ? m.b_circ : m.b_rad);
 }
 
+// `hold: damping`: the rigid structure becomes no markers; the damping it asks for is
+// kappa_factor x 0.25 rho/dt on exactly the DOFs within the radius of a placed vertex
+// (brute force over every DOF with periodic images), and nothing else changes.
+TEST_F(StructuresYaml, HeldStructureIsDampingNotMarkers) {
+  auto ib = build(
+      "structures:\n"
+      "  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n"
+      "  - name: cage\n    dir: files\n    hold: damping\n    hold_radius_h: 1.5\n    hold_kappa_factor: 10\n"
+      "    transform:\n      translation_cm: [0.0, 0.0, 0.01]\n");
+  EXPECT_EQ(ib->n_markers(), 8u);
+  ASSERT_EQ(ib->structures().size(), 1u);
+  ASSERT_EQ(ib->held_structures().size(), 1u);
+  const HeldStructure& hs = ib->held_structures()[0];
+  EXPECT_EQ(hs.name, "cage");
+  ASSERT_EQ(hs.vertices.size(), 4u);
+  EXPECT_LT((hs.vertices[2] - Vec3(0.02, 0.5, 0.99)).norm(), 1e-15);
+  const MacGrid& g = fluid_.grid();
+  EXPECT_DOUBLE_EQ(hs.radius_cm, 1.5 * g.h);
+  const double rho = 1.0, dt = 0.01, kappa = 10 * 0.25 * rho / dt;
+  DampingField k;  // empty: filled with zeros first
+  const auto log = apply_held_damping(*ib, rho, dt, k);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log[0].find("cage"), std::string::npos);
+  size_t expected = 0, wrapped = 0;
+  for (int d = 0; d < 3; ++d) {
+    ASSERT_EQ(k[d].size(), g.n_faces(d));
+    const auto m = g.face_dims(d);
+    for (int kk = 0; kk < m[2]; ++kk)
+      for (int j = 0; j < m[1]; ++j)
+        for (int i = 0; i < m[0]; ++i) {
+          const Vec3 x = g.face_position(d, i, j, kk);
+          bool near = false;
+          for (const Vec3& v : hs.vertices) {
+            Vec3 r = x - v;
+            for (int e = 0; e < 3; ++e) r[e] -= std::round(r[e]);  // unit periodic box
+            if (r.norm() <= hs.radius_cm) {
+              near = true;
+              if ((x - v).norm() > hs.radius_cm) ++wrapped;
+            }
+          }
+          const double kv = k[d][g.face_index(d, i, j, kk)];
+          EXPECT_EQ(kv, near ? kappa : 0.0) << "component " << d << " DOF " << i << "," << j << "," << kk;
+          expected += near;
+        }
+  }
+  EXPECT_GT(expected, 20u);
+  EXPECT_GT(wrapped, 0u);  // the corner vertex reaches across the periodic faces
+  // A second application raises nothing; a stronger field already there is kept.
+  EXPECT_EQ(hold_near_points(g, hs.vertices, hs.radius_cm, kappa, k), 0u);
+  DampingField strong;
+  for (int d = 0; d < 3; ++d) strong[d].assign(g.n_faces(d), 2 * kappa);
+  EXPECT_EQ(hold_near_points(g, hs.vertices, hs.radius_cm, kappa, strong), 0u);
+  for (int d = 0; d < 3; ++d)
+    for (double v : strong[d]) ASSERT_EQ(v, 2 * kappa);
+}
+
 TEST_F(StructuresYaml, BadInputsNameFileLineAndKey) {
   struct Bad {
     const char* yaml;
@@ -242,6 +305,14 @@ TEST_F(StructuresYaml, BadInputsNameFileLineAndKey) {
       {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n"
        "  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n", "run.yaml:6"},
       {"structures:\n  - name: ring\n    dir: files\n    manifest: valve.yaml\n    b_circ: 1\n", "run.yaml:4"},
+      // hold: damping needs every vertex a target (the ring has one); radius and choice checked
+      {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n    hold: damping\n",
+       "vertex 1 is not a target point"},
+      {"structures:\n  - name: cage\n    dir: files\n    hold: glue\n", "run.yaml:4"},
+      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n    hold_radius_h: 0.1\n", "run.yaml:5"},
+      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n    hold_kappa_factor: 0\n", "run.yaml:5"},
+      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n"
+       "    transform:\n      translation_cm: [9, 0, 0]\n", "outside the fluid box"},
   };
   // A periodic box accepts any position; use a bounded box for the "outside" case.
   MacGrid gb = periodic_box(8);
