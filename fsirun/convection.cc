@@ -11,7 +11,7 @@ namespace {
 // choice c (c > 0 ? dp : dm) is written max(c, 0) dp + min(c, 0) dm (the same value for
 // finite fields) so that the row loop has no branch and vectorises.
 template <ConvectionScheme S>
-inline double upwind(double c, const double* q, long s, double inv6h) {
+[[gnu::always_inline]] inline double upwind(double c, const double* q, long s, double inv6h) {
   if constexpr (S == ConvectionScheme::kUpwindBiased3) {
     const double dp = 2.0 * q[s] + 3.0 * q[0] - 6.0 * q[-s] + q[-2 * s];
     const double dm = -2.0 * q[-s] - 3.0 * q[0] + 6.0 * q[s] - q[2 * s];
@@ -29,7 +29,7 @@ inline double upwind(double c, const double* q, long s, double inv6h) {
 
 // One row (k, j) of component d: o[i] = -rho N_d at DOF (i, j, k).
 template <ConvectionScheme S>
-inline void convective_row_t(const PaddedField& pad, double rho, double inv6h, int d, int j, int k, double* o) {
+[[gnu::always_inline]] inline void convective_row_t(const PaddedField& pad, double rho, double inv6h, int d, int j, int k, double* o) {
   const PaddedComponent& q = pad.c[d];
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
   const PaddedComponent& q1 = pad.c[e1];
@@ -55,21 +55,11 @@ inline void convective_row_t(const PaddedField& pad, double rho, double inv6h, i
   }
 }
 
-template <ConvectionScheme S>
-void convective_term_t(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out_field) {
-  const bool par = use_threads(g.n_cells());
-  const double inv6h = 1.0 / (6.0 * g.h);
-  for (int d = 0; d < 3; ++d) {
-    const auto m = pad.c[d].m;
-    double* out = out_field.c[d].data();
-#pragma omp parallel for schedule(static) if (par)
-    for (int k = 0; k < m[2]; ++k)
-      for (int j = 0; j < m[1]; ++j) convective_row_t<S>(pad, rho, inv6h, d, j, k, out + (size_t(k) * m[1] + j) * m[0]);
-  }
-}
-
-void convective_row(const MacGrid& g, const PaddedField& pad, double rho, int d, int j, int k, double* out_row,
-                    ConvectionScheme scheme) {
+// An AVX2 clone is picked at load time where the CPU has it (the row loop runs 4 wide); no
+// FMA contraction in either clone, so both give the same numbers.
+__attribute__((target_clones("avx2", "default"))) void convective_row(const MacGrid& g, const PaddedField& pad,
+                                                                      double rho, int d, int j, int k,
+                                                                      double* out_row, ConvectionScheme scheme) {
   const double inv6h = 1.0 / (6.0 * g.h);
   switch (scheme) {
     case ConvectionScheme::kUpwindBiased3:
@@ -80,11 +70,16 @@ void convective_row(const MacGrid& g, const PaddedField& pad, double rho, int d,
   }
 }
 
-void convective_term(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out, ConvectionScheme scheme) {
-  switch (scheme) {
-    case ConvectionScheme::kUpwindBiased3: convective_term_t<ConvectionScheme::kUpwindBiased3>(g, pad, rho, out); break;
-    case ConvectionScheme::kUpwind2: convective_term_t<ConvectionScheme::kUpwind2>(g, pad, rho, out); break;
-    case ConvectionScheme::kCentred2: convective_term_t<ConvectionScheme::kCentred2>(g, pad, rho, out); break;
+void convective_term(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out_field,
+                     ConvectionScheme scheme) {
+  const bool par = use_threads(g.n_cells());
+  for (int d = 0; d < 3; ++d) {
+    const auto m = pad.c[d].m;
+    double* out = out_field.c[d].data();
+#pragma omp parallel for schedule(static) if (par)
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        convective_row(g, pad, rho, d, j, k, out + (size_t(k) * m[1] + j) * m[0], scheme);
   }
 }
 
