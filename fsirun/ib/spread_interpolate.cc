@@ -226,7 +226,7 @@ inline bool inside(const Stencil1D& s, int m) { return s.first >= 0 && s.first +
 
 // f[z][y][x] += F wz wy wx over a W^3 block with no ghost point (the common case).
 template <int W>
-inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
+[[gnu::always_inline]] inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
                          const Stencil1D& sz, double Fd) {
   for (int c = 0; c < W; ++c) {
     const double wz = Fd * sz.w[c];
@@ -243,7 +243,7 @@ inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, c
 // first (a vector of W partial sums, W independent chains), then contracted with wx: a fixed
 // order, so deterministic.
 template <int W>
-inline double interpolate_block(const double* u, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
+[[gnu::always_inline]] inline double interpolate_block(const double* u, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
                                 const Stencil1D& sz) {
   double acc[W] = {};
   for (int c = 0; c < W; ++c) {
@@ -261,7 +261,8 @@ inline double interpolate_block(const double* u, size_t mx, size_t my, const Ste
 
 }  // namespace
 
-void SpreadInterpolate::spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const {
+[[gnu::always_inline]] inline void SpreadInterpolate::spread_marker(size_t p, const Eigen::Vector3d& F,
+                                                                   FaceField& f) const {
   const MarkerStencils& ms = stencils_[p];
   const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
   for (int d = 0; d < 3; ++d) {
@@ -313,9 +314,7 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
   for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1) if (order_.size() > kParallelMin)
     for (int s = colour; s < n_slabs_; s += 2) {
-      for (uint32_t p = slab_begin_[s]; p < slab_begin_[s + 1]; ++p) {
-        spread_marker(p, F[order_[p]], f);
-      }
+      spread_range(F, f, slab_begin_[s], slab_begin_[s + 1]);
     }
   }
 }
@@ -351,8 +350,17 @@ void SpreadInterpolate::clear_last_spread(FaceField& f) const {
 void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
   const size_t n = order_.size();
   if (U.size() != n) U.resize(n);
+  constexpr size_t kBlock = 256;  // markers per call of the clone
+  const long nb = long((n + kBlock - 1) / kBlock);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (size_t p = 0; p < n; ++p) {
+  for (long b = 0; b < nb; ++b) interpolate_range(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
+}
+
+// An AVX2 clone of each range function is picked at load time where the CPU has it; neither
+// contracts to FMA, so both give the same numbers.
+__attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::interpolate_range(
+    const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const {
+  for (size_t p = p0; p < p1; ++p) {
     const uint32_t k = order_[p];
     const MarkerStencils& ms = stencils_[p];
     Eigen::Vector3d Uk;
@@ -386,6 +394,11 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
     }
     U[k] = Uk;
   }
+}
+
+__attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::spread_range(
+    const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0, size_t p1) const {
+  for (size_t p = p0; p < p1; ++p) spread_marker(p, F[order_[p]], f);
 }
 
 void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,

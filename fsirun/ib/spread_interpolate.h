@@ -105,6 +105,9 @@ class SpreadInterpolate {
   static void fold(const Stencil1D& s, const AxisRule& a, Folded& out);
 
   void spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const;  // p: sorted position
+  // Sorted markers [p0, p1): spread their forces / interpolate u at them (AVX2 clones).
+  void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0, size_t p1) const;
+  void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const;
   // Face z planes [lo, hi] the prepared markers' stencils can touch (folding included; all
   // planes on a periodic z axis); hi < lo when there are no markers.
   void marker_z_reach(int& lo, int& hi) const;
