@@ -3,7 +3,8 @@
 // faces (the capacitance pressure solve), the outside of a 1.3 cm vessel damped with
 // 1000 x 0.25 rho/dt (the aortic case's damping wall), and 38,928 IB_5 markers: the N = 192
 // synthetic valve (19,008, tests/fsirun_ib/synthetic_valve.h) and a scaffold-like band of
-// 19,920 target points with springs (the real N = 192 valve file has 22,456 + 16,464).
+// 19,920 target points with springs (the real N = 192 valve file has 22,456 + 16,464); with
+// Arg 1 the band is held by the damping instead (structures[].hold: damping, radius h).
 //
 //   OMP_NUM_THREADS=1 ./bench_fsirun_coarse_step
 //
@@ -69,8 +70,10 @@ struct CoarseCase {
   std::unique_ptr<IBMethod> ib;
 };
 
-CoarseCase& coarse_case() {
-  static std::unique_ptr<CoarseCase> c;
+// held: the scaffold band held by the damping (hold: damping, radius h) instead of markers.
+CoarseCase& coarse_case(bool held) {
+  static std::unique_ptr<CoarseCase> cases[2];
+  std::unique_ptr<CoarseCase>& c = cases[held];
   if (c) return *c;
   c = std::make_unique<CoarseCase>();
   MacGrid& g = c->g;
@@ -91,6 +94,7 @@ CoarseCase& coarse_case() {
   // Damping wall: 1000 x 0.25 rho/dt outside a vertical cylinder of radius 1.3 cm about
   // (4.8, 2.4), away from the box faces.
   const double kappa = 1000.0 * 0.25 / dt;
+  DampingField wall;
   for (int d = 0; d < 3; ++d) {
     const auto m = g.face_dims(d);
     std::vector<double> k(g.n_faces(d), 0.0);
@@ -100,7 +104,7 @@ CoarseCase& coarse_case() {
           const double x = (i + (d == 0 ? 0.0 : 0.5)) * g.h, y = (j + (d == 1 ? 0.0 : 0.5)) * g.h;
           if (std::hypot(x - 4.8, y - 2.4) > 1.3) k[(size_t(kk) * m[1] + j) * m[0] + i] = kappa;
         }
-    c->ns->set_damping(d, std::move(k));
+    wall[d] = std::move(k);
   }
   c->ib = std::make_unique<IBMethod>(g, ghost_rules_of(*c->ns));
   StructureOptions valve, band;
@@ -113,14 +117,20 @@ CoarseCase& coarse_case() {
   hv::Structure v = testing::synthetic_valve(192, Vec3(4.8, 2.4, 5.8));
   for (auto& sp : v.springs) sp.rest = (v.vertices[sp.j] - v.vertices[sp.i]).norm();
   c->ib->add_structure(v, valve);
-  c->ib->add_structure(scaffold_band(Vec3(4.8, 2.4, 5.0), 1.28, 415, 48, 0.02), band);
+  const hv::Structure scaffold = scaffold_band(Vec3(4.8, 2.4, 5.0), 1.28, 415, 48, 0.02);
+  if (held)
+    hold_near_points(g, scaffold.vertices, g.h, kappa, wall);
+  else
+    c->ib->add_structure(scaffold, band);
+  for (int d = 0; d < 3; ++d) c->ns->set_damping(d, wall[d]);
   for (int s = 0; s < 5; ++s) c->ib->step(*c->ns, dt);  // past the first (forward Euler) step
   return *c;
 }
 
+// Arg 0: the scaffold band as 19,920 target markers (the reference); 1: held by the damping.
 void BM_CoarseFullStep(benchmark::State& st) {
   omp_set_num_threads(1);
-  CoarseCase& c = coarse_case();
+  CoarseCase& c = coarse_case(st.range(0) == 1);
   const double dt = 2e-5;
   const StageTimes f0 = c.ns->times();
   const IBStageTimes i0 = c.ib->times();
@@ -145,7 +155,7 @@ void BM_CoarseFullStep(benchmark::State& st) {
                           (ib.correct - i0.correct)) *
                          1e3 / steps;
 }
-BENCHMARK(BM_CoarseFullStep)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_CoarseFullStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 }  // namespace
 }  // namespace hv::fsi::ib
