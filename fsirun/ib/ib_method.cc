@@ -122,7 +122,9 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
     const bool held = item.choice("hold", "markers", {"markers", "damping"}) == "damping";
     HeldStructure hs;
     if (held) {
-      hs.radius_cm = item.number("hold_radius_h", 0.5, hv::Range::closed(0.5, 4.0)) * ib->grid_.h;
+      // Default 1 h: a wall of target markers acts about 1 h inside its points (fsirun_ib_pipe:
+      // (R_eff - R)/h = -1.38 at R/h = 4, -0.75 at R/h = 8).
+      hs.radius_cm = item.number("hold_radius_h", 1.0, hv::Range::closed(0.5, 4.0)) * ib->grid_.h;
       hs.kappa_factor = item.number("hold_kappa_factor", 1000.0, hv::Range::positive());
     }
     opt.enable_springs = item.boolean("enable_springs", true);

@@ -26,7 +26,7 @@
 //       enable_beams: true          # default true
 //       hold: markers               # markers (default) | damping: a rigid structure (every
 //                                   # vertex a target) held by the fluid's damping instead of
-//       hold_radius_h: 0.5          # markers, on the face DOFs within this x h of a vertex
+//       hold_radius_h: 1.0          # markers, on the face DOFs within this x h of a vertex
 //       hold_kappa_factor: 1000     # at this x 0.25 rho/dt (HeldStructure below)
 //
 // The hot path (step) allocates nothing after the first step.

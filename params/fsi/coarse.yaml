@@ -66,6 +66,13 @@ structures:                        # the IB method's list (fsirun/ib/ib_method.h
   - name: aortic_no_partition_192_scaffold
     dir: ../../out/valves/bicuspid_1.57d_N192
     kernel: IB_5
+    hold: markers                  # markers (the reference: 16,464 target points) | damping: the
+                                   # rigid scaffold held by the damping within hold_radius_h: 1.0
+                                   # x h of its points, no markers. Measured, first cycle, one
+                                   # thread each, side by side: 63.4 vs 52.0 ms/step; orifice
+                                   # area 3.189 vs 3.202 cm^2, mean gradient 10.54 vs 10.81 mmHg,
+                                   # SV 63.52 vs 63.95 ml, regurgitation 12.13 vs 12.64 ml, but
+                                   # the closed leaflets' E_h 0.29/0.46 vs 0.34/0.26 cm.
 
 circulation:                       # fsirun/aortic/circulation_params.h
   cycle_s: 0.8

@@ -66,6 +66,7 @@ structures:                        # the IB method's list (fsirun/ib/ib_method.h
   - name: aortic_no_partition_96_scaffold
     dir: ../../out/valves/bicuspid_1.57d_N96
     kernel: IB_5
+    hold: markers                  # | damping (no markers; measured in params/fsi/coarse.yaml)
 
 circulation:                       # fsirun/aortic/circulation_params.h
   cycle_s: 0.8

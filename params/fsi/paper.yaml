@@ -63,6 +63,7 @@ structures:                        # the IB method's list (fsirun/ib/ib_method.h
   - name: aortic_no_partition_384_scaffold
     dir: ../../out/valves/bicuspid_1.57d_N384
     kernel: IB_5
+    hold: markers                  # | damping (no markers; measured in params/fsi/coarse.yaml)
 
 circulation:                       # fsirun/aortic/circulation_params.h
   cycle_s: 0.8
