@@ -50,11 +50,15 @@ NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidPropert
   rhs_.assign(g.n_cells(), 0.0);
   apply_velocity_conditions(s_.u);
   u_prev_ = s_.u;
+  if (props_.crank_nicolson) helmholtz_ = std::make_unique<PeriodicHelmholtz>(g_);  // periodic only
 }
 
 void NavierStokes::set_damping(int d, std::vector<double> kappa) {
   if (!kappa.empty() && kappa.size() != g_.n_faces(d))
     throw std::invalid_argument("damping array of component " + std::to_string(d) + " has the wrong size");
+  if (props_.crank_nicolson)
+    for (double k : kappa)
+      if (k != 0.0) throw std::invalid_argument("Crank-Nicolson viscosity does not take a damping field");
   kappa_[d] = std::move(kappa);
 }
 
@@ -98,7 +102,7 @@ void NavierStokes::advance(double dt) {
 
 void NavierStokes::advance(const FaceField& body_force, double dt) {
   const double nu_dt_h2 = props_.mu / props_.rho * dt / (g_.h * g_.h);
-  if (!(dt > 0.0) || nu_dt_h2 > kMaxViscousNumber)
+  if (!(dt > 0.0) || (!props_.crank_nicolson && nu_dt_h2 > kMaxViscousNumber))
     throw hv::GuardError("explicit (AB2) viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
                          " > 1/12 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
   std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
@@ -127,7 +131,10 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.p_prev = props_.pressure_consistent_damping ? s_.p.data() : nullptr;  // p^n: pressure-consistent damping (viscous.h)
   ma.fused_convection = fused;
   ma.convection = props_.convection;
+  ma.crank_nicolson = props_.crank_nicolson;
   viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u);
+  if (helmholtz_)  // (rho/dt - mu/2 L) u* = work, per component
+    for (int d = 0; d < 3; ++d) helmholtz_->solve(s_.u.c[d].data(), props_.rho / dt, 0.5 * props_.mu);
   apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);
 

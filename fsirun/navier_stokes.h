@@ -22,6 +22,7 @@
 #include "fsirun/convection.h"
 #include "fsirun/fluid_interface.h"
 #include "fsirun/mac_grid.h"
+#include "fsirun/periodic_helmholtz.h"
 #include "fsirun/pressure_solver.h"
 
 namespace hv::fsi {
@@ -40,6 +41,9 @@ struct FluidProperties {
   // Convection computed row by row inside the momentum pass (the rows stay in cache; the same
   // numbers): StageTimes::convection is then 0 and StageTimes::viscous holds both.
   bool fuse_convection = true;
+  // Viscosity by Crank-Nicolson (PeriodicHelmholtz): no nu dt / h^2 limit. Periodic boxes
+  // without damping only (refused otherwise); false = explicit AB2, limited to 1/12.
+  bool crank_nicolson = false;
 };
 
 // Wall-clock seconds spent per stage, summed over steps.
@@ -122,6 +126,7 @@ class NavierStokes : public FluidInterface {
   FaceField force_buf_;
   StageTimes times_;
   PressureSolveReport last_report_;
+  std::unique_ptr<PeriodicHelmholtz> helmholtz_;  // Crank-Nicolson only
 };
 
 }  // namespace hv::fsi

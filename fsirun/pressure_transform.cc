@@ -13,20 +13,23 @@
 
 namespace hv::fsi {
 
-namespace {
-
-std::mutex& planner_mutex() {
+std::mutex& fftw_planner_mutex() {
   static std::mutex m;
   return m;
 }
 
-void init_fftw_threads() {
+void fftw_init_threads_once() {
   static bool done = false;
   if (!done) {
     fftw_init_threads();
     done = true;
   }
 }
+
+namespace {
+
+std::mutex& planner_mutex() { return fftw_planner_mutex(); }
+
 
 fftw_r2r_kind forward_kind(AxisBc b) {
   switch (b) {
@@ -95,7 +98,7 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
 
   const size_t total = size_t(n[0]) * n[1] * n[2];
   std::lock_guard<std::mutex> lock(planner_mutex());
-  init_fftw_threads();
+  fftw_init_threads_once();
   fftw_plan_with_nthreads(use_threads(total) ? omp_get_max_threads() : 1);
   buf_ = fftw_alloc_real(total);
   if (!buf_) throw std::bad_alloc();
@@ -121,7 +124,7 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
 
 bool import_fftw_wisdom(const std::string& path) {
   std::lock_guard<std::mutex> lock(planner_mutex());
-  init_fftw_threads();  // threaded plans in the wisdom need the threads layer first
+  fftw_init_threads_once();  // threaded plans in the wisdom need the threads layer first
   return fftw_import_wisdom_from_filename(path.c_str()) != 0;
 }
 

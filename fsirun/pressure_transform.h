@@ -17,6 +17,7 @@
 
 #include <array>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ enum class AxisBc { kPeriodic, kNeumannNeumann, kDirichletDirichlet, kNeumannDir
 // file is missing or unreadable. Both hold the planner lock.
 bool import_fftw_wisdom(const std::string& path);
 std::string export_fftw_wisdom();
+// FFTW's planner is not thread-safe: every plan made or destroyed in fsirun holds this lock.
+std::mutex& fftw_planner_mutex();
+// fftw_init_threads() the first time (call with the planner lock held).
+void fftw_init_threads_once();
 
 class TransformPoisson {
  public:

@@ -140,6 +140,9 @@ RunConfig read_run_config(ParamMap& root) {
     c.fluid.convection = conv == "upwind2"    ? ConvectionScheme::kUpwind2
                          : conv == "centred2" ? ConvectionScheme::kCentred2
                                               : ConvectionScheme::kUpwindBiased3;
+    c.fluid.crank_nicolson = fl->choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
+    if (c.fluid.crank_nicolson && !(c.grid.periodic[0] && c.grid.periodic[1] && c.grid.periodic[2]))
+      fl->fail("viscous", "crank_nicolson needs every axis periodic", "viscous: explicit");
     fl->done();
   }
 
@@ -171,7 +174,7 @@ RunConfig read_run_config(ParamMap& root) {
   }
   c.output_every = t.integer("output_every_steps", 0, Range::at_least(0));
   const double nu_number = c.fluid.mu / c.fluid.rho * c.dt / (c.grid.h * c.grid.h);
-  if (nu_number > kMaxViscousNumber)
+  if (!c.fluid.crank_nicolson && nu_number > kMaxViscousNumber)
     t.fail("dt_s", "explicit viscosity needs nu dt / h^2 <= 1/12, here " + std::to_string(nu_number),
            "dt_s <= " + std::to_string(kMaxViscousNumber * c.grid.h * c.grid.h * c.fluid.rho / c.fluid.mu));
   t.done();
@@ -188,6 +191,8 @@ RunConfig read_run_config(ParamMap& root) {
     cd.kappa_factor = d->number("kappa_factor", 0.25, Range::non_negative());
     d->done();
     c.damping = cd;
+    if (c.fluid.crank_nicolson && cd.kappa_factor > 0)
+      root.fail("damping", "fluid.viscous: crank_nicolson takes no damping (its solve is a periodic FFT)");
   }
 
   // Pressure solver.

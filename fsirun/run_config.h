@@ -17,8 +17,10 @@
 //           #    boundary_conditions.h) or ring_file: ring.vertex (x y z points; projected)
 //     y_lo: {kind: velocity, normal_velocity_cm_per_s: 0}
 //     z_lo: {kind: periodic}          # both faces of the axis
-//   fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3}
-//                                     # upwind_biased3 | upwind2 | centred2 | none (Stokes)
+//   fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3, viscous: explicit}
+//                                     # upwind_biased3 | upwind2 | centred2 | none (Stokes);
+//                                     # viscous: explicit (AB2, nu dt/h^2 <= 1/12) |
+//                                     #   crank_nicolson (every axis periodic, no damping)
 //   initial: {kind: zero}             # zero | taylor_green (amplitude_cm_per_s) | uniform
 //                                     #   (velocity_cm_per_s: [u, v, w])
 //   body_force_dyn_per_cm3: [0, 0, 0]

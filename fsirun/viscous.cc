@@ -20,6 +20,25 @@ struct RowArgs {
 // Faces [i0, i1) of one row; kG: damped faces use G (the pressure-consistent form), else G = 0
 // (plain implicit damping, rhs / (rdt + kappa)); kF / kK: a body force / damping row exists.
 // Branch-free, so the row loop vectorises.
+// Crank-Nicolson right-hand side: rho/dt u^n + (mu/2) L u^n + fc + f + AB2(-rho N); the
+// history holds -rho N only.
+template <bool kF>
+[[gnu::always_inline]] inline void crank_nicolson_row_t(const RowArgs& r, long i0, long i1) {
+  const double* c = r.c;
+  double* o = r.o;
+  double* ho = r.ho;
+  const double half_mu_h2 = 0.5 * r.mu_h2;
+#pragma GCC ivdep
+  for (long i = i0; i < i1; ++i) {
+    const double lap = c[i - 1] + c[i + 1] + c[i - r.sy] + c[i + r.sy] + c[i - r.sz] + c[i + r.sz] - 6.0 * c[i];
+    const double hn = o[i];  // -rho N^n
+    double f = 0.0;
+    if constexpr (kF) f = r.f[i];
+    o[i] = r.rdt * c[i] + half_mu_h2 * lap + r.fc + f + r.c_new * hn + r.c_old * ho[i];
+    ho[i] = hn;
+  }
+}
+
 template <bool kG, bool kF, bool kK>
 [[gnu::always_inline]] inline void momentum_row_t(const RowArgs& r, long i0, long i1) {
   const double* c = r.c;
@@ -100,6 +119,13 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
     r.mu_h2 = pa.mu_h2, r.rdt = pa.rdt, r.inv_rdt = pa.inv_rdt, r.inv_h = pa.inv_h, r.fc = pa.fc;
     r.c_new = pa.c_new, r.c_old = pa.c_old;
     const long n0 = m[0];
+    if (a.crank_nicolson) {  // kappa is empty here (NavierStokes refuses the combination)
+      if (r.f)
+        crank_nicolson_row_t<true>(r, 0, n0);
+      else
+        crank_nicolson_row_t<false>(r, 0, n0);
+      continue;
+    }
     if (!pa.kd || !a.p_prev) {
       momentum_row<false>(r, 0, n0);
       continue;

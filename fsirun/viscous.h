@@ -39,6 +39,10 @@ struct MomentumArgs {
   // used, instead of a whole pass of its own writing work (false: work holds -rho N^n already).
   bool fused_convection = false;
   ConvectionScheme convection = ConvectionScheme::kUpwindBiased3;
+  // Crank-Nicolson viscosity: work gets the right-hand side rho/dt u^n + (mu/2) L u^n + AB2 of
+  // -rho N + f (h_old holds -rho N only), and the caller solves (rho/dt - (mu/2) L) u* = work
+  // (PeriodicHelmholtz). Needs kappa empty.
+  bool crank_nicolson = false;
 };
 
 // work: in -rho N^n (or 0 for Stokes; computed row by row here with fused_convection), out u*. h_old: in H^{n-1}, out H^n. f: body force
