@@ -39,6 +39,10 @@ set_tests_properties(fsirun_ib_shell_input PROPERTIES LABELS unit TIMEOUT 300 EN
 add_test(NAME fsirun_ib_shell_32
   COMMAND sh -c "mkdir -p ${HV_SHELL_DIR}/l4 && cd ${HV_SHELL_DIR}/l4 && ${HV_PYTHON} ${HV_GEN_SHELL} shell 4 && $<TARGET_FILE:fsirun_ib_shell> ${HV_SOURCE_ROOT}/params/fsi/ib_tests/shell_32.yaml ${HV_SHELL_DIR}/l4")
 set_tests_properties(fsirun_ib_shell_32 PROPERTIES LABELS slow TIMEOUT 3000 ENVIRONMENT "OMP_NUM_THREADS=1")
+# 128^3 (icosphere level 6, Crank-Nicolson viscosity): 20 timed steps.
+add_test(NAME fsirun_ib_shell_128
+  COMMAND sh -c "mkdir -p ${HV_SHELL_DIR}/l6 && cd ${HV_SHELL_DIR}/l6 && ${HV_PYTHON} ${HV_GEN_SHELL} shell 6 && $<TARGET_FILE:fsirun_ib_shell> ${HV_SOURCE_ROOT}/params/fsi/ib_tests/shell_128.yaml ${HV_SHELL_DIR}/l6 --steps 20")
+set_tests_properties(fsirun_ib_shell_128 PROPERTIES LABELS slow TIMEOUT 1200 ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
 
 # Pipe of target points: R/h = 4 and 8 (about 11 s); R/h = 8 and 16 labelled slow.
