@@ -489,6 +489,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     output_lagrangian();
   }
   const auto t_start = Clock::now();
+  const double output_before_s = output_s;  // the initial frames are not part of the steps' time
   const long step0 = ns.state().step;
   Progress progress("fsirun", double(cfg.steps), "steps");
   progress.set_already_done(double(step0));
@@ -566,9 +567,12 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   progress.finish();
   series->sync();
   const long steps = ns.state().step - step0;
-  spdlog::info("{} steps in {:.2f} s: {:.2f} ms/step, {:.1f} ns per cell-step (output {:.2f} s)", steps, total_s,
-               1e3 * total_s / std::max(1L, steps), 1e9 * total_s / (double(cells) * std::max(1L, steps)),
-               output_s);
+  const double loop_output_s = output_s - output_before_s;
+  spdlog::info("{} steps in {:.2f} s: {:.2f} ms/step, {:.1f} ns per cell-step (output {:.2f} s; {:.2f} ms/step "
+               "without the output written during the steps)",
+               steps, total_s, 1e3 * total_s / std::max(1L, steps),
+               1e9 * total_s / (double(cells) * std::max(1L, steps)), output_s,
+               1e3 * (total_s - loop_output_s) / std::max(1L, steps));
   {
     // Fluid stages in ns per cell-step (NavierStokes::times(), summed over this process's steps).
     const StageTimes& t = ns.times();
