@@ -144,7 +144,7 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ++times_.steps;
 }
 
-void NavierStokes::divergence(const FaceField& u, CellField& div) const {
+void NavierStokes::divergence(const FaceField& u, CellField& div, double scale) const {
   const bool par = use_threads(g_.n_cells());
   const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
   const double ih = 1.0 / g_.h;
@@ -161,21 +161,18 @@ void NavierStokes::divergence(const FaceField& u, CellField& div) const {
       const double* w0 = u.c[2].data() + (size_t(k) * m2[1] + j) * m2[0];
       const double* w1 = u.c[2].data() + (size_t(kp) * m2[1] + j) * m2[0];
       double* out = div.data() + g_.cell_index(0, j, k);
-      for (int i = 0; i < nx - 1; ++i) out[i] = (u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih;
+      for (int i = 0; i < nx - 1; ++i) out[i] = ((u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
       const int i = nx - 1;
       const double ue = px ? u0[0] : u0[i + 1];
-      out[i] = (ue - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih;
+      out[i] = ((ue - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
     }
 }
 
 void NavierStokes::project(double dt) {
   const bool par = use_threads(g_.n_cells());
   auto t0 = Clock::now();
-  divergence(s_.u, rhs_);
   const double rdt = props_.rho / dt;
-  const size_t nc = g_.n_cells();
-#pragma omp parallel for schedule(static) if (par)
-  for (size_t c = 0; c < nc; ++c) rhs_[c] *= rdt;  // L phi = (rho/dt) div u*
+  divergence(s_.u, rhs_, rdt);  // L phi = (rho/dt) div u*, the scaling in the same pass
   times_.divergence += since(t0);
 
   t0 = Clock::now();

@@ -107,7 +107,8 @@ class NavierStokes : public FluidInterface {
   const StageTimes& times() const { return times_; }
   const PressureSolveReport& last_pressure_report() const { return last_report_; }
   const PressureSolver& pressure_solver() const { return psolve_; }
-  void divergence(const FaceField& u, CellField& div) const;
+  // div = (div u) * scale, the two products rounded in that order (scale 1 is exact).
+  void divergence(const FaceField& u, CellField& div, double scale = 1.0) const;
 
  private:
   void project(double dt);
