@@ -16,13 +16,17 @@ namespace hv::fsi {
 
 PeriodicHelmholtz::PeriodicHelmholtz(const MacGrid& g) : n_(g.n) {
   if (!g.periodic[0] || !g.periodic[1] || !g.periodic[2])
-    throw std::invalid_argument("Crank-Nicolson viscosity needs a periodic box (every axis periodic)");
+    throw std::invalid_argument(
+        "Crank-Nicolson viscosity needs a periodic box (every axis periodic)");
   const int nx = n_[0], ny = n_[1], nz = n_[2], mx = nx / 2 + 1;
-  auto l1 = [&](int k, int n) { return (2.0 - 2.0 * std::cos(2.0 * std::numbers::pi * k / n)) / (g.h * g.h); };
+  auto l1 = [&](int k, int n) {
+    return (2.0 - 2.0 * std::cos(2.0 * std::numbers::pi * k / n)) / (g.h * g.h);
+  };
   lambda_.resize(size_t(nz) * ny * mx);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < mx; ++i) lambda_[(size_t(k) * ny + j) * mx + i] = l1(i, nx) + l1(j, ny) + l1(k, nz);
+      for (int i = 0; i < mx; ++i)
+        lambda_[(size_t(k) * ny + j) * mx + i] = l1(i, nx) + l1(j, ny) + l1(k, nz);
   const size_t cells = size_t(nx) * ny * nz;
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_init_threads_once();
@@ -33,7 +37,8 @@ PeriodicHelmholtz::PeriodicHelmholtz(const MacGrid& g) : n_(g.n) {
   if (!real_ || !spec) throw std::bad_alloc();
   forward_ = fftw_plan_dft_r2c_3d(nz, ny, nx, real_, spec, FFTW_ESTIMATE);
   backward_ = fftw_plan_dft_c2r_3d(nz, ny, nx, spec, real_, FFTW_ESTIMATE);
-  if (!forward_ || !backward_) throw std::runtime_error("FFTW: no plan for the periodic Helmholtz solve");
+  if (!forward_ || !backward_)
+    throw std::runtime_error("FFTW: no plan for the periodic Helmholtz solve");
 }
 
 PeriodicHelmholtz::~PeriodicHelmholtz() {

@@ -1,10 +1,11 @@
 // The implicit half of Crank-Nicolson viscosity on an all-periodic box: solves
 //   (alpha - beta L) u = r
 // for one velocity component, L the 7-point Laplacian (the one the explicit terms use), alpha =
-// rho/dt, beta = mu/2. On a periodic grid L is diagonal in Fourier space, L e_k = -lambda_k e_k with
-// lambda_k = sum_e (2 - 2 cos(2 pi k_e / n_e)) / h^2, so u = F^-1 [F r / (alpha + beta lambda_k)]:
-// one real-to-complex FFT and its inverse (FFTW_ESTIMATE plans, so the same bits every run).
-// Every component of a periodic MAC grid has the cell dimensions n, so one solver serves all three.
+// rho/dt, beta = mu/2. On a periodic grid L is diagonal in Fourier space, L e_k = -lambda_k e_k
+// with lambda_k = sum_e (2 - 2 cos(2 pi k_e / n_e)) / h^2, so u = F^-1 [F r / (alpha + beta
+// lambda_k)]: one real-to-complex FFT and its inverse (FFTW_ESTIMATE plans, so the same bits every
+// run). Every component of a periodic MAC grid has the cell dimensions n, so one solver serves all
+// three.
 #pragma once
 
 #include <array>

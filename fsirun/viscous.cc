@@ -17,9 +17,6 @@ struct RowArgs {
   double mu_h2 = 0, rdt = 0, inv_rdt = 0, inv_h = 0, fc = 0, c_new = 0, c_old = 0;
 };
 
-// Faces [i0, i1) of one row; kG: damped faces use G (the pressure-consistent form), else G = 0
-// (plain implicit damping, rhs / (rdt + kappa)); kF / kK: a body force / damping row exists.
-// Branch-free, so the row loop vectorises.
 // Crank-Nicolson right-hand side: rho/dt u^n + (mu/2) L u^n + fc + f + AB2(-rho N); the
 // history holds -rho N only.
 template <bool kF>
@@ -39,6 +36,9 @@ template <bool kF>
   }
 }
 
+// Faces [i0, i1) of one row; kG: damped faces use G (the pressure-consistent form), else G = 0
+// (plain implicit damping, rhs / (rdt + kappa)); kF / kK: a body force / damping row exists.
+// Branch-free, so the row loop vectorises.
 template <bool kG, bool kF, bool kK>
 [[gnu::always_inline]] inline void momentum_row_t(const RowArgs& r, long i0, long i1) {
   const double* c = r.c;

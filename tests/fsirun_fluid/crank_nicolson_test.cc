@@ -54,8 +54,8 @@ TEST(CrankNicolson, SingleModeDecaysByTheExactDiscreteFactor) {
       }
   for (int d = 1; d < 3; ++d)
     for (double v : u.c[d]) other = std::max(other, std::abs(v));
-  std::cout << "CN single mode: factor " << factor << " per step, max error after " << steps << " steps " << err
-            << " (amplitude " << amp << "), max |v|,|w| " << other << "\n";
+  std::cout << "CN single mode: factor " << factor << " per step, max error after " << steps
+            << " steps " << err << " (amplitude " << amp << "), max |v|,|w| " << other << "\n";
   EXPECT_LT(err, 1e-13 * amp);
   EXPECT_LT(other, 1e-13 * amp);
   // The explicit scheme refuses this step.
@@ -96,15 +96,16 @@ double cn_minus_explicit(double dt_over_h) {
   const FaceField a = run(true), b = run(false);
   double diff = 0.0;
   for (int d = 0; d < 3; ++d)
-    for (size_t i = 0; i < a.c[d].size(); ++i) diff = std::max(diff, std::abs(a.c[d][i] - b.c[d][i]));
+    for (size_t i = 0; i < a.c[d].size(); ++i)
+      diff = std::max(diff, std::abs(a.c[d][i] - b.c[d][i]));
   return diff;
 }
 
 TEST(CrankNicolson, AgreesWithExplicitToSecondOrderInDt) {
   const double d1 = cn_minus_explicit(0.04), d2 = cn_minus_explicit(0.02);
   const double order = std::log2(d1 / d2);
-  std::cout << "Taylor-Green, max |u_CN - u_explicit| at t = 0.5: " << d1 << " (dt = 0.04 h), " << d2
-            << " (0.02 h): order " << order << "\n";
+  std::cout << "Taylor-Green, max |u_CN - u_explicit| at t = 0.5: " << d1 << " (dt = 0.04 h), "
+            << d2 << " (0.02 h): order " << order << "\n";
   EXPECT_GT(d1, 0.0);
   EXPECT_GT(order, 1.8);
 }
@@ -130,7 +131,8 @@ TEST(CrankNicolson, RunYamlKeyAndItsBadInputs) {
       "  y_hi: {kind: periodic}\n  z_lo: {kind: periodic}\n  z_hi: {kind: periodic}\n";
   const std::string time = "time: {dt_s: 0.2, steps: 2}\n";  // nu dt / h^2 = 0.8
   {
-    auto root = ParamMap::load_string(box + per + "fluid: {viscous: crank_nicolson}\n" + time, "run.yaml");
+    auto root =
+        ParamMap::load_string(box + per + "fluid: {viscous: crank_nicolson}\n" + time, "run.yaml");
     const RunConfig c = read_run_config(root);
     EXPECT_TRUE(c.fluid.crank_nicolson);
   }
