@@ -568,11 +568,12 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   series->sync();
   const long steps = ns.state().step - step0;
   const double loop_output_s = output_s - output_before_s;
-  spdlog::info("{} steps in {:.2f} s: {:.2f} ms/step, {:.1f} ns per cell-step (output {:.2f} s; {:.2f} ms/step "
-               "without the output written during the steps)",
-               steps, total_s, 1e3 * total_s / std::max(1L, steps),
-               1e9 * total_s / (double(cells) * std::max(1L, steps)), output_s,
-               1e3 * (total_s - loop_output_s) / std::max(1L, steps));
+  spdlog::info(
+      "{} steps in {:.2f} s: {:.2f} ms/step, {:.1f} ns per cell-step (output {:.2f} s; "
+      "{:.2f} ms/step without the output written during the steps)",
+      steps, total_s, 1e3 * total_s / std::max(1L, steps),
+      1e9 * total_s / (double(cells) * std::max(1L, steps)), output_s,
+      1e3 * (total_s - loop_output_s) / std::max(1L, steps));
   {
     // Fluid stages in ns per cell-step (NavierStokes::times(), summed over this process's steps).
     const StageTimes& t = ns.times();
@@ -580,12 +581,14 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     // With the convection fused into the momentum pass (FluidProperties::fuse_convection) its
     // time is in the momentum figure.
     const bool fused = t.convection * per < 0.05;
-    spdlog::info("fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, {} {:.1f}, {}divergence {:.1f}, "
-                 "pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
-                 t.steps, t.ghosts * per, fused ? "convection+viscous+damping" : "viscous+damping", t.viscous * per,
-                 fused ? std::string() : fmt::format("convection {:.1f}, ", t.convection * per), t.divergence * per,
-                 t.pressure * per, t.projection * per, t.total() * per,
-                 1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
+    spdlog::info(
+        "fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, {} {:.1f}, {}divergence {:.1f}, "
+        "pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
+        t.steps, t.ghosts * per, fused ? "convection+viscous+damping" : "viscous+damping",
+        t.viscous * per,
+        fused ? std::string() : fmt::format("convection {:.1f}, ", t.convection * per),
+        t.divergence * per, t.pressure * per, t.projection * per, t.total() * per,
+        1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
   }
 #ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());

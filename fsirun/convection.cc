@@ -29,7 +29,8 @@ template <ConvectionScheme S>
 
 // One row (k, j) of component d: o[i] = -rho N_d at DOF (i, j, k).
 template <ConvectionScheme S>
-[[gnu::always_inline]] inline void convective_row_t(const PaddedField& pad, double rho, double inv6h, int d, int j, int k, double* o) {
+[[gnu::always_inline]] inline void convective_row_t(const PaddedField& pad, double rho,
+                                                    double inv6h, int d, int j, int k, double* o) {
   const PaddedComponent& q = pad.c[d];
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
   const PaddedComponent& q1 = pad.c[e1];
@@ -57,16 +58,22 @@ template <ConvectionScheme S>
 
 // An AVX2 clone is picked at load time where the CPU has it (the row loop runs 4 wide); no
 // FMA contraction in either clone, so both give the same numbers.
-__attribute__((target_clones("avx2", "default"))) void convective_row(const MacGrid& g, const PaddedField& pad,
-                                                                      double rho, int d, int j, int k,
-                                                                      double* out_row, ConvectionScheme scheme) {
+__attribute__((target_clones("avx2", "default"))) void convective_row(const MacGrid& g,
+                                                                      const PaddedField& pad,
+                                                                      double rho, int d, int j,
+                                                                      int k, double* out_row,
+                                                                      ConvectionScheme scheme) {
   const double inv6h = 1.0 / (6.0 * g.h);
   switch (scheme) {
     case ConvectionScheme::kUpwindBiased3:
       convective_row_t<ConvectionScheme::kUpwindBiased3>(pad, rho, inv6h, d, j, k, out_row);
       break;
-    case ConvectionScheme::kUpwind2: convective_row_t<ConvectionScheme::kUpwind2>(pad, rho, inv6h, d, j, k, out_row); break;
-    case ConvectionScheme::kCentred2: convective_row_t<ConvectionScheme::kCentred2>(pad, rho, inv6h, d, j, k, out_row); break;
+    case ConvectionScheme::kUpwind2:
+      convective_row_t<ConvectionScheme::kUpwind2>(pad, rho, inv6h, d, j, k, out_row);
+      break;
+    case ConvectionScheme::kCentred2:
+      convective_row_t<ConvectionScheme::kCentred2>(pad, rho, inv6h, d, j, k, out_row);
+      break;
   }
 }
 

@@ -22,7 +22,7 @@ void convective_term(const MacGrid& g, const PaddedField& pad, double rho, FaceF
                      ConvectionScheme scheme = ConvectionScheme::kUpwindBiased3);
 // The same for one row (j, k) of component d (out_row: its m_x DOFs), for a caller that uses
 // the row at once (viscous.h's fused momentum pass: the row stays in cache).
-void convective_row(const MacGrid& g, const PaddedField& pad, double rho, int d, int j, int k, double* out_row,
-                    ConvectionScheme scheme);
+void convective_row(const MacGrid& g, const PaddedField& pad, double rho, int d, int j, int k,
+                    double* out_row, ConvectionScheme scheme);
 
 }  // namespace hv::fsi

@@ -27,8 +27,8 @@ DampingField damping_outside_cylinder(const MacGrid& g, int axis, const Eigen::V
   });
 }
 
-size_t hold_near_points(const MacGrid& g, const std::vector<Eigen::Vector3d>& points, double radius, double kappa,
-                        DampingField& k) {
+size_t hold_near_points(const MacGrid& g, const std::vector<Eigen::Vector3d>& points, double radius,
+                        double kappa, DampingField& k) {
   size_t raised = 0;
   const double r2 = radius * radius;
   for (int d = 0; d < 3; ++d) {

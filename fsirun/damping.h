@@ -27,7 +27,7 @@ DampingField damping_outside_cylinder(const MacGrid& g, int axis, const Eigen::V
 // (periodic axes wrap): a rigid structure held by the fluid's damping instead of target
 // markers (performance.md: "no marker work where nothing moves"). Empty components of k are
 // first filled with zeros. Returns the number of DOFs it raised.
-size_t hold_near_points(const MacGrid& g, const std::vector<Eigen::Vector3d>& points, double radius, double kappa,
-                        DampingField& k);
+size_t hold_near_points(const MacGrid& g, const std::vector<Eigen::Vector3d>& points, double radius,
+                        double kappa, DampingField& k);
 
 }  // namespace hv::fsi

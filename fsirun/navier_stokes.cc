@@ -58,7 +58,8 @@ void NavierStokes::set_damping(int d, std::vector<double> kappa) {
     throw std::invalid_argument("damping array of component " + std::to_string(d) + " has the wrong size");
   if (props_.crank_nicolson)
     for (double k : kappa)
-      if (k != 0.0) throw std::invalid_argument("Crank-Nicolson viscosity does not take a damping field");
+      if (k != 0.0)
+        throw std::invalid_argument("Crank-Nicolson viscosity does not take a damping field");
   kappa_[d] = std::move(kappa);
 }
 
@@ -134,7 +135,8 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.crank_nicolson = props_.crank_nicolson;
   viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u);
   if (helmholtz_)  // (rho/dt - mu/2 L) u* = work, per component
-    for (int d = 0; d < 3; ++d) helmholtz_->solve(s_.u.c[d].data(), props_.rho / dt, 0.5 * props_.mu);
+    for (int d = 0; d < 3; ++d)
+      helmholtz_->solve(s_.u.c[d].data(), props_.rho / dt, 0.5 * props_.mu);
   apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);
 
@@ -161,7 +163,8 @@ void NavierStokes::divergence(const FaceField& u, CellField& div, double scale) 
       const double* w0 = u.c[2].data() + (size_t(k) * m2[1] + j) * m2[0];
       const double* w1 = u.c[2].data() + (size_t(kp) * m2[1] + j) * m2[0];
       double* out = div.data() + g_.cell_index(0, j, k);
-      for (int i = 0; i < nx - 1; ++i) out[i] = ((u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
+      for (int i = 0; i < nx - 1; ++i)
+        out[i] = ((u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
       const int i = nx - 1;
       const double ue = px ? u0[0] : u0[i + 1];
       out[i] = ((ue - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
@@ -217,7 +220,8 @@ void NavierStokes::project(double dt) {
         }
         const int id = d == 1 ? j : k;  // face index along d
         if ((id > 0 && id < nd) || per) {
-          const double* pp = phi.data() + (size_t(d == 2 ? id : k) * ny + (d == 1 ? id : j)) * nx;  // cell above
+          const double* pp =
+              phi.data() + (size_t(d == 2 ? id : k) * ny + (d == 1 ? id : j)) * nx;  // cell above
           const double* pm = id == 0 ? pp + size_t(cs) * size_t(nd - 1) : pp - cs;
           for (int i = 0; i < nx; ++i) q[i] -= c * (pp[i] - pm[i]);
           continue;

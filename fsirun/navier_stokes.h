@@ -99,7 +99,8 @@ class NavierStokes : public FluidInterface {
   void apply_velocity_conditions(FaceField& u) const;
 
   // Diagnostics.
-  double max_velocity() const;   // max |u| over the DOFs (cm/s); NaN if some value is NaN or infinite
+  double max_velocity()
+      const;  // max |u| over the DOFs (cm/s); NaN if some value is NaN or infinite
   double max_divergence() const;  // max |div u| over cells (1/s)
   double kinetic_energy() const;  // 1/2 rho sum u^2 h^3 (erg), face-DOF quadrature
   // Outward flux (ml/s) through face f, or through its opening o (o >= 0, mixed faces).

@@ -28,9 +28,6 @@ void fftw_init_threads_once() {
 
 namespace {
 
-std::mutex& planner_mutex() { return fftw_planner_mutex(); }
-
-
 fftw_r2r_kind forward_kind(AxisBc b) {
   switch (b) {
     case AxisBc::kPeriodic: return FFTW_R2HC;
@@ -97,7 +94,7 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
   zero_mode_inverse_ = (singular_ && regularize_zero_mode && std::isfinite(lmin)) ? 1.0 / lmin : 0.0;
 
   const size_t total = size_t(n[0]) * n[1] * n[2];
-  std::lock_guard<std::mutex> lock(planner_mutex());
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_init_threads_once();
   fftw_plan_with_nthreads(use_threads(total) ? omp_get_max_threads() : 1);
   buf_ = fftw_alloc_real(total);
@@ -123,13 +120,13 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
 }
 
 bool import_fftw_wisdom(const std::string& path) {
-  std::lock_guard<std::mutex> lock(planner_mutex());
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_init_threads_once();  // threaded plans in the wisdom need the threads layer first
   return fftw_import_wisdom_from_filename(path.c_str()) != 0;
 }
 
 std::string export_fftw_wisdom() {
-  std::lock_guard<std::mutex> lock(planner_mutex());
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   char* w = fftw_export_wisdom_to_string();
   if (!w) return {};
   std::string s(w);
@@ -166,7 +163,7 @@ std::vector<double> TransformPoisson::eigenvectors(int a) const {
 }
 
 TransformPoisson::~TransformPoisson() {
-  std::lock_guard<std::mutex> lock(planner_mutex());
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   type4_.reset();
   if (forward_) fftw_destroy_plan(static_cast<fftw_plan>(forward_));
   if (backward_) fftw_destroy_plan(static_cast<fftw_plan>(backward_));
@@ -220,7 +217,7 @@ std::vector<double> TransformPoisson::transform_matrix(int a, bool forward) cons
   if (!v) throw std::bad_alloc();
   fftw_plan p;
   {
-    std::lock_guard<std::mutex> lock(planner_mutex());
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     fftw_plan_with_nthreads(1);
     p = fftw_plan_r2r_1d(n, v, v, forward ? forward_kind(bc_[a]) : backward_kind(bc_[a]), FFTW_ESTIMATE);
   }
@@ -235,7 +232,7 @@ std::vector<double> TransformPoisson::transform_matrix(int a, bool forward) cons
     for (int k = 0; k < n; ++k) m[size_t(k) * n + j] = v[k];
   }
   {
-    std::lock_guard<std::mutex> lock(planner_mutex());
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     fftw_destroy_plan(p);
   }
   fftw_free(v);

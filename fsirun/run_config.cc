@@ -140,7 +140,8 @@ RunConfig read_run_config(ParamMap& root) {
     c.fluid.convection = conv == "upwind2"    ? ConvectionScheme::kUpwind2
                          : conv == "centred2" ? ConvectionScheme::kCentred2
                                               : ConvectionScheme::kUpwindBiased3;
-    c.fluid.crank_nicolson = fl->choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
+    c.fluid.crank_nicolson =
+        fl->choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
     if (c.fluid.crank_nicolson && !(c.grid.periodic[0] && c.grid.periodic[1] && c.grid.periodic[2]))
       fl->fail("viscous", "crank_nicolson needs every axis periodic", "viscous: explicit");
     fl->done();
@@ -192,7 +193,8 @@ RunConfig read_run_config(ParamMap& root) {
     d->done();
     c.damping = cd;
     if (c.fluid.crank_nicolson && cd.kappa_factor > 0)
-      root.fail("damping", "fluid.viscous: crank_nicolson takes no damping (its solve is a periodic FFT)");
+      root.fail("damping",
+                "fluid.viscous: crank_nicolson takes no damping (its solve is a periodic FFT)");
   }
 
   // Pressure solver.

@@ -67,7 +67,8 @@ inline void pre_twiddle_row(const double* x, int n, const double* pc, const doub
 }
 
 template <bool kSine>
-inline void post_twiddle_row(const double* z, int n, const double* pc, const double* ps, double* x) {
+inline void post_twiddle_row(const double* z, int n, const double* pc, const double* ps,
+                             double* x) {
   const int M = n / 2;
   for (int p = 0; p < M; ++p) {
     const double zr = z[2 * p], zi = z[2 * p + 1];
@@ -176,7 +177,8 @@ void Type4Transform3D::execute(const double* in, double* out) const {
   const bool par = parallel();
   const size_t plane = size_t(nx) * ny;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (par)
-  for (int k = 0; k < nz; ++k) plane_pass(in + size_t(k) * plane, out + size_t(k) * plane, buffer());
+  for (int k = 0; k < nz; ++k)
+    plane_pass(in + size_t(k) * plane, out + size_t(k) * plane, buffer());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (par)
   for (int j = 0; j < ny; ++j) row_pass(out, j, buffer());
 }

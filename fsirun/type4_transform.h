@@ -60,8 +60,8 @@ class Type4Transform3D {
   void* plan_y_ = nullptr;    // nx lines of M_y, stride nx
   void* plan_z_ = nullptr;    // nx lines of M_z, stride nx
   void plane_pass(const double* in, double* out, double* buf) const;
-  bool parallel() const;    // threads worth starting for this size
-  double* buffer() const;   // the calling thread's buffer
+  bool parallel() const;   // threads worth starting for this size
+  double* buffer() const;  // the calling thread's buffer
   void row_pass(double* a, int j, double* buf) const;
 };
 

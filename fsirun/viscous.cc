@@ -27,7 +27,8 @@ template <bool kF>
   const double half_mu_h2 = 0.5 * r.mu_h2;
 #pragma GCC ivdep
   for (long i = i0; i < i1; ++i) {
-    const double lap = c[i - 1] + c[i + 1] + c[i - r.sy] + c[i + r.sy] + c[i - r.sz] + c[i + r.sz] - 6.0 * c[i];
+    const double lap =
+        c[i - 1] + c[i + 1] + c[i - r.sy] + c[i + r.sy] + c[i - r.sz] + c[i + r.sz] - 6.0 * c[i];
     const double hn = o[i];  // -rho N^n
     double f = 0.0;
     if constexpr (kF) f = r.f[i];
@@ -111,7 +112,8 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
     r.c = q.v.data() + q.at(0, j, k);
     const size_t row = (size_t(k) * m[1] + j) * m[0];
     r.o = pa.out + row;
-    if (a.fused_convection) convective_row(g, *pa.pad, a.rho, d, j, k, r.o, a.convection);  // -rho N^n
+    if (a.fused_convection)
+      convective_row(g, *pa.pad, a.rho, d, j, k, r.o, a.convection);  // -rho N^n
     r.ho = pa.hd + row;
     r.f = pa.fd ? pa.fd + row : nullptr;
     r.kappa = pa.kd ? pa.kd + row : nullptr;

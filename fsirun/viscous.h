@@ -45,8 +45,9 @@ struct MomentumArgs {
   bool crank_nicolson = false;
 };
 
-// work: in -rho N^n (or 0 for Stokes; computed row by row here with fused_convection), out u*. h_old: in H^{n-1}, out H^n. f: body force
-// (empty components = 0). kappa: per component, empty = no damping.
+// work: in -rho N^n (or 0 for Stokes; computed row by row here with fused_convection), out u*.
+// h_old: in H^{n-1}, out H^n. f: body force (empty components = 0). kappa: per component, empty =
+// no damping.
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
                              FaceField& work);

@@ -139,16 +139,18 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
       for (size_t k = 0; k < is_target.size(); ++k)
         if (!is_target[k])
           item.fail("hold", "structure '" + opt.name + "': vertex " + std::to_string(k) +
-                                " is not a target point; only a rigid structure (every vertex a target) can be held by damping");
+                                " is not a target point; only a rigid structure (every vertex a "
+                                "target) can be held by damping");
       hs.name = opt.name;
       for (const auto& v : s.vertices) hs.vertices.push_back(opt.transform.apply(v));
       for (size_t k = 0; k < hs.vertices.size(); ++k)
         for (int e = 0; e < 3; ++e)
-          if (!std::isfinite(hs.vertices[k][e]) || (!ib->grid_.periodic[e] && (hs.vertices[k][e] < ib->grid_.lo[e] ||
-                                                                                hs.vertices[k][e] > ib->grid_.hi()[e]))) {
+          if (!std::isfinite(hs.vertices[k][e]) ||
+              (!ib->grid_.periodic[e] &&
+               (hs.vertices[k][e] < ib->grid_.lo[e] || hs.vertices[k][e] > ib->grid_.hi()[e]))) {
             std::ostringstream os;
-            os << "vertex " << k << " of structure '" << opt.name << "' at (" << hs.vertices[k].transpose()
-               << ") lies outside the fluid box";
+            os << "vertex " << k << " of structure '" << opt.name << "' at ("
+               << hs.vertices[k].transpose() << ") lies outside the fluid box";
             item.fail("name", os.str());
           }
       ib->held_.push_back(std::move(hs));
@@ -289,14 +291,16 @@ std::string IBMethod::timing_table() const {
   return os.str();
 }
 
-std::vector<std::string> apply_held_damping(const IBMethod& ib, double rho, double dt, DampingField& k) {
+std::vector<std::string> apply_held_damping(const IBMethod& ib, double rho, double dt,
+                                            DampingField& k) {
   std::vector<std::string> lines;
   for (const HeldStructure& hs : ib.held_structures()) {
     const double kappa = hs.kappa_factor * reference_kappa(rho, dt);
     const size_t n = hold_near_points(ib.grid(), hs.vertices, hs.radius_cm, kappa, k);
     std::ostringstream os;
-    os << "structure '" << hs.name << "' held by damping (no markers): " << hs.vertices.size() << " vertices, " << n
-       << " face DOFs within " << hs.radius_cm << " cm raised to kappa = " << kappa << " g/(cm^3 s)";
+    os << "structure '" << hs.name << "' held by damping (no markers): " << hs.vertices.size()
+       << " vertices, " << n << " face DOFs within " << hs.radius_cm
+       << " cm raised to kappa = " << kappa << " g/(cm^3 s)";
     lines.push_back(os.str());
   }
   return lines;

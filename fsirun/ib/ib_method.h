@@ -32,16 +32,16 @@
 // The hot path (step) allocates nothing after the first step.
 #pragma once
 
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "common/geometry.h"
 #include "fsirun/damping.h"
 #include "fsirun/fluid_interface.h"
 #include "fsirun/ib/kernels.h"
 #include "fsirun/ib/lagrangian_forces.h"
 #include "fsirun/ib/spread_interpolate.h"
-
-#include <memory>
-#include <string>
-#include <vector>
 
 namespace hv {
 class ParamMap;
@@ -140,7 +140,9 @@ class IBMethod {
   void spread_forces();
   void interpolate_half_step(const FluidInterface& fluid);
   void correct_markers(double dt);
-  void prepare_stencils(const std::vector<Vec3>& X, bool keep_order = false);  // keep_order: SpreadInterpolate::prepare_keep_order
+  void prepare_stencils(
+      const std::vector<Vec3>& X,
+      bool keep_order = false);  // keep_order: SpreadInterpolate::prepare_keep_order
 
   MacGrid grid_;
   SpreadInterpolate transfer_;
@@ -156,6 +158,7 @@ class IBMethod {
 
 // Raises k to kappa_factor x 0.25 rho/dt on the DOFs of every held structure of `ib`
 // (hold_near_points); returns one line per structure for the run log.
-std::vector<std::string> apply_held_damping(const IBMethod& ib, double rho, double dt, DampingField& k);
+std::vector<std::string> apply_held_damping(const IBMethod& ib, double rho, double dt,
+                                            DampingField& k);
 
 }  // namespace hv::fsi::ib

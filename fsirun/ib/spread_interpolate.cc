@@ -109,7 +109,8 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   compute_stencils(X, kernel);
 }
 
-void SpreadInterpolate::prepare_keep_order(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel) {
+void SpreadInterpolate::prepare_keep_order(const std::vector<Eigen::Vector3d>& X,
+                                           const std::vector<Kernel>& kernel) {
   const size_t n = X.size();
   if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
   if (n != order_.size() || n != stencils_.size()) {
@@ -133,7 +134,8 @@ void SpreadInterpolate::prepare_keep_order(const std::vector<Eigen::Vector3d>& X
 bool SpreadInterpolate::inside_box(const Eigen::Vector3d& x) const {
   const auto hi = grid_.hi();
   for (int e = 0; e < 3; ++e)
-    if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e]))) return false;
+    if (!std::isfinite(x[e]) || (!grid_.periodic[e] && (x[e] < grid_.lo[e] || x[e] > hi[e])))
+      return false;
   return true;
 }
 
@@ -145,20 +147,22 @@ void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, siz
 
 // The stencils (the only place the kernel is evaluated) of the markers in order_, stored at
 // their sorted position, so spread() and interpolate() read them sequentially.
-void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel) {
+void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X,
+                                         const std::vector<Kernel>& kernel) {
   const size_t n = X.size();
   constexpr size_t kChunk = 1024;
   const size_t chunks = (n + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t c = 0; c < chunks; ++c)
-    stencils_range(grid_, X, kernel, order_.data(), stencils_.data(), c * kChunk, std::min(n, (c + 1) * kChunk));
+    stencils_range(grid_, X, kernel, order_.data(), stencils_.data(), c * kChunk,
+                   std::min(n, (c + 1) * kChunk));
 }
 
 // An AVX2 clone is picked at load time where the CPU has it (the batched square roots and
 // polynomials run 4 wide): the same numbers, since neither clone contracts to FMA.
 __attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::stencils_range(
-    const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel, const uint32_t* order,
-    MarkerStencils* out_st, size_t p0, size_t p1) {
+    const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
+    const uint32_t* order, MarkerStencils* out_st, size_t p0, size_t p1) {
   const double inv_h = 1.0 / g.h;
   for (size_t p = p0; p < p1; ++p) {
     const uint32_t k = order[p];
@@ -226,8 +230,9 @@ inline bool inside(const Stencil1D& s, int m) { return s.first >= 0 && s.first +
 
 // f[z][y][x] += F wz wy wx over a W^3 block with no ghost point (the common case).
 template <int W>
-[[gnu::always_inline]] inline void spread_block(double* a, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
-                         const Stencil1D& sz, double Fd) {
+[[gnu::always_inline]] inline void spread_block(double* a, size_t mx, size_t my,
+                                                const Stencil1D& sx, const Stencil1D& sy,
+                                                const Stencil1D& sz, double Fd) {
   for (int c = 0; c < W; ++c) {
     const double wz = Fd * sz.w[c];
     const size_t oz = size_t(sz.first + c) * my;
@@ -243,8 +248,9 @@ template <int W>
 // first (a vector of W partial sums, W independent chains), then contracted with wx: a fixed
 // order, so deterministic.
 template <int W>
-[[gnu::always_inline]] inline double interpolate_block(const double* u, size_t mx, size_t my, const Stencil1D& sx, const Stencil1D& sy,
-                                const Stencil1D& sz) {
+[[gnu::always_inline]] inline double interpolate_block(const double* u, size_t mx, size_t my,
+                                                       const Stencil1D& sx, const Stencil1D& sy,
+                                                       const Stencil1D& sz) {
   double acc[W] = {};
   for (int c = 0; c < W; ++c) {
     const size_t oz = size_t(sz.first + c) * my;
@@ -261,8 +267,9 @@ template <int W>
 
 }  // namespace
 
-[[gnu::always_inline]] inline void SpreadInterpolate::spread_marker(size_t p, const Eigen::Vector3d& F,
-                                                                   FaceField& f) const {
+[[gnu::always_inline]] inline void SpreadInterpolate::spread_marker(size_t p,
+                                                                    const Eigen::Vector3d& F,
+                                                                    FaceField& f) const {
   const MarkerStencils& ms = stencils_[p];
   const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
   for (int d = 0; d < 3; ++d) {
@@ -353,7 +360,8 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
   constexpr size_t kBlock = 256;  // markers per call of the clone
   const long nb = long((n + kBlock - 1) / kBlock);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (long b = 0; b < nb; ++b) interpolate_range(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
+  for (long b = 0; b < nb; ++b)
+    interpolate_range(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
 }
 
 // An AVX2 clone of each range function is picked at load time where the CPU has it; neither
@@ -371,7 +379,8 @@ __attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::interp
       const double* ud = u.c[d].data();
       const size_t mx = size_t(rule_[d][0].m), my = size_t(rule_[d][1].m);
       if (inside(sx, rule_[d][0].m) && inside(sy, rule_[d][1].m) && inside(sz, rule_[d][2].m)) {
-        Uk[d] = sx.width == 5 ? interpolate_block<5>(ud, mx, my, sx, sy, sz) : interpolate_block<4>(ud, mx, my, sx, sy, sz);
+        Uk[d] = sx.width == 5 ? interpolate_block<5>(ud, mx, my, sx, sy, sz)
+                              : interpolate_block<4>(ud, mx, my, sx, sy, sz);
         continue;
       }
       Folded fx, fy, fz;
@@ -401,16 +410,19 @@ __attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::spread
   for (size_t p = p0; p < p1; ++p) spread_marker(p, F[order_[p]], f);
 }
 
-void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,
+void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b,
+                                                const FaceField& v,
                                                 std::vector<Eigen::Vector3d>& U) {
-  if (order_stale_) throw std::logic_error("IB interpolation: markers prepared with prepare_keep_order()");
+  if (order_stale_)
+    throw std::logic_error("IB interpolation: markers prepared with prepare_keep_order()");
   if (combination_.c[0].size() != u.c[0].size()) combination_.resize(grid_);
   int lo = 0, hi = -1;
   marker_z_reach(lo, hi);
   for (int d = 0; d < 3 && hi >= lo; ++d) {
     const auto m = grid_.face_dims(d);
     const size_t plane = size_t(m[0]) * m[1];
-    const size_t begin = plane * size_t(std::max(lo, 0)), end = plane * size_t(std::min(hi, m[2] - 1) + 1);
+    const size_t begin = plane * size_t(std::max(lo, 0)),
+                 end = plane * size_t(std::min(hi, m[2] - 1) + 1);
     const double* ud = u.c[d].data();
     const double* vd = v.c[d].data();
     double* w = combination_.c[d].data();

@@ -106,15 +106,18 @@ class SpreadInterpolate {
 
   void spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const;  // p: sorted position
   // Sorted markers [p0, p1): spread their forces / interpolate u at them (AVX2 clones).
-  void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0, size_t p1) const;
-  void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const;
+  void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0,
+                    size_t p1) const;
+  void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+                         size_t p1) const;
   // Face z planes [lo, hi] the prepared markers' stencils can touch (folding included; all
   // planes on a periodic z axis); hi < lo when there are no markers.
   void marker_z_reach(int& lo, int& hi) const;
   bool inside_box(const Eigen::Vector3d& x) const;  // finite, and within every bounded axis
   void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
-  static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
-                             const uint32_t* order, MarkerStencils* out, size_t p0, size_t p1);
+  static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
+                             const std::vector<Kernel>& kernel, const uint32_t* order,
+                             MarkerStencils* out, size_t p0, size_t p1);
   [[noreturn]] static void throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k);
   bool order_stale_ = false;  // prepare_keep_order(): slabs and tiles are not those of X
 
@@ -125,7 +128,7 @@ class SpreadInterpolate {
   std::vector<int> slab_of_z_;            // cell z index -> slab
   mutable int spread_z_lo_ = 0, spread_z_hi_ = -1;  // z planes the last spread() wrote (face z index)
   FaceField combination_;                           // interpolate_combination's a u + b v
-  std::vector<MarkerStencils> stencils_;  // per marker, in the sorted order (order_)
+  std::vector<MarkerStencils> stencils_;            // per marker, in the sorted order (order_)
   static constexpr int kTile = 4;         // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;
   std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)

@@ -75,7 +75,16 @@ void BM_CoarseMixedFaces(benchmark::State& st) {
   st.counters["setup_s"] = ns.pressure_solver().setup_seconds();
   st.counters["capacitance_k"] = double(ns.pressure_solver().capacitance_size());
 }
-BENCHMARK(BM_CoarseMixedFaces)->Arg(0)->Arg(3)->Arg(7)->Arg(6)->Arg(5)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CoarseMixedFaces)
+    ->Arg(0)
+    ->Arg(3)
+    ->Arg(7)
+    ->Arg(6)
+    ->Arg(5)
+    ->Arg(4)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 void BM_Periodic128(benchmark::State& st) {
   MacGrid g;

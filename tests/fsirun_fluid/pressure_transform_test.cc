@@ -170,9 +170,10 @@ TEST(FluidPressureTransform, SpectralCapacitanceCorrectionEqualsTwoSolves) {
 // three axes) the transform is the type-IV one and the correction runs fused into its passes:
 // bit-identical to the same work in sweeps of its own, equal to the two-solve form.
 TEST(FluidPressureTransform, FusedSpectralCorrectionIsBitIdenticalToUnfused) {
-  std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
-                                     test::traction(0), test::mixed({test::circle_opening(0.8, 0.4, 0.3, -2)}),
-                                     test::traction(0), test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
+  std::array<FaceCondition, 6> faces{
+      test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
+      test::traction(0), test::mixed({test::circle_opening(0.8, 0.4, 0.3, -2)}),
+      test::traction(0), test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
   const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   PressureSolverOptions fused, unfused, two;
@@ -191,8 +192,10 @@ TEST(FluidPressureTransform, FusedSpectralCorrectionIsBitIdenticalToUnfused) {
   c.solve(r, pc, bc);
   EXPECT_EQ(pa, pb);
   double d = 0, m = 0;
-  for (size_t i = 0; i < n; ++i) d = std::max(d, std::abs(pa[i] - pc[i])), m = std::max(m, std::abs(pc[i]));
-  std::cout << "fused type-IV capacitance vs two solves: max |dphi| / max |phi| = " << d / m << "\n";
+  for (size_t i = 0; i < n; ++i)
+    d = std::max(d, std::abs(pa[i] - pc[i])), m = std::max(m, std::abs(pc[i]));
+  std::cout << "fused type-IV capacitance vs two solves: max |dphi| / max |phi| = " << d / m
+            << "\n";
   EXPECT_LT(d / m, 1e-13);
 }
 

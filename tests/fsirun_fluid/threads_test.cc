@@ -46,7 +46,8 @@ TEST(FluidThreads, BitIdenticalSameThreadsRoundOffAcross) {
 TEST(FluidThreads, FusedConvectionIsBitIdenticalToItsOwnPass) {
   const FaceField fused = run(2, true), apart = run(2, false);
   for (int d = 0; d < 3; ++d)
-    ASSERT_EQ(std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)), 0)
+    ASSERT_EQ(std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)),
+              0)
         << "component " << d;
 }
 

@@ -150,9 +150,9 @@ void BM_CoarseFullStep(benchmark::State& st) {
   st.counters["ns_marker_spreading"] = (ib.spreading - i0.spreading) * pm;
   st.counters["ns_marker_interpolation"] = (ib.interpolation - i0.interpolation) * pm;
   st.counters["ms_fluid"] = (f.total() - f0.total()) * 1e3 / steps;
-  st.counters["ms_ib"] = ((ib.stencils - i0.stencils) + (ib.forces - i0.forces) + (ib.spreading - i0.spreading) +
-                          (ib.interpolation - i0.interpolation) + (ib.predict - i0.predict) +
-                          (ib.correct - i0.correct)) *
+  st.counters["ms_ib"] = ((ib.stencils - i0.stencils) + (ib.forces - i0.forces) +
+                          (ib.spreading - i0.spreading) + (ib.interpolation - i0.interpolation) +
+                          (ib.predict - i0.predict) + (ib.correct - i0.correct)) *
                          1e3 / steps;
 }
 BENCHMARK(BM_CoarseFullStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);

@@ -175,7 +175,8 @@ class StructuresYaml : public ::testing::Test {
     // A rigid "cage": every vertex a target; one vertex near a corner of the periodic box.
     hv::Structure c;
     c.name = "cage";
-    c.vertices = {Vec3(0.3, 0.3, 0.3), Vec3(0.34, 0.3, 0.3), Vec3(0.02, 0.5, 0.98), Vec3(0.7, 0.6, 0.5)};
+    c.vertices = {Vec3(0.3, 0.3, 0.3), Vec3(0.34, 0.3, 0.3), Vec3(0.02, 0.5, 0.98),
+                  Vec3(0.7, 0.6, 0.5)};
     c.springs.push_back({0, 1, 1.0, 0.04, 0, {}, ""});
     for (int k = 0; k < 4; ++k) c.targets.push_back({k, 10.0, 0.0});
     hv::write_structure((dir_ / "files").string(), c);
@@ -240,7 +241,8 @@ TEST_F(StructuresYaml, HeldStructureIsDampingNotMarkers) {
   auto ib = build(
       "structures:\n"
       "  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n"
-      "  - name: cage\n    dir: files\n    hold: damping\n    hold_radius_h: 1.5\n    hold_kappa_factor: 10\n"
+      "  - name: cage\n    dir: files\n    hold: damping\n    hold_radius_h: 1.5\n    "
+      "hold_kappa_factor: 10\n"
       "    transform:\n      translation_cm: [0.0, 0.0, 0.01]\n");
   EXPECT_EQ(ib->n_markers(), 8u);
   ASSERT_EQ(ib->structures().size(), 1u);
@@ -274,7 +276,8 @@ TEST_F(StructuresYaml, HeldStructureIsDampingNotMarkers) {
             }
           }
           const double kv = k[d][g.face_index(d, i, j, kk)];
-          EXPECT_EQ(kv, near ? kappa : 0.0) << "component " << d << " DOF " << i << "," << j << "," << kk;
+          EXPECT_EQ(kv, near ? kappa : 0.0)
+              << "component " << d << " DOF " << i << "," << j << "," << kk;
           expected += near;
         }
   }
@@ -295,24 +298,33 @@ TEST_F(StructuresYaml, BadInputsNameFileLineAndKey) {
     const char* expect;  // substring of the message
   };
   const Bad cases[] = {
-      {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n    kernal: IB_4\n", "run.yaml:6"},
+      {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n    kernal: "
+       "IB_4\n",
+       "run.yaml:6"},
       {"structures:\n  - name: ring\n    dir: files\n    kernel: IB_6\n", "run.yaml:4"},
       {"structures:\n  - name: ring\n    dir: nowhere\n", "ring.vertex"},
       {"structures:\n  - name: ring\n    dir: files\n", "b_rad"},  // fn 2/3 springs, no rates
       {"structures:\n  - name: ring\n    dir: files\n    b_circ: -1\n", "run.yaml:4"},
       {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n"
-       "    transform:\n      translation_cm: [9, 0, 0]\n", "outside the fluid box"},
+       "    transform:\n      translation_cm: [9, 0, 0]\n",
+       "outside the fluid box"},
       {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n"
-       "  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n", "run.yaml:6"},
-      {"structures:\n  - name: ring\n    dir: files\n    manifest: valve.yaml\n    b_circ: 1\n", "run.yaml:4"},
+       "  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n",
+       "run.yaml:6"},
+      {"structures:\n  - name: ring\n    dir: files\n    manifest: valve.yaml\n    b_circ: 1\n",
+       "run.yaml:4"},
       // hold: damping needs every vertex a target (the ring has one); radius and choice checked
-      {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n    hold: damping\n",
+      {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n    hold: "
+       "damping\n",
        "vertex 1 is not a target point"},
       {"structures:\n  - name: cage\n    dir: files\n    hold: glue\n", "run.yaml:4"},
-      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n    hold_radius_h: 0.1\n", "run.yaml:5"},
-      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n    hold_kappa_factor: 0\n", "run.yaml:5"},
+      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n    hold_radius_h: 0.1\n",
+       "run.yaml:5"},
+      {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n    hold_kappa_factor: 0\n",
+       "run.yaml:5"},
       {"structures:\n  - name: cage\n    dir: files\n    hold: damping\n"
-       "    transform:\n      translation_cm: [9, 0, 0]\n", "outside the fluid box"},
+       "    transform:\n      translation_cm: [9, 0, 0]\n",
+       "outside the fluid box"},
   };
   // A periodic box accepts any position; use a bounded box for the "outside" case.
   MacGrid gb = periodic_box(8);

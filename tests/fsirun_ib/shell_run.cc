@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     props.rho = fm.number("rho", 1.0, hv::Range::positive());
     props.mu = fm.number("mu", 0.04, hv::Range::positive());
     // explicit (AB2, nu dt/h^2 <= 1/12) | crank_nicolson (the 128^3 benchmark: nu dt/h^2 = 0.128)
-    props.crank_nicolson = fm.choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
+    props.crank_nicolson =
+        fm.choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
     fm.done();
     auto tm = root.map("time");
     const double dt = tm.number("dt_s", hv::Range::positive());

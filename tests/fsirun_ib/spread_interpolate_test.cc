@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -344,13 +344,15 @@ TEST(Transfer, InterpolatedCombinationEqualsCombinedInterpolations) {
     SpreadInterpolate t(g, make_rules(g, 2));
     const auto hi = g.hi();
     for (const int band : {0, 1, 2}) {
-      const FaceField u = random_field(g, 21 + band), v = random_field(g, 31 + band);  // new fields each call
+      const FaceField u = random_field(g, 21 + band),
+                      v = random_field(g, 31 + band);  // new fields each call
       // band 1: the lowest and highest cells of slab 2 only (z cells 10 and 14), so the
       // stencils reach 2-3 planes into the empty neighbouring slabs; 0 and 2: on the z faces.
       std::vector<Vec> X = random_markers(g, 400, 9);
       for (size_t k = 0; k < X.size(); ++k) {
-        const double z = band == 1 ? g.lo[2] + ((k % 2) ? 14.9 : 10.05) * g.h
-                                   : (band == 0 ? g.lo[2] + (k % 3) * 0.4 * g.h : hi[2] - (k % 3) * 0.4 * g.h);
+        const double z =
+            band == 1 ? g.lo[2] + ((k % 2) ? 14.9 : 10.05) * g.h
+                      : (band == 0 ? g.lo[2] + (k % 3) * 0.4 * g.h : hi[2] - (k % 3) * 0.4 * g.h);
         X[k][2] = std::clamp(z, g.lo[2], hi[2]);
       }
       const double z_frac = band;
@@ -364,7 +366,8 @@ TEST(Transfer, InterpolatedCombinationEqualsCombinedInterpolations) {
         err = std::max(err, (Uc[k] - (0.3 * Uu[k] + 0.7 * Uv[k])).cwiseAbs().maxCoeff());
         scale = std::max(scale, Uu[k].cwiseAbs().maxCoeff());
       }
-      EXPECT_LT(err, 1e-14 * std::max(1.0, scale)) << "z_frac " << z_frac << " periodic " << periodic_z;
+      EXPECT_LT(err, 1e-14 * std::max(1.0, scale))
+          << "z_frac " << z_frac << " periodic " << periodic_z;
     }
   }
 }
@@ -380,7 +383,8 @@ TEST(Transfer, KeepOrderPrepareInterpolatesTheSame) {
   std::vector<Vec> X1 = X0;
   const auto hi = g.hi();
   for (size_t k = 0; k < n; ++k)
-    for (int e = 0; e < 3; ++e) X1[k][e] = std::clamp(X0[k][e] + 0.7 * g.h * std::sin(double(k + e)), g.lo[e], hi[e]);
+    for (int e = 0; e < 3; ++e)
+      X1[k][e] = std::clamp(X0[k][e] + 0.7 * g.h * std::sin(double(k + e)), g.lo[e], hi[e]);
   const std::vector<Kernel> kern(n, Kernel::kIB5);
   const FaceField u = random_field(g, 53);
   std::vector<Vec> Ukeep, Usorted;
