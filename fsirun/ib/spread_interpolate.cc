@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -158,9 +159,10 @@ void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X,
                    std::min(n, (c + 1) * kChunk));
 }
 
-// An AVX2 clone is picked at load time where the CPU has it (the batched square roots and
-// polynomials run 4 wide): the same numbers, since neither clone contracts to FMA.
-__attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::stencils_range(
+// x86-64-v4 (AVX-512) and AVX2 clones are picked at load time where the CPU has them (the
+// batched square roots and polynomials run 4 or 8 wide): the same numbers, since no clone
+// contracts to FMA (-ffp-contract=off for this file, fsirun/CMakeLists.txt).
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadInterpolate::stencils_range(
     const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
     const uint32_t* order, MarkerStencils* out_st, size_t p0, size_t p1) {
   const double inv_h = 1.0 / g.h;
@@ -228,40 +230,70 @@ namespace {
 
 inline bool inside(const Stencil1D& s, int m) { return s.first >= 0 && s.first + s.width <= m; }
 
-// f[z][y][x] += F wz wy wx over a W^3 block with no ghost point (the common case).
+// Four doubles as one vector value (GCC vector extension: a ymm register in the AVX2 and
+// x86-64-v4 clones, two SSE2 registers in the default one), read and written unaligned through
+// memcpy. Written out because the compiler keeps these loops scalar otherwise (it cannot rule
+// out a store into the field landing on the stencil weights). No contraction to FMA in any
+// clone, so every clone gives the same numbers.
+typedef double V4 __attribute__((vector_size(32)));
+
+// f[z][y][x] += F wz wy wx over a W^3 block (W = 4 or 5) with no ghost point (the common
+// case): per row, x lanes 0-3 as one vector, lane 4 (W = 5) scalar; each face gets
+// f + (F wz wy) wx, the scalar loop's value.
 template <int W>
 [[gnu::always_inline]] inline void spread_block(double* a, size_t mx, size_t my,
                                                 const Stencil1D& sx, const Stencil1D& sy,
                                                 const Stencil1D& sz, double Fd) {
+  static_assert(W == 4 || W == 5);
+  V4 wx;
+  std::memcpy(&wx, sx.w, sizeof wx);
+  const double wx4 = sx.w[W - 1];
+  double wy[W], wz[W];
+  for (int q = 0; q < W; ++q) wy[q] = sy.w[q], wz[q] = sz.w[q];
+  const int x0 = sx.first, y0 = sy.first, z0 = sz.first;
   for (int c = 0; c < W; ++c) {
-    const double wz = Fd * sz.w[c];
-    const size_t oz = size_t(sz.first + c) * my;
+    const double wzc = Fd * wz[c];
+    const size_t oz = size_t(z0 + c) * my;
     for (int b = 0; b < W; ++b) {
-      const double wzy = wz * sy.w[b];
-      double* row = a + (oz + size_t(sy.first + b)) * mx + sx.first;
-      for (int q = 0; q < W; ++q) row[q] += wzy * sx.w[q];
+      const double wzy = wzc * wy[b];
+      double* row = a + (oz + size_t(y0 + b)) * mx + x0;
+      V4 r;
+      std::memcpy(&r, row, sizeof r);
+      r += wzy * wx;
+      std::memcpy(row, &r, sizeof r);
+      if constexpr (W == 5) row[4] += wzy * wx4;
     }
   }
 }
 
-// sum u wz wy wx over a W^3 block. The W-wide x rows are accumulated with their wz wy weight
-// first (a vector of W partial sums, W independent chains), then contracted with wx: a fixed
-// order, so deterministic.
+// sum u wz wy wx over a W^3 block, in tensor order: per z layer c the W-wide x rows summed
+// with their wy weights (t_c, x lanes 0-3 a vector, lane 4 scalar), then acc = sum_c wz t_c,
+// then sum_q wx acc_q. The W layer sums are independent chains (a single running sum over
+// all W^2 rows measured latency-bound). A fixed order, so deterministic.
 template <int W>
 [[gnu::always_inline]] inline double interpolate_block(const double* u, size_t mx, size_t my,
                                                        const Stencil1D& sx, const Stencil1D& sy,
                                                        const Stencil1D& sz) {
-  double acc[W] = {};
+  static_assert(W == 4 || W == 5);
+  V4 acc = {0.0, 0.0, 0.0, 0.0};
+  double acc4 = 0.0;
   for (int c = 0; c < W; ++c) {
     const size_t oz = size_t(sz.first + c) * my;
+    V4 t = {0.0, 0.0, 0.0, 0.0};
+    double t4 = 0.0;
     for (int bb = 0; bb < W; ++bb) {
-      const double wzy = sz.w[c] * sy.w[bb];
       const double* ur = u + (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
-      for (int q = 0; q < W; ++q) acc[q] += wzy * ur[q];
+      V4 r;
+      std::memcpy(&r, ur, sizeof r);
+      t += sy.w[bb] * r;
+      if constexpr (W == 5) t4 += sy.w[bb] * ur[4];
     }
+    acc += sz.w[c] * t;
+    if constexpr (W == 5) acc4 += sz.w[c] * t4;
   }
   double sum = 0.0;
-  for (int q = 0; q < W; ++q) sum += sx.w[q] * acc[q];
+  for (int q = 0; q < 4; ++q) sum += sx.w[q] * acc[q];
+  if constexpr (W == 5) sum += sx.w[4] * acc4;
   return sum;
 }
 
@@ -364,9 +396,10 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
     interpolate_range(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
 }
 
-// An AVX2 clone of each range function is picked at load time where the CPU has it; neither
-// contracts to FMA, so both give the same numbers.
-__attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::interpolate_range(
+// x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
+// them (x86-64-v4: interpolation 56 -> 49 ns per marker, bench_fsirun_ib); none contracts to
+// FMA, so all give the same numbers.
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadInterpolate::interpolate_range(
     const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const {
   for (size_t p = p0; p < p1; ++p) {
     const uint32_t k = order_[p];
@@ -405,7 +438,7 @@ __attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::interp
   }
 }
 
-__attribute__((target_clones("avx2", "default"))) void SpreadInterpolate::spread_range(
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadInterpolate::spread_range(
     const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0, size_t p1) const {
   for (size_t p = p0; p < p1; ++p) spread_marker(p, F[order_[p]], f);
 }
