@@ -30,12 +30,14 @@ target_link_libraries(fsirun PRIVATE hv_fsirun CLI11::CLI11)
 
 # Floating-point options of the hot-loop files (their functions carry target clones picked at
 # load time: AVX2 for the fluid rows, x86-64-v4 (AVX-512) and AVX2 for the IB transfer; for
-# the fluid rows the AVX-512 clones measured slower). -ffp-contract=off: no clone contracts to
+# the fluid rows the AVX-512 clones measured slower; type4_transform.cc picks its AVX2 path at
+# run time). -ffp-contract=off: no clone contracts to
 # FMA, so every clone gives the default's numbers. viscous.cc, -fno-trapping-math: the damped
 # faces' select (two divisions, one kept) becomes a vector blend; without it GCC keeps that
 # row loop scalar. The values are unchanged (IEEE operations round the same; nothing reads
 # floating-point exception flags).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/convection.cc ${CMAKE_CURRENT_SOURCE_DIR}/ib/spread_interpolate.cc
+                            ${CMAKE_CURRENT_SOURCE_DIR}/type4_transform.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/viscous.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")

@@ -38,6 +38,10 @@ class Type4Transform3D {
   Type4Transform3D& operator=(const Type4Transform3D&) = delete;
 
   static bool supported(std::array<int, 3> n);
+  // The AVX2 path (x-row twiddles as 4-wide vectors) is taken where the CPU has AVX2; both
+  // paths give the same numbers. Tests switch it off to compare (not thread-safe).
+  static bool vector_path();
+  static void set_vector_path_for_tests(bool on);
   // out = (T_z (x) T_y (x) T_x) in, x fastest; in and out may be the same array (in place).
   void execute(const double* in, double* out) const;
   void execute(double* a) const { execute(a, a); }
@@ -59,10 +63,16 @@ class Type4Transform3D {
   void* plan_x_ = nullptr;    // ny rows of M_x, contiguous
   void* plan_y_ = nullptr;    // nx lines of M_y, stride nx
   void* plan_z_ = nullptr;    // nx lines of M_z, stride nx
-  void plane_pass(const double* in, double* out, double* buf) const;
+  void plane_pass(const double* in, double* out, double* buf) const;  // dispatches:
+  void plane_pass_avx2(const double* in, double* out, double* buf) const;
+  template <bool kVec>
+  void plane_pass_t(const double* in, double* out, double* buf) const;
   bool parallel() const;   // threads worth starting for this size
   double* buffer() const;  // the calling thread's buffer
-  void row_pass(double* a, int j, double* buf) const;
+  void row_pass(double* a, int j, double* buf) const;  // dispatches:
+  void row_pass_avx2(double* a, int j, double* buf) const;
+  template <bool kVec>
+  void row_pass_t(double* a, int j, double* buf) const;
 };
 
 template <class BeforePlane>
