@@ -97,4 +97,117 @@ void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, Pa
   }
 }
 
+namespace {
+// The ranges of the two other axes of `axis` in fill_ghosts(): earlier axes over the padded
+// range, later ones over the interior (m: the extents of the component).
+void line_ranges(int axis, const std::array<int, 3>& m, int& o1, int& o2, int& lo1, int& hi1, int& lo2, int& hi2) {
+  o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
+  if (o1 > o2) std::swap(o1, o2);
+  lo1 = o1 < axis ? -kGhost : 0, hi1 = o1 < axis ? m[o1] + kGhost : m[o1];
+  lo2 = o2 < axis ? -kGhost : 0, hi2 = o2 < axis ? m[o2] + kGhost : m[o2];
+}
+}  // namespace
+
+GhostFill::GhostFill(const MacGrid& g, const BoxBoundary& bc) : g_(g) {
+  for (int d = 0; d < 3; ++d) {
+    const auto m = g.face_dims(d);
+    int o1, o2, lo1, hi1, lo2, hi2;
+    line_ranges(d, m, o1, o2, lo1, hi1, lo2, hi2);
+    lo1_[d] = lo1, n1_[d] = hi1 - lo1, lo2_[d] = lo2, n2_[d] = hi2 - lo2;
+    if (g.periodic[d]) continue;
+    for (int side = 0; side < 2; ++side) {
+      auto& e = even_[d][side];
+      e.resize(size_t(n1_[d]) * size_t(n2_[d]));
+      for (int i2 = lo2; i2 < hi2; ++i2)
+        for (int i1 = lo1; i1 < hi1; ++i1)
+          e[size_t(i2 - lo2) * size_t(n1_[d]) + size_t(i1 - lo1)] =
+              ghost_rule_at(g, bc, d, d, side, i1, i2) == GhostRule::kEven;
+    }
+  }
+}
+
+void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad, bool copy_interior) const {
+  const MacGrid& g = g_;
+  const bool par = use_threads(g.n_cells());
+  for (int d = 0; d < 3; ++d) {
+    PaddedComponent& pc = pad.c[d];
+    const auto m = pc.m;
+    double* base = pc.v.data();
+    if (copy_interior) {
+      const std::vector<double>& src = u.c[d];
+#pragma omp parallel for schedule(static) if (par)
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j)
+          std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0], sizeof(double) * m[0]);
+    }
+    const long px = pc.p[0];
+    // x: the two ends of every interior row (j, k).
+    {
+      const int n = m[0];
+      const bool per = g.periodic[0], normal = d == 0;
+      const double g_lo = bc.kind(face_id(0, 0)) == FaceKind::kVelocity ? bc.face(face_id(0, 0)).normal_velocity : 0.0;
+      const double g_hi = bc.kind(face_id(0, 1)) == FaceKind::kVelocity ? bc.face(face_id(0, 1)).normal_velocity : 0.0;
+#pragma omp parallel for schedule(static) if (par)
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j) {
+          double* q = base + pc.at(0, j, k);
+          if (per) {
+            for (int gg = 1; gg <= kGhost; ++gg) q[-gg] = q[n - gg], q[n - 1 + gg] = q[gg - 1];
+          } else if (!normal) {
+            for (int gg = 1; gg <= kGhost; ++gg) q[-gg] = -q[gg - 1], q[n - 1 + gg] = -q[n - gg];
+          } else {
+            const size_t line = size_t(k) * size_t(m[1]) + size_t(j);
+            const bool elo = even_[0][0][line], ehi = even_[0][1][line];
+            const int top = n - 1;
+            for (int gg = 1; gg <= kGhost; ++gg) {
+              q[-gg] = elo ? q[gg] : 2.0 * g_lo - q[gg];
+              q[top + gg] = ehi ? q[top - gg] : 2.0 * g_hi - q[top - gg];
+            }
+          }
+        }
+    }
+    // y, then z: whole ghost rows (x over the padded range), each from one interior row.
+    for (int axis = 1; axis < 3; ++axis) {
+      const int n = m[axis];
+      const bool per = g.periodic[axis], normal = d == axis;
+      const double g_lo = bc.kind(face_id(axis, 0)) == FaceKind::kVelocity ? bc.face(face_id(axis, 0)).normal_velocity : 0.0;
+      const double g_hi = bc.kind(face_id(axis, 1)) == FaceKind::kVelocity ? bc.face(face_id(axis, 1)).normal_velocity : 0.0;
+      const long s = axis == 1 ? pc.sy() : pc.sz();
+      // Rows of x along the other axis o (z for the y ghosts over the interior, y for the z
+      // ghosts over the padded range); the rule table's line (i1 = x, i2 = o).
+      const int o_lo = axis == 1 ? 0 : -kGhost, o_hi = axis == 1 ? m[2] : m[1] + kGhost;
+      const unsigned char* elo = normal && !per ? even_[d][0].data() : nullptr;
+      const unsigned char* ehi = normal && !per ? even_[d][1].data() : nullptr;
+      const size_t n1 = size_t(n1_[d]);
+#pragma omp parallel for schedule(static) if (par)
+      for (int o = o_lo; o < o_hi; ++o) {
+        // x = -kGhost of the row at index 0 along axis and o along the other
+        double* q0 = base + (axis == 1 ? pc.at(-kGhost, 0, o) : pc.at(-kGhost, o, 0));
+        const size_t line0 = size_t(o - o_lo) * n1;
+        for (int gg = 1; gg <= kGhost; ++gg) {
+          double* dlo = q0 - gg * s;
+          double* dhi = q0 + (n - 1 + gg) * s;
+          if (per) {
+            const double* slo = q0 + (n - gg) * s;
+            const double* shi = q0 + (gg - 1) * s;
+            for (long i = 0; i < px; ++i) dlo[i] = slo[i], dhi[i] = shi[i];
+          } else if (!normal) {
+            const double* slo = q0 + (gg - 1) * s;
+            const double* shi = q0 + (n - gg) * s;
+            for (long i = 0; i < px; ++i) dlo[i] = -slo[i], dhi[i] = -shi[i];
+          } else {
+            const int top = n - 1;
+            const double* slo = q0 + gg * s;
+            const double* shi = q0 + (top - gg) * s;
+            for (long i = 0; i < px; ++i) {
+              dlo[i] = elo[line0 + size_t(i)] ? slo[i] : 2.0 * g_lo - slo[i];
+              dhi[i] = ehi[line0 + size_t(i)] ? shi[i] : 2.0 * g_hi - shi[i];
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace hv::fsi

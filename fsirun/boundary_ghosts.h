@@ -40,7 +40,28 @@ struct PaddedField {
 // cell indices are (a, b) (clamped into range), for mixed faces: kEven inside an opening.
 GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a, int b);
 
-// Copies u into the interior of pad and fills all ghosts.
+// Copies u into the interior of pad and fills all ghosts, line by line (the reference form;
+// GhostFill below gives the same values faster).
 void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, PaddedField& pad);
+
+// The same fill with the ghost rule of every boundary line tabulated once (the rules depend on
+// the face kinds and the openings' cells, not on the opening pressures), and the ghost layers
+// filled row by row: the same values as fill_ghosts() (the ghost rows of an axis are read only
+// from interior rows, so the order within an axis does not matter; the axes keep their order).
+class GhostFill {
+ public:
+  GhostFill(const MacGrid& g, const BoxBoundary& bc);
+  // The normal velocities of velocity faces are read from bc at each call.
+  // copy_interior = false when pad's interior already holds u (only the ghosts are filled).
+  void fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad, bool copy_interior) const;
+
+ private:
+  MacGrid g_;
+  // even_[d][side]: for the normal component d along axis d, 1 where the ghost line (i1, i2)
+  // is the mirror (kEven), 0 where it is odd about the boundary DOF; i1 fastest, over the
+  // ranges fill_ghosts() uses (earlier axes padded, later ones interior).
+  std::array<std::array<std::vector<unsigned char>, 2>, 3> even_;
+  std::array<int, 3> lo1_{}, n1_{}, lo2_{}, n2_{};  // per axis: first index and count of i1, i2
+};
 
 }  // namespace hv::fsi

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -41,7 +42,7 @@ double max_abs(const std::vector<double>& a) {
 }  // namespace
 
 NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props, PressureSolverOptions popt)
-    : g_(g), bc_(bc), props_(props), psolve_(g, bc, popt) {
+    : g_(g), bc_(bc), props_(props), psolve_(g, bc, popt), ghost_fill_(g, bc) {
   s_.u.resize(g);
   s_.h_prev.resize(g);
   s_.p.assign(g.n_cells(), 0.0);
@@ -109,7 +110,7 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
 
   auto t0 = Clock::now();
-  fill_ghosts(g_, bc_, u_prev_, pad_);
+  ghost_fill_.fill(bc_, u_prev_, pad_, /*copy_interior=*/!pad_current_);
   times_.ghosts += since(t0);
 
   // -rho N^n: in the momentum pass row by row (fused), or a pass of its own.
@@ -203,36 +204,45 @@ void NavierStokes::project(double dt) {
       const double pb = bc_.boundary_pressure(f, a, b);
       *q -= c * 2.0 * (lower ? p0 - pb : pb - p0);
     };
+    // Each finished row is also written into the padded copy of u, which the next step's
+    // momentum pass reads (the row is in cache here; a copy of its own would read u again).
+    const PaddedComponent& pc = pad_.c[d];
+    double* pad_base = pad_.c[d].v.data();
+    auto row_update = [&](double* q, int j, int k) {
+      if (d == 0) {  // u^{n+1} = u* - (dt/rho) grad phi along the row
+        const double* pr = phi.data() + (size_t(k) * ny + j) * nx;
+        for (int i = 1; i < nx; ++i) q[i] -= c * (pr[i] - pr[i - 1]);
+        if (per) {
+          q[0] -= c * (pr[0] - pr[nx - 1]);
+        } else {
+          boundary(q, true, j, k, pr[0]);
+          boundary(q + nx, false, j, k, pr[nx - 1]);
+        }
+        return;
+      }
+      const int id = d == 1 ? j : k;  // face index along d
+      if ((id > 0 && id < nd) || per) {
+        const double* pp =
+            phi.data() + (size_t(d == 2 ? id : k) * ny + (d == 1 ? id : j)) * nx;  // cell above
+        const double* pm = id == 0 ? pp + size_t(cs) * size_t(nd - 1) : pp - cs;
+        for (int i = 0; i < nx; ++i) q[i] -= c * (pp[i] - pm[i]);
+        return;
+      }
+      // A boundary row of faces (id = 0 or n_d): tangential indices (i, k) for y, (i, j) for z.
+      const bool lower = id == 0;
+      const int cell_d = lower ? 0 : nd - 1;
+      const double* pr = phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
+      for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
+    };
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         double* q = ud + (size_t(k) * m[1] + j) * m[0];
-        if (d == 0) {  // u^{n+1} = u* - (dt/rho) grad phi along the row
-          const double* pr = phi.data() + (size_t(k) * ny + j) * nx;
-          for (int i = 1; i < nx; ++i) q[i] -= c * (pr[i] - pr[i - 1]);
-          if (per) {
-            q[0] -= c * (pr[0] - pr[nx - 1]);
-          } else {
-            boundary(q, true, j, k, pr[0]);
-            boundary(q + nx, false, j, k, pr[nx - 1]);
-          }
-          continue;
-        }
-        const int id = d == 1 ? j : k;  // face index along d
-        if ((id > 0 && id < nd) || per) {
-          const double* pp =
-              phi.data() + (size_t(d == 2 ? id : k) * ny + (d == 1 ? id : j)) * nx;  // cell above
-          const double* pm = id == 0 ? pp + size_t(cs) * size_t(nd - 1) : pp - cs;
-          for (int i = 0; i < nx; ++i) q[i] -= c * (pp[i] - pm[i]);
-          continue;
-        }
-        // A boundary row of faces (id = 0 or n_d): tangential indices (i, k) for y, (i, j) for z.
-        const bool lower = id == 0;
-        const int cell_d = lower ? 0 : nd - 1;
-        const double* pr = phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
-        for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
+        row_update(q, j, k);
+        std::memcpy(pad_base + pc.at(0, j, k), q, sizeof(double) * size_t(m[0]));
       }
   }
+  pad_current_ = true;
   times_.projection += since(t0);
 }
 

@@ -91,7 +91,11 @@ class NavierStokes : public FluidInterface {
   // A constant body force density (dyn/cm^3), added to any force given to advance().
   void set_constant_force(std::array<double, 3> f) { const_force_ = f; }
 
-  FluidState& state() { return s_; }
+  // Mutable state (initial fields, restart): the padded copy of u is refilled at the next step.
+  FluidState& state() {
+    pad_current_ = false;
+    return s_;
+  }
   const FluidState& state() const { return s_; }
   const CellField& pressure() const { return s_.p; }
   const FluidProperties& properties() const { return props_; }
@@ -122,6 +126,8 @@ class NavierStokes : public FluidInterface {
   FaceField u_prev_;
   FaceField zero_force_;
   PaddedField pad_;
+  GhostFill ghost_fill_;
+  bool pad_current_ = false;  // pad_'s interior holds s_.u (written by the projection)
   CellField rhs_;
   std::array<std::vector<double>, 3> kappa_;
   std::array<double, 3> const_force_{0, 0, 0};

@@ -2,6 +2,7 @@
 set(HV_FLUID_TEST_LIBS hv_fsirun)
 hv_add_gtest(fsirun_fluid_pressure SOURCES pressure_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_type4 SOURCES type4_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_fluid_ghost_fill SOURCES ghost_fill_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_divergence SOURCES divergence_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_crank_nicolson SOURCES crank_nicolson_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_taylor_green SOURCES taylor_green_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 300)
