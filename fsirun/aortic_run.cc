@@ -238,7 +238,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     }
     for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
   }
-  ns.state().p.assign(cfg.grid.n_cells(), 0.0);
+  ns.mutable_state().p.assign(cfg.grid.n_cells(), 0.0);
   std::string valve_name;
   std::string valve_dir, scaffold_name;
   if (acfg.valve) {
@@ -377,7 +377,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   Frames fields, lagr;
   std::optional<aortic::SeriesCsv> series;
   if (ck) {
-    auto& s = ns.state();
+    auto& s = ns.mutable_state();
     unflatten(*ck, "fluid/u", s.u);
     unflatten(*ck, "fluid/h_prev", s.h_prev);
     ck->get_doubles_into("fluid/p", s.p.data(), s.p.size());

@@ -37,7 +37,7 @@ using Clock = std::chrono::steady_clock;
 
 void set_initial_condition(const RunConfig& c, NavierStokes& ns) {
   const MacGrid& g = ns.grid();
-  auto& u = ns.state().u;
+  auto& u = ns.mutable_state().u;
   if (c.initial == "uniform") {
     for (int d = 0; d < 3; ++d) std::fill(u.c[d].begin(), u.c[d].end(), c.initial_velocity[d]);
   } else if (c.initial == "taylor_green") {
@@ -57,7 +57,7 @@ void set_initial_condition(const RunConfig& c, NavierStokes& ns) {
     }
   }
   ns.apply_velocity_conditions(u);
-  ns.state().p.assign(g.n_cells(), 0.0);
+  ns.mutable_state().p.assign(g.n_cells(), 0.0);
 }
 
 struct Series {

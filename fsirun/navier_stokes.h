@@ -91,12 +91,13 @@ class NavierStokes : public FluidInterface {
   // A constant body force density (dyn/cm^3), added to any force given to advance().
   void set_constant_force(std::array<double, 3> f) { const_force_ = f; }
 
-  // Mutable state (initial fields, restart): the padded copy of u is refilled at the next step.
-  FluidState& state() {
+  const FluidState& state() const { return s_; }
+  // For writing the state (initial fields, restart): marks the padded copy of u stale, so the
+  // next step refills it from u. (Reads go through state(), which keeps the copy.)
+  FluidState& mutable_state() {
     pad_current_ = false;
     return s_;
   }
-  const FluidState& state() const { return s_; }
   const CellField& pressure() const { return s_.p; }
   const FluidProperties& properties() const { return props_; }
   // Enforces the prescribed normal velocity on wall DOFs (call after setting an initial u).

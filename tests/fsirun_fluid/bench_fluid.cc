@@ -94,7 +94,7 @@ void BM_Periodic128(benchmark::State& st) {
   std::array<FaceCondition, 6> f{};
   for (auto& c : f) c.kind = FaceKind::kPeriodic;
   NavierStokes ns(g, BoxBoundary(g, f), FluidProperties{});
-  auto& u = ns.state().u;
+  auto& u = ns.mutable_state().u;
   for (int k = 0; k < 128; ++k)
     for (int j = 0; j < 128; ++j)
       for (int i = 0; i < 128; ++i) {

@@ -34,7 +34,7 @@ TEST(CrankNicolson, SingleModeDecaysByTheExactDiscreteFactor) {
   const double nu = fp.mu / fp.rho, dt = 0.5 * h * h / nu;  // nu dt / h^2 = 0.5 > 1/12
   const double ly = g.n[1] * h;
   // u_x = sin(2 pi y / L_y): divergence-free, an eigenvector of the discrete Laplacian.
-  auto& u = ns.state().u;
+  auto& u = ns.mutable_state().u;
   const auto m = g.face_dims(0);
   for (int k = 0; k < m[2]; ++k)
     for (int j = 0; j < m[1]; ++j)
@@ -77,7 +77,7 @@ double cn_minus_explicit(double dt_over_h) {
     FluidProperties fp;
     fp.crank_nicolson = cn;
     NavierStokes ns(g, bc, fp);
-    auto& u = ns.state().u;
+    auto& u = ns.mutable_state().u;
     for (int d = 0; d < 2; ++d) {
       const auto m = g.face_dims(d);
       for (int k = 0; k < m[2]; ++k)

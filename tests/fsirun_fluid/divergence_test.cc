@@ -33,8 +33,8 @@ TEST(FluidDivergence, RoundOffAfterEveryProjection) {
     const MacGrid g = test::make_grid({16, 9, 9}, 0.1, {0, 0, 0}, c.faces);
     BoxBoundary bc(g, c.faces);
     NavierStokes ns(g, bc, FluidProperties{});
-    test::randomize(ns.state().u, 11);
-    ns.apply_velocity_conditions(ns.state().u);
+    test::randomize(ns.mutable_state().u, 11);
+    ns.apply_velocity_conditions(ns.mutable_state().u);
     double worst = 0.0;
     for (int s = 0; s < 4; ++s) {
       ns.advance(0.01);

@@ -55,7 +55,7 @@ Errors run(int n, double dt_over_h = 0.08, double t_end = 1.0) {
   FluidProperties fp;
   NavierStokes ns(g, bc, fp);
   const Exact ex{fp.rho, fp.mu};
-  auto& u = ns.state().u;
+  auto& u = ns.mutable_state().u;
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {

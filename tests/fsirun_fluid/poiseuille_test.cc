@@ -41,7 +41,7 @@ TEST(FluidPoiseuille, PlaneChannelFlux) {
     // Start from the exact parabola; the O(h^2) discrete offset relaxes with the slowest mode
     // exp(-pi^2 nu t / H^2): t_end = 14 H^2 / (pi^2 nu) leaves e^-14 of it.
     const double G = dp / L;
-    auto& u = ns.state().u;
+    auto& u = ns.mutable_state().u;
     for (int k = 0; k < 2; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i <= 4; ++i) {
@@ -73,7 +73,7 @@ double pipe_effective_radius(int n, double* rel_flux_error) {
   const double L = 4 * h;
   // Start from the exact profile G (R^2 - r^2) / (4 mu) inside R; the slowest pipe mode
   // decays as exp(-j01^2 nu t / R^2), j01 = 2.405: t_end = 14 R^2 / (j01^2 nu).
-  auto& u = ns.state().u;
+  auto& u = ns.mutable_state().u;
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i <= 4; ++i) {

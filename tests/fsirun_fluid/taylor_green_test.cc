@@ -27,7 +27,7 @@ Errors run(int n, ConvectionScheme scheme, double dt_over_h = 0.08, double t_end
   fp.convection = scheme;
   NavierStokes ns(g, bc, fp);
   const double nu = fp.mu / fp.rho;
-  auto& u = ns.state().u;
+  auto& u = ns.mutable_state().u;
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {

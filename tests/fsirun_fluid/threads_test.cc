@@ -52,8 +52,8 @@ TEST(FluidThreads, FusedConvectionIsBitIdenticalToItsOwnPass) {
 }
 
 // The projection also writes u^{n+1} into the padded copy the next momentum pass reads; a
-// velocity set through state() between steps must be the one the next step uses. Run A
-// changes u through state() after 4 steps; run B starts from A's state at that point (a fresh
+// velocity set through mutable_state() between steps must be the one the next step uses. Run A
+// changes u through mutable_state() after 4 steps; run B starts from A's state at that point (a fresh
 // solver, whose padded copy is filled from u): the next steps are bit-identical.
 TEST(FluidThreads, VelocitySetBetweenStepsIsTheOneUsed) {
   using namespace test;
@@ -64,12 +64,12 @@ TEST(FluidThreads, VelocitySetBetweenStepsIsTheOneUsed) {
   BoxBoundary bc(g, faces);
   NavierStokes a(g, bc, FluidProperties{});
   for (int s = 0; s < 4; ++s) a.advance(2e-4);
-  FluidState& st = a.state();
+  FluidState& st = a.mutable_state();
   for (int d = 0; d < 3; ++d)
     for (size_t i = 0; i < st.u.c[d].size(); ++i) st.u.c[d][i] *= 1.0 + 0.25 * std::sin(double(i));
   a.apply_velocity_conditions(st.u);
   NavierStokes b(g, bc, FluidProperties{});
-  b.state() = a.state();
+  b.mutable_state() = a.state();
   for (int s = 0; s < 2; ++s) a.advance(2e-4), b.advance(2e-4);
   for (int d = 0; d < 3; ++d)
     ASSERT_EQ(std::memcmp(a.velocity().c[d].data(), b.velocity().c[d].data(),
