@@ -6,6 +6,25 @@
 
 namespace hv::fsi {
 
+namespace {
+// The prescribed normal velocity of face (axis, side) when it is a velocity face, else 0 (the
+// wall part of a mixed face).
+double wall_normal_velocity(const BoxBoundary& bc, int axis, int side) {
+  const int f = face_id(axis, side);
+  return bc.kind(f) == FaceKind::kVelocity ? bc.face(f).normal_velocity : 0.0;
+}
+
+// The ranges of the two other axes of `axis` in fill_ghosts(): earlier axes over the padded
+// range, later ones over the interior (m: the extents of the component).
+void line_ranges(int axis, const std::array<int, 3>& m, int& o1, int& o2, int& lo1, int& hi1,
+                 int& lo2, int& hi2) {
+  o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
+  if (o1 > o2) std::swap(o1, o2);
+  lo1 = o1 < axis ? -kGhost : 0, hi1 = o1 < axis ? m[o1] + kGhost : m[o1];
+  lo2 = o2 < axis ? -kGhost : 0, hi2 = o2 < axis ? m[o2] + kGhost : m[o2];
+}
+}  // namespace
+
 void PaddedField::resize(const MacGrid& g) {
   for (int d = 0; d < 3; ++d) {
     auto& pc = c[d];
@@ -73,13 +92,11 @@ void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, Pa
     const long stride[3] = {1, pc.sy(), pc.sz()};
     for (int axis = 0; axis < 3; ++axis) {
       // The two other axes: earlier ones over the padded range, later ones over the interior.
-      int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
-      if (o1 > o2) std::swap(o1, o2);
-      const int lo1 = o1 < axis ? -kGhost : 0, hi1 = o1 < axis ? m[o1] + kGhost : m[o1];
-      const int lo2 = o2 < axis ? -kGhost : 0, hi2 = o2 < axis ? m[o2] + kGhost : m[o2];
+      int o1, o2, lo1, hi1, lo2, hi2;
+      line_ranges(axis, m, o1, o2, lo1, hi1, lo2, hi2);
       const bool normal = d == axis;
-      const double g_lo = bc.kind(face_id(axis, 0)) == FaceKind::kVelocity ? bc.face(face_id(axis, 0)).normal_velocity : 0.0;
-      const double g_hi = bc.kind(face_id(axis, 1)) == FaceKind::kVelocity ? bc.face(face_id(axis, 1)).normal_velocity : 0.0;
+      const double g_lo = wall_normal_velocity(bc, axis, 0);
+      const double g_hi = wall_normal_velocity(bc, axis, 1);
 #pragma omp parallel for schedule(static) if (par)
       for (int i2 = lo2; i2 < hi2; ++i2)
         for (int i1 = lo1; i1 < hi1; ++i1) {
@@ -97,16 +114,6 @@ void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, Pa
   }
 }
 
-namespace {
-// The ranges of the two other axes of `axis` in fill_ghosts(): earlier axes over the padded
-// range, later ones over the interior (m: the extents of the component).
-void line_ranges(int axis, const std::array<int, 3>& m, int& o1, int& o2, int& lo1, int& hi1, int& lo2, int& hi2) {
-  o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
-  if (o1 > o2) std::swap(o1, o2);
-  lo1 = o1 < axis ? -kGhost : 0, hi1 = o1 < axis ? m[o1] + kGhost : m[o1];
-  lo2 = o2 < axis ? -kGhost : 0, hi2 = o2 < axis ? m[o2] + kGhost : m[o2];
-}
-}  // namespace
 
 GhostFill::GhostFill(const MacGrid& g, const BoxBoundary& bc) : g_(g) {
   for (int d = 0; d < 3; ++d) {
@@ -126,7 +133,8 @@ GhostFill::GhostFill(const MacGrid& g, const BoxBoundary& bc) : g_(g) {
   }
 }
 
-void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad, bool copy_interior) const {
+void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad,
+                     bool copy_interior) const {
   const MacGrid& g = g_;
   const bool par = use_threads(g.n_cells());
   for (int d = 0; d < 3; ++d) {
@@ -138,15 +146,16 @@ void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad
 #pragma omp parallel for schedule(static) if (par)
       for (int k = 0; k < m[2]; ++k)
         for (int j = 0; j < m[1]; ++j)
-          std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0], sizeof(double) * m[0]);
+          std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0],
+                      sizeof(double) * m[0]);
     }
     const long px = pc.p[0];
     // x: the two ends of every interior row (j, k).
     {
       const int n = m[0];
       const bool per = g.periodic[0], normal = d == 0;
-      const double g_lo = bc.kind(face_id(0, 0)) == FaceKind::kVelocity ? bc.face(face_id(0, 0)).normal_velocity : 0.0;
-      const double g_hi = bc.kind(face_id(0, 1)) == FaceKind::kVelocity ? bc.face(face_id(0, 1)).normal_velocity : 0.0;
+      const double g_lo = wall_normal_velocity(bc, 0, 0);
+      const double g_hi = wall_normal_velocity(bc, 0, 1);
 #pragma omp parallel for schedule(static) if (par)
       for (int k = 0; k < m[2]; ++k)
         for (int j = 0; j < m[1]; ++j) {
@@ -170,8 +179,8 @@ void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad
     for (int axis = 1; axis < 3; ++axis) {
       const int n = m[axis];
       const bool per = g.periodic[axis], normal = d == axis;
-      const double g_lo = bc.kind(face_id(axis, 0)) == FaceKind::kVelocity ? bc.face(face_id(axis, 0)).normal_velocity : 0.0;
-      const double g_hi = bc.kind(face_id(axis, 1)) == FaceKind::kVelocity ? bc.face(face_id(axis, 1)).normal_velocity : 0.0;
+      const double g_lo = wall_normal_velocity(bc, axis, 0);
+      const double g_hi = wall_normal_velocity(bc, axis, 1);
       const long s = axis == 1 ? pc.sy() : pc.sz();
       // Rows of x along the other axis o (z for the y ghosts over the interior, y for the z
       // ghosts over the padded range); the rule table's line (i1 = x, i2 = o).

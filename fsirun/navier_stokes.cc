@@ -41,7 +41,8 @@ double max_abs(const std::vector<double>& a) {
 
 }  // namespace
 
-NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props, PressureSolverOptions popt)
+NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props,
+                           PressureSolverOptions popt)
     : g_(g), bc_(bc), props_(props), psolve_(g, bc, popt), ghost_fill_(g, bc) {
   s_.u.resize(g);
   s_.h_prev.resize(g);
@@ -231,7 +232,8 @@ void NavierStokes::project(double dt) {
       // A boundary row of faces (id = 0 or n_d): tangential indices (i, k) for y, (i, j) for z.
       const bool lower = id == 0;
       const int cell_d = lower ? 0 : nd - 1;
-      const double* pr = phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
+      const double* pr =
+          phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
       for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
     };
 #pragma omp parallel for schedule(static) if (par)

@@ -111,8 +111,10 @@ template <bool kSine, bool kVec>
       std::memcpy(&sq, ps + q, sizeof sq);
       std::memcpy(&cr, pc + r, sizeof cr);
       std::memcpy(&sr, ps + r, sizeof sr);
-      const V4 zr = __builtin_shuffle(z0, z1, I4{0, 2, 4, 6}), zi = __builtin_shuffle(z0, z1, I4{1, 3, 5, 7});
-      const V4 yr = __builtin_shuffle(y0, y1, I4{0, 2, 4, 6}), yi = __builtin_shuffle(y0, y1, I4{1, 3, 5, 7});
+      const V4 zr = __builtin_shuffle(z0, z1, I4{0, 2, 4, 6}),
+               zi = __builtin_shuffle(z0, z1, I4{1, 3, 5, 7});
+      const V4 yr = __builtin_shuffle(y0, y1, I4{0, 2, 4, 6}),
+               yi = __builtin_shuffle(y0, y1, I4{1, 3, 5, 7});
       const V4 lo = cq * zr - sq * zi;  // x[2q + 2l]
       V4 im = sr * yr + cr * yi;        // Im W_{r + l}: x[n-1-2(r+l)] = x[2(q+3-l)+1]
       if (kSine) im = -im;

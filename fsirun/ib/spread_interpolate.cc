@@ -162,9 +162,10 @@ void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X,
 // x86-64-v4 (AVX-512) and AVX2 clones are picked at load time where the CPU has them (the
 // batched square roots and polynomials run 4 or 8 wide): the same numbers, since no clone
 // contracts to FMA (-ffp-contract=off for this file, fsirun/CMakeLists.txt).
-__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadInterpolate::stencils_range(
-    const MacGrid& g, const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
-    const uint32_t* order, MarkerStencils* out_st, size_t p0, size_t p1) {
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
+SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
+                                  const std::vector<Kernel>& kernel, const uint32_t* order,
+                                  MarkerStencils* out_st, size_t p0, size_t p1) {
   const double inv_h = 1.0 / g.h;
   for (size_t p = p0; p < p1; ++p) {
     const uint32_t k = order[p];
@@ -399,8 +400,9 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
 // them (x86-64-v4: interpolation 56 -> 49 ns per marker, bench_fsirun_ib); none contracts to
 // FMA, so all give the same numbers.
-__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadInterpolate::interpolate_range(
-    const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const {
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
+SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+                                     size_t p1) const {
   for (size_t p = p0; p < p1; ++p) {
     const uint32_t k = order_[p];
     const MarkerStencils& ms = stencils_[p];
@@ -438,8 +440,9 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadI
   }
 }
 
-__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void SpreadInterpolate::spread_range(
-    const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0, size_t p1) const {
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
+SpreadInterpolate::spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0,
+                                size_t p1) const {
   for (size_t p = p0; p < p1; ++p) spread_marker(p, F[order_[p]], f);
 }
 

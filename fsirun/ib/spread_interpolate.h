@@ -105,7 +105,8 @@ class SpreadInterpolate {
   static void fold(const Stencil1D& s, const AxisRule& a, Folded& out);
 
   void spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const;  // p: sorted position
-  // Sorted markers [p0, p1): spread their forces / interpolate u at them (AVX2 and x86-64-v4 clones).
+  // Sorted markers [p0, p1): spread their forces / interpolate u at them (AVX2 and x86-64-v4
+  // clones).
   void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0,
                     size_t p1) const;
   void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,

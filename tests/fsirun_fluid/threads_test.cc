@@ -53,12 +53,13 @@ TEST(FluidThreads, FusedConvectionIsBitIdenticalToItsOwnPass) {
 
 // The projection also writes u^{n+1} into the padded copy the next momentum pass reads; a
 // velocity set through mutable_state() between steps must be the one the next step uses. Run A
-// changes u through mutable_state() after 4 steps; run B starts from A's state at that point (a fresh
-// solver, whose padded copy is filled from u): the next steps are bit-identical.
+// changes u through mutable_state() after 4 steps; run B starts from A's state at that point (a
+// fresh solver, whose padded copy is filled from u): the next steps are bit-identical.
 TEST(FluidThreads, VelocitySetBetweenStepsIsTheOneUsed) {
   using namespace test;
   omp_set_num_threads(2);
-  std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
+  std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}),
+                                     traction(0), wall(),
                                      traction(0), mixed({circle_opening(1.0, 0.6, 0.4, 5.0)})};
   const MacGrid g = make_grid({40, 24, 40}, 0.05, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);

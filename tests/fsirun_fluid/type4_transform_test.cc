@@ -94,11 +94,13 @@ TEST(Type4Transform, OutOfPlaceEqualsInPlace) {
 // The AVX2 path (x-row twiddles as 4-wide vectors: blocks of 4 plus a scalar tail) gives
 // the scalar path's numbers bit for bit, for x lengths with and without a tail.
 TEST(Type4Transform, VectorPathEqualsScalarPath) {
-  if (!Type4Transform3D::vector_path()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar path runs";
+  if (!Type4Transform3D::vector_path())
+    GTEST_SKIP() << "no AVX2 on this CPU: only the scalar path runs";
   std::mt19937_64 gen(5);
   std::uniform_real_distribution<double> dist(-1, 1);
   omp_set_num_threads(1);
-  for (const std::array<int, 3> n : {std::array<int, 3>{96, 48, 16}, {20, 6, 4}, {14, 4, 6}, {2, 2, 2}}) {
+  for (const std::array<int, 3> n :
+       {std::array<int, 3>{96, 48, 16}, {20, 6, 4}, {14, 4, 6}, {2, 2, 2}}) {
     std::vector<double> x(size_t(n[0]) * n[1] * n[2]);
     for (auto& v : x) v = dist(gen);
     for (int combo = 0; combo < 8; ++combo) {
