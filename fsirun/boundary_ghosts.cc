@@ -114,7 +114,6 @@ void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, Pa
   }
 }
 
-
 GhostFill::GhostFill(const MacGrid& g, const BoxBoundary& bc) : g_(g) {
   for (int d = 0; d < 3; ++d) {
     const auto m = g.face_dims(d);
