@@ -180,7 +180,9 @@ Type4Transform3D::~Type4Transform3D() {
 }
 
 namespace {
-bool g_vector_path = __builtin_cpu_supports("avx2");
+// A dynamic initializer: __builtin_cpu_init() first, since the order against libgcc's own
+// CPU-detection constructor is not guaranteed here.
+bool g_vector_path = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 }  // namespace
 
 bool Type4Transform3D::vector_path() { return g_vector_path; }
