@@ -37,7 +37,7 @@ target_link_libraries(fsirun PRIVATE hv_fsirun CLI11::CLI11)
 # row loop scalar. The values are unchanged (IEEE operations round the same; nothing reads
 # floating-point exception flags).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/convection.cc ${CMAKE_CURRENT_SOURCE_DIR}/ib/spread_interpolate.cc
-                            ${CMAKE_CURRENT_SOURCE_DIR}/type4_transform.cc
+                            ${CMAKE_CURRENT_SOURCE_DIR}/type4_transform.cc ${CMAKE_CURRENT_SOURCE_DIR}/symmetric_packed.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/viscous.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")

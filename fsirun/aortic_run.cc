@@ -179,22 +179,6 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
   }
 }
 
-// True when every value is finite: x * 0 is NaN exactly for NaN and +-inf, and a NaN
-// survives the sum (NaN-ignoring max reductions do not catch it). Eight partial sums so the
-// loop runs at memory speed (one pass over p per step). The velocity is covered by
-// NavierStokes::max_velocity (NaN for any NaN or infinite value).
-bool all_finite(const CellField& p) {
-  double z[8] = {};
-  const size_t n = p.size();
-  size_t i = 0;
-  for (; i + 8 <= n; i += 8)
-    for (int l = 0; l < 8; ++l) z[l] += p[i + l] * 0.0;
-  for (; i < n; ++i) z[0] += p[i] * 0.0;
-  double s = 0.0;
-  for (double v : z) s += v;
-  return s == 0.0;
-}
-
 std::string step_name(long step) {
   char b[32];
   std::snprintf(b, sizeof b, "%06ld", step);
@@ -327,6 +311,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   write_file_atomic(opt.out_dir + "/run_info.yaml",
                     ac.run_info_yaml(cfg.output_every, double(cfg.steps) * cfg.dt / cycle, valve_name));
   const size_t cells = cfg.grid.n_cells();
+  spdlog::info("pressure solve: {}", ns.pressure_solver().description());
   spdlog::info("grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps ({:.3f} cycles of {} s), {} threads",
                cfg.grid.n[0], cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps,
                double(cfg.steps) * cfg.dt / cycle, cycle, omp_get_max_threads());
@@ -523,7 +508,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     }
     // Guards (before anything of this step is written).
     const double umax = ns.max_velocity();
-    if (!std::isfinite(umax) || !all_finite(ns.pressure()))
+    if (!std::isfinite(umax) || !ns.pressure_finite())
       guard_fail("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
                        std::to_string(ns.time()) + " s)");
     const double cfl = umax * cfg.dt / h;

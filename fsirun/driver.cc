@@ -175,14 +175,7 @@ int run_fsirun(const DriverOptions& opt) {
 #endif
   write_file_atomic(opt.out_dir + "/config.yaml", "# " + std::string(version_string()) + "\n" + resolved + "\n");
   const size_t cells = cfg.grid.n_cells();
-  {
-    const PressureSolver& ps = ns.pressure_solver();
-    spdlog::info("pressure solve: {}", ps.capacitance()
-                                           ? "transform + capacitance matrix (" + std::to_string(ps.capacitance_size()) +
-                                                 " opening cells, setup " + std::to_string(ps.setup_seconds()) + " s)"
-                                       : ps.iterative() ? std::string("transform-preconditioned CG")
-                                                        : std::string("direct transform"));
-  }
+  spdlog::info("pressure solve: {}", ns.pressure_solver().description());
   spdlog::info("grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps, {} threads", cfg.grid.n[0],
                cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps, omp_get_max_threads());
 

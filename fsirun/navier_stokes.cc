@@ -13,6 +13,7 @@
 #include "common/errors.h"
 #include "fsirun/convection.h"
 #include "fsirun/deterministic_sum.h"
+#include "fsirun/guard_scan.h"
 #include "fsirun/viscous.h"
 
 namespace hv::fsi {
@@ -21,23 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Max of |a[i]|, NaN when some a[i] is NaN or infinite (max is order-independent, so any
-// chunking gives the same value). Non-finite values are caught by z = sum a[i] * 0, which is
-// NaN exactly then; with max and a plain sum the loop is an OpenMP simd reduction and runs at
-// memory speed (the per-step CFL guard reads the whole velocity).
-double max_abs(const std::vector<double>& a) {
-  const bool par = use_threads(a.size());
-  double m = 0.0, z = 0.0;
-  const size_t n = a.size();
-  const double* p = a.data();
-#pragma omp parallel for simd schedule(static) if (par) reduction(max : m) reduction(+ : z)
-  for (size_t i = 0; i < n; ++i) {
-    m = std::max(m, std::abs(p[i]));
-    z += p[i] * 0.0;
-  }
-  return z == 0.0 ? m : std::numeric_limits<double>::quiet_NaN();
-}
 
 }  // namespace
 
@@ -190,6 +174,7 @@ void NavierStokes::project(double dt) {
   const double c = dt / props_.rho / g_.h;
   const CellField& phi = s_.p;
   const int nx = g_.n[0], ny = g_.n[1];
+  double u_max = 0.0, u_zero = 0.0, p_max = 0.0, p_zero = 0.0;
   for (int d = 0; d < 3; ++d) {
     const auto m = g_.face_dims(d);
     const bool per = g_.periodic[d];
@@ -236,26 +221,44 @@ void NavierStokes::project(double dt) {
           phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
       for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
     };
-#pragma omp parallel for schedule(static) if (par)
+    // The run guards' scans (max |u|, finite p) ride along on the rows in cache: the x pass
+    // reads every row of phi once.
+#pragma omp parallel for schedule(static) if (par) reduction(max : u_max, p_max) reduction(+ : u_zero, p_zero)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         double* q = ud + (size_t(k) * m[1] + j) * m[0];
         row_update(q, j, k);
         std::memcpy(pad_base + pc.at(0, j, k), q, sizeof(double) * size_t(m[0]));
+        guard_scan_row(q, size_t(m[0]), u_max, u_zero);
+        if (d == 0) guard_scan_row(phi.data() + (size_t(k) * ny + j) * nx, size_t(nx), p_max, p_zero);
       }
   }
+  u_scan_.max_abs = u_max, u_scan_.zero_sum = u_zero;
+  p_scan_.max_abs = p_max, p_scan_.zero_sum = p_zero;
   pad_current_ = true;
   times_.projection += since(t0);
 }
 
 double NavierStokes::max_velocity() const {
-  return std::max({max_abs(s_.u.c[0]), max_abs(s_.u.c[1]), max_abs(s_.u.c[2])});
+  if (pad_current_) return u_scan_.max_abs_or_nan();  // u unchanged since the projection
+  double m = 0.0;
+  for (const auto& c : s_.u.c) {
+    const double mc = guard_scan(c.data(), c.size()).max_abs_or_nan();
+    if (!(mc == mc)) return mc;
+    m = std::max(m, mc);
+  }
+  return m;
+}
+
+bool NavierStokes::pressure_finite() const {
+  if (pad_current_) return p_scan_.finite();
+  return guard_scan(s_.p.data(), s_.p.size()).finite();
 }
 
 double NavierStokes::max_divergence() const {
   CellField div(g_.n_cells());
   divergence(s_.u, div);
-  return max_abs(div);
+  return guard_scan(div.data(), div.size()).max_abs_or_nan();
 }
 
 double NavierStokes::kinetic_energy() const {

@@ -21,6 +21,7 @@
 #include "fsirun/boundary_ghosts.h"
 #include "fsirun/convection.h"
 #include "fsirun/fluid_interface.h"
+#include "fsirun/guard_scan.h"
 #include "fsirun/mac_grid.h"
 #include "fsirun/periodic_helmholtz.h"
 #include "fsirun/pressure_solver.h"
@@ -104,8 +105,11 @@ class NavierStokes : public FluidInterface {
   void apply_velocity_conditions(FaceField& u) const;
 
   // Diagnostics.
-  double max_velocity()
-      const;  // max |u| over the DOFs (cm/s); NaN if some value is NaN or infinite
+  // max |u| over the DOFs (cm/s); NaN if some value is NaN or infinite. Right after a step
+  // this is the projection's own scan (no pass of its own).
+  double max_velocity() const;
+  // Every pressure value finite (the projection's scan right after a step).
+  bool pressure_finite() const;
   double max_divergence() const;  // max |div u| over cells (1/s)
   double kinetic_energy() const;  // 1/2 rho sum u^2 h^3 (erg), face-DOF quadrature
   // Outward flux (ml/s) through face f, or through its opening o (o >= 0, mixed faces).
@@ -129,6 +133,7 @@ class NavierStokes : public FluidInterface {
   PaddedField pad_;
   GhostFill ghost_fill_;
   bool pad_current_ = false;  // pad_'s interior holds s_.u (written by the projection)
+  GuardScan u_scan_, p_scan_;  // the projection's scans of u^{n+1} and p (valid while pad_current_)
   CellField rhs_;
   std::array<std::vector<double>, 3> kappa_;
   std::array<double, 3> const_force_{0, 0, 0};

@@ -32,6 +32,38 @@ AxisBc axis_bc(bool lo_dirichlet, bool hi_dirichlet) {
   return hi_dirichlet ? AxisBc::kNeumannDirichlet : AxisBc::kNeumannNeumann;
 }
 
+// row[i] -= coef[p] vec[p][i] si[i], one plane p at a time (each loop vectorises; an AVX2
+// clone is picked at load time).
+__attribute__((target_clones("avx2", "default"))) void correct_row(double* row, const double* si,
+                                                                  const double* const* vec,
+                                                                  const double* coef, int np, int nx) {
+  for (int p = 0; p < np; ++p) {
+    const double cp = coef[p];
+    const double* v = vec[p];
+    for (int i = 0; i < nx; ++i) row[i] -= cp * v[i] * si[i];
+  }
+}
+
+// C = A B with A column-major (m x k, leading dimension m), B(q, j) = b[q * bq + j * bj] and C
+// column-major (m x n): each C(., j) accumulated as axpys over q in increasing order (the sum
+// of each C(i, j) in the order of a plain dot product, so the values do not depend on the
+// clone), zero B(q, j) skipped (adding 0 * A(i, q) to a sum started at +0 changes nothing).
+// The axpy over the column vectorises; an AVX2 clone is picked at load time.
+__attribute__((target_clones("avx2", "default"))) void small_gemm(const double* a, int m, int k,
+                                                                 const double* b, long bq, long bj,
+                                                                 int n, double* c) {
+  for (int j = 0; j < n; ++j) {
+    double* cj = c + size_t(j) * size_t(m);
+    std::fill(cj, cj + m, 0.0);
+    for (int q = 0; q < k; ++q) {
+      const double bv = b[q * bq + j * bj];
+      if (bv == 0.0) continue;
+      const double* aq = a + size_t(q) * size_t(m);
+      for (int i = 0; i < m; ++i) cj[i] += aq[i] * bv;
+    }
+  }
+}
+
 }  // namespace
 
 PressureSolver::PressureSolver(const MacGrid& g, const BoxBoundary& bc, PressureSolverOptions opt)
@@ -138,8 +170,14 @@ void PressureSolver::build_capacitance() {
   C = 0.5 * (C + C.transpose());  // symmetric to round-off; make it exact
   const double d_inv = 0.5 * g_.h * g_.h;  // D^{-1}, D = 2/h^2
   for (size_t i = 0; i < k; ++i) C(i, i) += d_inv;
-  cap_llt_ = std::make_unique<Eigen::LLT<Eigen::MatrixXd>>(C);
-  if (cap_llt_->info() != Eigen::Success) throw hv::ConvergenceError("capacitance matrix is not positive definite");
+  {
+    // Kept as C^{-1} (its packed lower triangle): one symmetric product per step reads half
+    // of what the two triangular solves with the Cholesky factor read.
+    const Eigen::LLT<Eigen::MatrixXd> llt(C);
+    if (llt.info() != Eigen::Success) throw hv::ConvergenceError("capacitance matrix is not positive definite");
+    cap_inv_ = SymmetricPacked(llt.solve(Eigen::MatrixXd::Identity(long(k), long(k))));
+  }
+  cap_z_.resize(long(k));
   cap_rhs_.resize(long(k));
   setup_spectral_correction();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -290,8 +328,8 @@ void PressureSolver::solve_capacitance(double* phi) {
   if (opt_.capacitance_two_solves) {
     precond_->solve(b_.data(), phi);
     for (size_t i = 0; i < k; ++i) cap_rhs_[long(i)] = phi[cap_cells_[i]];
-    cap_llt_->solveInPlace(cap_rhs_);
-    for (size_t i = 0; i < k; ++i) b_[cap_cells_[i]] -= cap_rhs_[long(i)];
+    cap_inv_.multiply(cap_rhs_.data(), cap_z_.data());
+    for (size_t i = 0; i < k; ++i) b_[cap_cells_[i]] -= cap_z_[long(i)];
     precond_->solve(b_.data(), phi);
     return;
   }
@@ -344,40 +382,20 @@ void PressureSolver::solve_capacitance(double* phi) {
     // 2. Y = B_b R B_c^T on the box (T = R B_c^T first: n_b x m_c in cap_work_).
     const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
     double* T = cap_work_.data();
-    for (int j = 0; j < pl.mc; ++j)
-      for (int i = 0; i < nb; ++i) {
-        double sum = 0.0;
-        for (int kc = 0; kc < nc; ++kc) sum += pl.R(i, kc) * pl.Bc(j, kc);
-        T[size_t(j) * nb + i] = sum;
-      }
-    for (int j = 0; j < pl.mc; ++j)
-      for (int i = 0; i < pl.mb; ++i) {
-        double sum = 0.0;
-        for (int kb = 0; kb < nb; ++kb) sum += pl.Bb(i, kb) * T[size_t(j) * nb + kb];
-        pl.Y(i, j) = sum;
-      }
+    small_gemm(pl.R.data(), nb, nc, pl.Bc.data(), pl.mc, 1, pl.mc, T);  // B(kc, j) = Bc(j, kc)
+    small_gemm(pl.Bb.data(), pl.mb, nb, T, 1, nb, pl.mc, pl.Y.data());
     for (size_t t = 0; t < pl.rows.size(); ++t) cap_rhs_[long(pl.rows[t])] = pl.Y(pl.cell[t][0], pl.cell[t][1]);
   }
   // 3. z = C^{-1} P^T y.
-  cap_llt_->solveInPlace(cap_rhs_);
+  cap_inv_.multiply(cap_rhs_.data(), cap_z_.data());
   // 4. Zhat = F_b Z F_c^T per plane (Z: z on the plane's cells).
   for (CapPlane& pl : cap_planes_) {
     pl.Z.setZero();
-    for (size_t t = 0; t < pl.rows.size(); ++t) pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_rhs_[long(pl.rows[t])];
+    for (size_t t = 0; t < pl.rows.size(); ++t) pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_z_[long(pl.rows[t])];
     const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
     double* T = cap_work_.data();  // T = F_b Z: n_b x m_c
-    for (int j = 0; j < pl.mc; ++j)
-      for (int i = 0; i < nb; ++i) {
-        double sum = 0.0;
-        for (int q = 0; q < pl.mb; ++q) sum += pl.Fb(i, q) * pl.Z(q, j);
-        T[size_t(j) * nb + i] = sum;
-      }
-    for (int kc = 0; kc < nc; ++kc)
-      for (int i = 0; i < nb; ++i) {
-        double sum = 0.0;
-        for (int j = 0; j < pl.mc; ++j) sum += T[size_t(j) * nb + i] * pl.Fc(kc, j);
-        pl.Zhat(i, kc) = sum;
-      }
+    small_gemm(pl.Fb.data(), nb, pl.mb, pl.Z.data(), 1, pl.mb, pl.mc, T);
+    small_gemm(T, nb, pl.mc, pl.Fc.data(), nc, 1, nc, pl.Zhat.data());  // B(j, kc) = Fc(kc, j)
   }
   // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c) (plane by plane, fused into
   // the backward transform where it can be); then phi = B yhat.
@@ -402,13 +420,7 @@ void PressureSolver::solve_capacitance(double* phi) {
         }
       }
       const size_t r = (size_t(kz) * ny + ky) * nx;
-      double* row = spec + r;
-      const double* si = sinv + r;
-      for (int p = 0; p < np; ++p) {  // one plane at a time: each loop vectorises
-        const double cp = coef[p];
-        const double* v = vec[p];
-        for (int i = 0; i < nx; ++i) row[i] -= cp * v[i] * si[i];
-      }
+      correct_row(spec + r, sinv + r, vec, coef, np, nx);
     }
   };
   if (fused) {
@@ -418,6 +430,13 @@ void PressureSolver::solve_capacitance(double* phi) {
     for (int kz = 0; kz < nz; ++kz) correct_plane(kz, yh);
     precond_->backward(phi);
   }
+}
+
+std::string PressureSolver::description() const {
+  if (capacitance_)
+    return "transform + capacitance matrix (" + std::to_string(cap_cells_.size()) + " opening cells, setup " +
+           std::to_string(setup_seconds_) + " s)";
+  return iterative_ ? "transform-preconditioned CG" : "direct transform";
 }
 
 // y = A x = -L x: the 7-point stencil with a missing neighbour replaced by the centre value

@@ -9,7 +9,8 @@
 //   kCapacitance (default where A0 is nonsingular): Woodbury / capacitance matrix,
 //       y = A0^{-1} b,  z = C^{-1} P^T y,  phi = A0^{-1} (b - P z),  C = D^{-1} + P^T A0^{-1} P,
 //     exact (round-off); C (k x k, SPD) is built once (separable eigenvector sums) and
-//     Cholesky-factored. Per step one forward and one backward 3-D transform: with
+//     inverted through its Cholesky factor; C^{-1} is kept as a packed symmetric triangle
+//     (one pass over it per step: 1,436 opening cells and 8 MB on the coarse grid). Per step one forward and one backward 3-D transform: with
 //     A0^{-1} = s B Lambda^{-1} F and yhat = s Lambda^{-1} F b, the opening values
 //     P^T y = (B yhat) on the opening's plane are a sum along the normal axis and a 2-D
 //     backward transform (dense, over the openings' bounding box), and the correction
@@ -26,11 +27,13 @@
 
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fsirun/boundary_conditions.h"
 #include "fsirun/mac_grid.h"
 #include "fsirun/pressure_transform.h"
+#include "fsirun/symmetric_packed.h"
 
 namespace hv::fsi {
 
@@ -68,6 +71,8 @@ class PressureSolver {
   bool capacitance() const { return capacitance_; }
   size_t capacitance_size() const { return cap_cells_.size(); }
   double setup_seconds() const { return setup_seconds_; }
+  // One line for the run log: the method, the capacitance size and the set-up time.
+  std::string description() const;
   // y = A x with the true box conditions (homogeneous), for tests.
   void apply(const double* x, double* y) const;
 
@@ -78,8 +83,8 @@ class PressureSolver {
   bool capacitance_ = false;
   double setup_seconds_ = 0.0;
   std::vector<size_t> cap_cells_;  // the k opening cells (P)
-  std::unique_ptr<Eigen::LLT<Eigen::MatrixXd>> cap_llt_;
-  Eigen::VectorXd cap_rhs_;
+  SymmetricPacked cap_inv_;          // C^{-1}
+  Eigen::VectorXd cap_rhs_, cap_z_;  // P^T y and z = C^{-1} P^T y
   std::map<int, std::vector<size_t>> cap_face_rows_;  // their rows in cap_cells_
   // One mixed face's plane (normal axis a at index I, tangential axes b < c) with the dense
   // 1-D transforms the spectral correction needs, restricted to the openings' bounding box

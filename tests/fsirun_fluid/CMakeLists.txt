@@ -1,6 +1,8 @@
 # Fluid-solver tests (issue 5): known answers from validation.md.
 set(HV_FLUID_TEST_LIBS hv_fsirun)
 hv_add_gtest(fsirun_fluid_pressure SOURCES pressure_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_fluid_symmetric_packed SOURCES symmetric_packed_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_fluid_guard_scan SOURCES guard_scan_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_type4 SOURCES type4_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_ghost_fill SOURCES ghost_fill_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_divergence SOURCES divergence_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
