@@ -37,6 +37,15 @@ AxisBc axis_bc(bool lo_dirichlet, bool hi_dirichlet) {
 __attribute__((target_clones("avx2", "default"))) void correct_row(double* row, const double* si,
                                                                   const double* const* vec,
                                                                   const double* coef, int np, int nx) {
+  if (np == 2) {  // two openings (the aortic case): one pass, the same operations per value
+    const double c0 = coef[0], c1 = coef[1];
+    const double *v0 = vec[0], *v1 = vec[1];
+    for (int i = 0; i < nx; ++i) {
+      const double r = row[i] - c0 * v0[i] * si[i];
+      row[i] = r - c1 * v1[i] * si[i];
+    }
+    return;
+  }
   for (int p = 0; p < np; ++p) {
     const double cp = coef[p];
     const double* v = vec[p];
