@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace hv::fsi {
@@ -65,11 +66,18 @@ struct MacGrid {
 // Velocity on faces: one flat array per component, sized by MacGrid::n_faces(d).
 struct FaceField {
   std::array<std::vector<double>, 3> c;
+  // Face planes (z index k, every component) outside [support_z_lo, support_z_hi] hold +0: a
+  // promise of whoever writes the field, so that a reader may skip them (the momentum pass
+  // does for the IB force, which the IB method spreads into a few planes). Every plane by
+  // default; resize() and fill() reset it.
+  int support_z_lo = 0, support_z_hi = std::numeric_limits<int>::max();
   void resize(const MacGrid& g) {
     for (int d = 0; d < 3; ++d) c[d].assign(g.n_faces(d), 0.0);
+    support_z_lo = 0, support_z_hi = std::numeric_limits<int>::max();
   }
   void fill(double v) {
     for (auto& a : c) std::fill(a.begin(), a.end(), v);
+    support_z_lo = 0, support_z_hi = std::numeric_limits<int>::max();
   }
 };
 

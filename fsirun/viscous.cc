@@ -93,6 +93,7 @@ struct PlaneArgs {
   int d = 0;
   const double* kd = nullptr;  // damping of component d or null
   const double* fd = nullptr;  // body force of component d or null
+  int f_z_lo = 0, f_z_hi = 0;  // its planes outside [f_z_lo, f_z_hi] are zero (FaceField)
   double fc = 0;
   double* hd = nullptr;   // H^{n-1} in, H^n out
   double* out = nullptr;  // u*
@@ -117,7 +118,7 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
     if (a.fused_convection)
       convective_row(g, *pa.pad, a.rho, d, j, k, r.o, a.convection);  // -rho N^n
     r.ho = pa.hd + row;
-    r.f = pa.fd ? pa.fd + row : nullptr;
+    r.f = pa.fd && k >= pa.f_z_lo && k <= pa.f_z_hi ? pa.fd + row : nullptr;  // + 0 either way
     r.kappa = pa.kd ? pa.kd + row : nullptr;
     r.sy = q.sy(), r.sz = q.sz();
     r.mu_h2 = pa.mu_h2, r.rdt = pa.rdt, r.inv_rdt = pa.inv_rdt, r.inv_h = pa.inv_h, r.fc = pa.fc;
@@ -180,6 +181,7 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
     pa.d = d;
     pa.kd = kappa[d].empty() ? nullptr : kappa[d].data();
     pa.fd = f.c[d].empty() ? nullptr : f.c[d].data();
+    pa.f_z_lo = f.support_z_lo, pa.f_z_hi = f.support_z_hi;
     pa.fc = a.f_const[d];
     pa.hd = h_old.c[d].data();
     pa.out = work.c[d].data();

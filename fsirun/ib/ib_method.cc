@@ -229,6 +229,7 @@ void IBMethod::spread_forces() {
   const auto t0 = Clock::now();
   transfer_.clear_last_spread(f_);  // f_ is zero outside what the last spread wrote
   transfer_.spread(F_, f_);
+  transfer_.last_spread_z_range(f_.support_z_lo, f_.support_z_hi);  // the fluid skips the rest
   times_.spreading += seconds_since(t0);
 }
 

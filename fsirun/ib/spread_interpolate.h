@@ -73,6 +73,9 @@ class SpreadInterpolate {
   // markers, widened by the kernel and its folding; all of f on a periodic z axis), for an f
   // that is zero elsewhere: a field only this object spreads into.
   void clear_last_spread(FaceField& f) const;
+  // The z planes (face z index, [lo, hi]; lo > hi: none) that the spread() calls since the
+  // last clear_last_spread() may have written.
+  void last_spread_z_range(int& lo, int& hi) const { lo = spread_z_lo_, hi = spread_z_hi_; }
   // U = J u for the prepared markers (U resized to the marker count if needed).
   void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
   // U = J (a u + b v): the combination is formed on the z planes the prepared markers reach

@@ -130,6 +130,55 @@ TEST(IBMethod, SpringPairRelaxesToRestLengthAndConservesMomentum) {
   EXPECT_LT(ib.energy(), 1e-10);
 }
 
+// The force handed to the fluid says which z planes it may be non-zero on (FaceField::support_z_*,
+// which the momentum pass skips outside); every value outside them must be +0, and on a
+// bounded z axis a small structure's support is a few planes, not the whole box.
+class SupportCheckingFluid : public DampedFluid {
+ public:
+  using DampedFluid::DampedFluid;
+  void advance(const FaceField& f, double dt) override {
+    for (int d = 0; d < 3; ++d) {
+      const auto m = grid().face_dims(d);
+      const size_t plane = size_t(m[0]) * size_t(m[1]);
+      for (int k = 0; k < m[2]; ++k) {
+        const bool in = k >= f.support_z_lo && k <= f.support_z_hi;
+        for (size_t i = 0; i < plane; ++i) {
+          const double v = f.c[d][size_t(k) * plane + i];
+          if (in) {
+            nonzero_inside = nonzero_inside || v != 0.0;
+          } else if (v != 0.0 || std::signbit(v)) {
+            ++outside_violations;
+          }
+        }
+      }
+    }
+    support_planes = std::max(support_planes, std::min(f.support_z_hi, grid().n[2]) - f.support_z_lo + 1);
+    DampedFluid::advance(f, dt);
+  }
+  long outside_violations = 0;
+  bool nonzero_inside = false;
+  int support_planes = 0;
+};
+
+TEST(IBMethod, SpreadForceIsZeroOutsideItsSupport) {
+  MacGrid g = periodic_box(16);
+  g.n[2] = 48;  // z in [0, 3), bounded
+  g.periodic[2] = false;
+  SupportCheckingFluid fluid(g, 50.0);
+  IBMethod ib(g, ghost_rules_of(fluid));
+  hv::Structure s;
+  s.vertices = {Vec3(0.40, 0.5, 1.30), Vec3(0.65, 0.52, 1.36)};
+  s.springs = {{0, 1, 20.0, 0.15, 0, {}, ""}};
+  StructureOptions opt;
+  opt.name = "pair";
+  ib.add_structure(s, opt);
+  for (int n = 0; n < 20; ++n) ib.step(fluid, 0.005);
+  EXPECT_EQ(fluid.outside_violations, 0);
+  EXPECT_TRUE(fluid.nonzero_inside);
+  EXPECT_GT(fluid.support_planes, 0);
+  EXPECT_LT(fluid.support_planes, 20) << "of " << g.n[2] + 1 << " face planes";
+}
+
 TEST(IBMethod, LeavingTheBoxIsAGuardError) {
   MacGrid g = periodic_box(8);
   g.periodic = {false, true, true};
