@@ -33,7 +33,6 @@ NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidPropert
   s_.p.assign(g.n_cells(), 0.0);
   u_prev_.resize(g);
   pad_.resize(g);
-  rhs_.assign(g.n_cells(), 0.0);
   apply_velocity_conditions(s_.u);
   u_prev_ = s_.u;
   if (props_.crank_nicolson) helmholtz_ = std::make_unique<PeriodicHelmholtz>(g_);  // periodic only
@@ -161,11 +160,13 @@ void NavierStokes::project(double dt) {
   const bool par = use_threads(g_.n_cells());
   auto t0 = Clock::now();
   const double rdt = props_.rho / dt;
-  divergence(s_.u, rhs_, rdt);  // L phi = (rho/dt) div u*, the scaling in the same pass
+  // L phi = (rho/dt) div u*, the scaling in the same pass, written as b = -(rho/dt) div u*
+  // into the pressure solver's own buffer (x * -s is -(x * s) exactly).
+  divergence(s_.u, psolve_.negated_rhs(), -rdt);
   times_.divergence += since(t0);
 
   t0 = Clock::now();
-  last_report_ = psolve_.solve(rhs_, s_.p, bc_);
+  last_report_ = psolve_.solve_negated(s_.p, bc_);
   times_.pressure += since(t0);
   times_.pressure_iterations += last_report_.iterations;
 

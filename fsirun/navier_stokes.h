@@ -134,7 +134,6 @@ class NavierStokes : public FluidInterface {
   GhostFill ghost_fill_;
   bool pad_current_ = false;  // pad_'s interior holds s_.u (written by the projection)
   GuardScan u_scan_, p_scan_;  // the projection's scans of u^{n+1} and p (valid while pad_current_)
-  CellField rhs_;
   std::array<std::vector<double>, 3> kappa_;
   std::array<double, 3> const_force_{0, 0, 0};
   FaceField force_buf_;

@@ -32,6 +32,11 @@ AxisBc axis_bc(bool lo_dirichlet, bool hi_dirichlet) {
   return hi_dirichlet ? AxisBc::kNeumannDirichlet : AxisBc::kNeumannNeumann;
 }
 
+// row[i] *= si[i] (an AVX2 clone is picked at load time).
+__attribute__((target_clones("avx2", "default"))) void scale_row(double* row, const double* si, int nx) {
+  for (int i = 0; i < nx; ++i) row[i] *= si[i];
+}
+
 // row[i] -= coef[p] vec[p][i] si[i], one plane p at a time (each loop vectorises; an AVX2
 // clone is picked at load time).
 __attribute__((target_clones("avx2", "default"))) void correct_row(double* row, const double* si,
@@ -346,17 +351,20 @@ void PressureSolver::solve_capacitance(double* phi) {
   const bool par = use_threads(g_.n_cells());
   // 1. R = sum_a B_a(I, k_a) yhat(k_a, ., .) per plane. Planes normal to x or z take their
   // values at y index j from the y slice j; planes normal to y sum over all slices.
-  auto reduce_slice = [&](int j, const double* yh) {
+  // The division by the eigenvalues (the last step of forward_scaled) is done here, slice by
+  // slice, on rows about to be read anyway.
+  const double* sinv = precond_->scaled_inverse();  // s / lambda
+  auto reduce_slice = [&](int j, double* yh) {
+    for (int kz = 0; kz < nz; ++kz) {
+      const size_t r = (size_t(kz) * ny + j) * nx;
+      scale_row(yh + r, sinv + r, nx);
+    }
     for (CapPlane& pl : cap_planes_) {
       double* R = pl.R.data();  // column-major n_b x n_c
       const double* w = pl.back_row.data();
       if (pl.axis == 0) {  // R(ky, kz): one dot product per x row
-        for (int kz = 0; kz < nz; ++kz) {
-          const double* row = yh + (size_t(kz) * ny + j) * nx;
-          double sum = 0.0;
-          for (int i = 0; i < nx; ++i) sum += w[i] * row[i];
-          R[size_t(kz) * ny + j] = sum;
-        }
+        for (int kz = 0; kz < nz; ++kz)
+          R[size_t(kz) * ny + j] = lane_dot(w, yh + (size_t(kz) * ny + j) * nx, size_t(nx));
       } else if (pl.axis == 2) {  // R(kx, ky)
         double* out = R + size_t(j) * nx;
         std::fill(out, out + nx, 0.0);
@@ -370,7 +378,7 @@ void PressureSolver::solve_capacitance(double* phi) {
   // (Fusing these sums into the forward transform's z pass measured slower: the x-z slices
   // it hands over are strided; the backward correction below is fused, plane by plane.)
   const bool fused = precond_->uses_type4() && !opt_.capacitance_unfused;
-  precond_->forward_scaled(b_.data());
+  precond_->forward_unscaled(b_.data());
 #pragma omp parallel for schedule(static) if (par)
   for (int j = 0; j < ny; ++j) reduce_slice(j, precond_->spectrum());
   double* yh = precond_->spectrum();
@@ -408,7 +416,6 @@ void PressureSolver::solve_capacitance(double* phi) {
   }
   // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c) (plane by plane, fused into
   // the backward transform where it can be); then phi = B yhat.
-  const double* sinv = precond_->scaled_inverse();  // s / lambda
   const int np = int(cap_planes_.size());
   auto correct_plane = [&](int kz, double* spec) {
     for (int ky = 0; ky < ny; ++ky) {
@@ -500,14 +507,19 @@ void PressureSolver::apply(const double* x, double* y) const {
 }
 
 PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, const BoxBoundary& bc) {
+  const size_t n = g_.n_cells();
+#pragma omp parallel for schedule(static) if (use_threads(n))
+  for (size_t c = 0; c < n; ++c) b_[c] = -r[c];
+  return solve_negated(phi, bc);
+}
+
+PressureSolveReport PressureSolver::solve_negated(CellField& phi, const BoxBoundary& bc) {
   const bool par = use_threads(g_.n_cells());
   const auto t0 = std::chrono::steady_clock::now();
   PressureSolveReport rep;
   const size_t n = g_.n_cells();
   const double ih2 = 1.0 / (g_.h * g_.h);
   // b = -r + 2 p_b / h^2 at Dirichlet boundary cells (the inhomogeneous part of the ghost).
-#pragma omp parallel for schedule(static) if (par)
-  for (size_t c = 0; c < n; ++c) b_[c] = -r[c];
   for (int f = 0; f < 6; ++f) {
     if (dirichlet_[f].empty()) continue;
     const auto ta = tangential_axes(f / 2);

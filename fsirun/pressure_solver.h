@@ -67,6 +67,10 @@ class PressureSolver {
   // Solves L phi = r with the current Dirichlet values of bc. phi holds the warm start on entry.
   // Throws hv::ConvergenceError if PCG misses its tolerance within max_iterations.
   PressureSolveReport solve(const CellField& r, CellField& phi, const BoxBoundary& bc);
+  // The same solve with b = -r written by the caller into negated_rhs() (sized n_cells):
+  // NavierStokes' divergence pass writes it directly, which saves a pass over the cells.
+  CellField& negated_rhs() { return b_; }
+  PressureSolveReport solve_negated(CellField& phi, const BoxBoundary& bc);
   bool iterative() const { return iterative_; }
   bool capacitance() const { return capacitance_; }
   size_t capacitance_size() const { return cap_cells_.size(); }

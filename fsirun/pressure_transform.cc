@@ -175,16 +175,25 @@ void TransformPoisson::solve(const double* b, double* x) {
   backward(x);
 }
 
-void TransformPoisson::forward_scaled(const double* b) {
-  const bool par = use_threads(size_t(n_[0]) * n_[1] * n_[2]);
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
-  const size_t total = size_t(nx) * ny * nz;
+void TransformPoisson::forward_unscaled(const double* b) {
+  if (singular_) throw std::logic_error("TransformPoisson::forward_unscaled: singular operator");
+  transform_forward(b);
+}
+
+void TransformPoisson::transform_forward(const double* b) {
+  const size_t total = size_t(n_[0]) * n_[1] * n_[2];
   if (type4_) {
     type4_->execute(b, buf_);  // out of place: no copy
   } else {
     if (b != buf_) std::memcpy(buf_, b, total * sizeof(double));
     fftw_execute(static_cast<fftw_plan>(forward_));
   }
+}
+
+void TransformPoisson::forward_scaled(const double* b) {
+  const bool par = use_threads(size_t(n_[0]) * n_[1] * n_[2]);
+  const int nx = n_[0], ny = n_[1], nz = n_[2];
+  transform_forward(b);
   // Divide by the eigenvalue of each mode: xhat = bhat / lambda.
   const double s = scale_;
   const double zero_mode = buf_[0];

@@ -57,6 +57,10 @@ class TransformPoisson {
   // x = B spectrum() after backward. F and B are the unnormalised FFTW transforms (B F =
   // I / scale()), tensor products of the 1-D transforms of transform_matrix().
   void forward_scaled(const double* b);
+  // F b alone (the spectrum before the division by the eigenvalues, which the caller then
+  // does: spectrum()[m] *= scaled_inverse()[m] for every mode m gives forward_scaled's
+  // bits). Not for a singular operator (its zero mode needs forward_scaled).
+  void forward_unscaled(const double* b);
   void backward(double* x);
   double* spectrum() { return buf_; }
   const double* spectrum() const { return buf_; }
@@ -81,6 +85,7 @@ class TransformPoisson {
   bool uses_type4() const { return type4_ != nullptr; }
 
  private:
+  void transform_forward(const double* b);  // spectrum = F b
   std::array<int, 3> n_;
   std::array<AxisBc, 3> bc_;
   std::array<std::vector<double>, 3> lambda_;  // 1-D eigenvalues (2 - 2 cos theta) / h^2

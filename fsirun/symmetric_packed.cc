@@ -60,6 +60,25 @@ __attribute__((target("avx2"))) void multiply_avx2(const double* p, size_t n, co
   }
 }
 
+double lane_dot_scalar(const double* a, const double* x, size_t n) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  size_t j = 0;
+  for (; j + 4 <= n; j += 4)
+    for (int l = 0; l < 4; ++l) s[l] += a[j + l] * x[j + l];
+  for (; j < n; ++j) s[j % 4] += a[j] * x[j];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+__attribute__((target("avx2"))) double lane_dot_avx2(const double* a, const double* x, size_t n) {
+  __m256d s = _mm256_setzero_pd();
+  size_t j = 0;
+  for (; j + 4 <= n; j += 4) s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_loadu_pd(a + j), _mm256_loadu_pd(x + j)));
+  alignas(32) double sl[4];
+  _mm256_store_pd(sl, s);
+  for (; j < n; ++j) sl[j % 4] += a[j] * x[j];
+  return (sl[0] + sl[1]) + (sl[2] + sl[3]);
+}
+
 // A dynamic initializer: __builtin_cpu_init() first (its order against libgcc's own CPU
 // detection is not guaranteed).
 bool g_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
@@ -78,6 +97,10 @@ void SymmetricPacked::multiply(const double* x, double* y) const {
     multiply_avx2(p_.data(), n_, x, y);
   else
     multiply_scalar(p_.data(), n_, x, y);
+}
+
+double lane_dot(const double* a, const double* x, size_t n) {
+  return g_avx2 ? lane_dot_avx2(a, x, n) : lane_dot_scalar(a, x, n);
 }
 
 void SymmetricPacked::set_vector_path_for_tests(bool on) {

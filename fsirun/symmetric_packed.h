@@ -30,4 +30,9 @@ class SymmetricPacked {
   std::vector<double> p_;  // n (n + 1) / 2 values
 };
 
+// sum_j a[j] x[j] in four lanes l = j mod 4 (lane l's terms in increasing j), summed as
+// (l0 + l1) + (l2 + l3): AVX2 where the CPU has it, else scalar, the same bits either way (the
+// lanes SymmetricPacked::multiply uses for its row products).
+double lane_dot(const double* a, const double* x, size_t n);
+
 }  // namespace hv::fsi

@@ -2,6 +2,7 @@
 // condition, checked against an independent stencil application (PressureSolver::apply).
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "fluid_test_util.h"
@@ -97,6 +98,26 @@ TEST(FluidPressureTransform, MixedFaceSolversAreExact) {
 
 // The separable (eigenvector-sum) capacitance matrix equals the one built from k 3-D
 // transform solves: two openings on two faces (+x, +z), lower faces traction.
+// forward_unscaled then the division by the eigenvalues (what the capacitance solve does, row
+// by row) gives forward_scaled's spectrum bit for bit; a singular operator is refused.
+TEST(FluidPressureTransform, UnscaledForwardThenDivisionEqualsScaledForward) {
+  const std::array<int, 3> n = {8, 6, 10};
+  const std::array<AxisBc, 3> bc = {AxisBc::kNeumannDirichlet, AxisBc::kNeumannNeumann, AxisBc::kDirichletNeumann};
+  for (bool type4 : {true, false}) {
+    TransformPoisson a(n, 0.1, bc, false, false, type4), b(n, 0.1, bc, false, false, type4);
+    const size_t cells = size_t(n[0]) * n[1] * n[2];
+    std::vector<double> r(cells);
+    for (size_t c = 0; c < cells; ++c) r[c] = std::sin(0.37 * double(c));
+    a.forward_scaled(r.data());
+    b.forward_unscaled(r.data());
+    for (size_t c = 0; c < cells; ++c) b.spectrum()[c] *= b.scaled_inverse()[c];
+    EXPECT_EQ(std::memcmp(a.spectrum(), b.spectrum(), cells * sizeof(double)), 0) << "type4 " << type4;
+  }
+  TransformPoisson s(n, 0.1, {AxisBc::kNeumannNeumann, AxisBc::kNeumannNeumann, AxisBc::kNeumannNeumann});
+  std::vector<double> r(size_t(n[0]) * n[1] * n[2], 1.0);
+  EXPECT_THROW(s.forward_unscaled(r.data()), std::logic_error);
+}
+
 TEST(FluidPressureTransform, SeparableCapacitanceMatchesTransformBuilt) {
   std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
                                      test::traction(0), test::wall(), test::traction(0),

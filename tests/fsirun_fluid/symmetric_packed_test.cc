@@ -5,8 +5,10 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "fsirun/symmetric_packed.h"
 
@@ -50,6 +52,24 @@ TEST(SymmetricPacked, VectorPathEqualsScalarPath) {
     p.multiply(x.data(), ys.data());
     SymmetricPacked::set_vector_path_for_tests(true);
     EXPECT_EQ(std::memcmp(yv.data(), ys.data(), sizeof(double) * size_t(n)), 0) << "n = " << n;
+  }
+}
+
+TEST(SymmetricPacked, LaneDotIsADotProductWithTheSameBitsOnBothPaths) {
+  for (size_t n : {size_t(0), size_t(1), size_t(3), size_t(4), size_t(6), size_t(96), size_t(97), size_t(1001)}) {
+    std::vector<double> a(n), x(n);
+    double ref = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      a[i] = std::cos(0.7 * double(i)), x[i] = 1.0 / (1.0 + double(i));
+      ref += a[i] * x[i];
+    }
+    SymmetricPacked::set_vector_path_for_tests(true);
+    const double v = lane_dot(a.data(), x.data(), n);
+    SymmetricPacked::set_vector_path_for_tests(false);
+    const double s = lane_dot(a.data(), x.data(), n);
+    SymmetricPacked::set_vector_path_for_tests(true);
+    EXPECT_EQ(std::memcmp(&v, &s, sizeof v), 0) << n;
+    EXPECT_NEAR(v, ref, 1e-14 * (1.0 + std::abs(ref))) << n;
   }
 }
 
