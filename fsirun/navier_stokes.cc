@@ -192,19 +192,22 @@ void NavierStokes::project(double dt) {
       *q -= c * 2.0 * (lower ? p0 - pb : pb - p0);
     };
     // Each finished row is also written into the padded copy of u, which the next step's
-    // momentum pass reads (the row is in cache here; a copy of its own would read u again).
+    // momentum pass reads (stored in the same loop; a copy of its own would read u again).
     const PaddedComponent& pc = pad_.c[d];
     double* pad_base = pad_.c[d].v.data();
-    auto row_update = [&](double* q, int j, int k) {
+    // The interior loops store each new value in both (the row of u and its padded copy).
+    auto row_update = [&](double* q, double* qp, int j, int k) {
       if (d == 0) {  // u^{n+1} = u* - (dt/rho) grad phi along the row
         const double* pr = phi.data() + (size_t(k) * ny + j) * nx;
-        for (int i = 1; i < nx; ++i) q[i] -= c * (pr[i] - pr[i - 1]);
+        for (int i = 1; i < nx; ++i) qp[i] = q[i] = q[i] - c * (pr[i] - pr[i - 1]);
         if (per) {
           q[0] -= c * (pr[0] - pr[nx - 1]);
         } else {
           boundary(q, true, j, k, pr[0]);
           boundary(q + nx, false, j, k, pr[nx - 1]);
+          qp[nx] = q[nx];
         }
+        qp[0] = q[0];
         return;
       }
       const int id = d == 1 ? j : k;  // face index along d
@@ -212,7 +215,7 @@ void NavierStokes::project(double dt) {
         const double* pp =
             phi.data() + (size_t(d == 2 ? id : k) * ny + (d == 1 ? id : j)) * nx;  // cell above
         const double* pm = id == 0 ? pp + size_t(cs) * size_t(nd - 1) : pp - cs;
-        for (int i = 0; i < nx; ++i) q[i] -= c * (pp[i] - pm[i]);
+        for (int i = 0; i < nx; ++i) qp[i] = q[i] = q[i] - c * (pp[i] - pm[i]);
         return;
       }
       // A boundary row of faces (id = 0 or n_d): tangential indices (i, k) for y, (i, j) for z.
@@ -221,6 +224,7 @@ void NavierStokes::project(double dt) {
       const double* pr =
           phi.data() + (size_t(d == 2 ? cell_d : k) * ny + (d == 1 ? cell_d : j)) * nx;
       for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
+      std::memcpy(qp, q, sizeof(double) * size_t(nx));
     };
     // The run guards' scans (max |u|, finite p) ride along on the rows in cache: the x pass
     // reads every row of phi once.
@@ -228,8 +232,7 @@ void NavierStokes::project(double dt) {
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j) {
         double* q = ud + (size_t(k) * m[1] + j) * m[0];
-        row_update(q, j, k);
-        std::memcpy(pad_base + pc.at(0, j, k), q, sizeof(double) * size_t(m[0]));
+        row_update(q, pad_base + pc.at(0, j, k), j, k);
         guard_scan_row(q, size_t(m[0]), u_max, u_zero);
         if (d == 0) guard_scan_row(phi.data() + (size_t(k) * ny + j) * nx, size_t(nx), p_max, p_zero);
       }
