@@ -1,6 +1,9 @@
 #include "fsirun/deterministic_sum.h"
 #include "fsirun/viscous.h"
 
+#include <algorithm>
+#include <array>
+
 namespace hv::fsi {
 
 namespace {
@@ -169,15 +172,17 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
                              FaceField& work) {
   const bool par = use_threads(g.n_cells());
-  PlaneArgs pa;
-  pa.g = &g;
-  pa.pad = &pad;
-  pa.a = &a;
-  pa.mu_h2 = a.mu / (g.h * g.h);
-  pa.rdt = a.rho / a.dt;
-  pa.c_new = a.first_step ? 1.0 : 1.5, pa.c_old = a.first_step ? 0.0 : -0.5;
-  pa.inv_h = 1.0 / g.h, pa.inv_rdt = 1.0 / pa.rdt;
+  std::array<PlaneArgs, 3> pas;
+  int nk_max = 0;
   for (int d = 0; d < 3; ++d) {
+    PlaneArgs& pa = pas[d];
+    pa.g = &g;
+    pa.pad = &pad;
+    pa.a = &a;
+    pa.mu_h2 = a.mu / (g.h * g.h);
+    pa.rdt = a.rho / a.dt;
+    pa.c_new = a.first_step ? 1.0 : 1.5, pa.c_old = a.first_step ? 0.0 : -0.5;
+    pa.inv_h = 1.0 / g.h, pa.inv_rdt = 1.0 / pa.rdt;
     pa.d = d;
     pa.kd = kappa[d].empty() ? nullptr : kappa[d].data();
     pa.fd = f.c[d].empty() ? nullptr : f.c[d].data();
@@ -185,10 +190,16 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
     pa.fc = a.f_const[d];
     pa.hd = h_old.c[d].data();
     pa.out = work.c[d].data();
-    const int nk = pad.c[d].m[2];
-#pragma omp parallel for schedule(static) if (par)
-    for (int k = 0; k < nk; ++k) momentum_plane(pa, k);
+    nk_max = std::max(nk_max, pad.c[d].m[2]);
   }
+  // Plane k of all three components together: each component's convection reads the other
+  // two near plane k, and the damped faces read p^n there, so those planes come from cache
+  // (one pass per component read each padded component and p three times from memory). The
+  // rows are independent, so the order changes no value.
+#pragma omp parallel for schedule(static) if (par)
+  for (int k = 0; k < nk_max; ++k)
+    for (int d = 0; d < 3; ++d)
+      if (k < pad.c[d].m[2]) momentum_plane(pas[d], k);
 }
 
 }  // namespace hv::fsi
