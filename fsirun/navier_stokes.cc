@@ -226,16 +226,18 @@ void NavierStokes::project(double dt) {
       for (int i = 0; i < nx; ++i) boundary(q + i, lower, i, d == 1 ? k : j, pr[i]);
       std::memcpy(qp, q, sizeof(double) * size_t(nx));
     };
-    // The run guards' scans (max |u|, finite p) ride along on the rows in cache: the x pass
-    // reads every row of phi once.
+    // The run guards' scans (max |u|, finite p) ride along on each plane just finished (in
+    // cache): the x pass reads every plane of phi once.
+    const size_t plane = size_t(m[0]) * size_t(m[1]);
 #pragma omp parallel for schedule(static) if (par) reduction(max : u_max, p_max) reduction(+ : u_zero, p_zero)
-    for (int k = 0; k < m[2]; ++k)
+    for (int k = 0; k < m[2]; ++k) {
       for (int j = 0; j < m[1]; ++j) {
         double* q = ud + (size_t(k) * m[1] + j) * m[0];
         row_update(q, pad_base + pc.at(0, j, k), j, k);
-        guard_scan_row(q, size_t(m[0]), u_max, u_zero);
-        if (d == 0) guard_scan_row(phi.data() + (size_t(k) * ny + j) * nx, size_t(nx), p_max, p_zero);
       }
+      guard_scan_row(ud + size_t(k) * plane, plane, u_max, u_zero);
+      if (d == 0) guard_scan_row(phi.data() + size_t(k) * ny * nx, size_t(ny) * nx, p_max, p_zero);
+    }
   }
   u_scan_.max_abs = u_max, u_scan_.zero_sum = u_zero;
   p_scan_.max_abs = p_max, p_scan_.zero_sum = p_zero;
