@@ -566,14 +566,17 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     // With the convection fused into the momentum pass (FluidProperties::fuse_convection) its
     // time is in the momentum figure.
     const bool fused = t.convection * per < 0.05;
+    // The divergence of u* is taken inside the momentum pass where it can be (navier_stokes.cc).
+    const bool div_fused = t.divergence == 0.0;
     spdlog::info(
-        "fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, {} {:.1f}, {}divergence {:.1f}, "
+        "fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, {} {:.1f}, {}{}"
         "pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
-        t.steps, t.ghosts * per, fused ? "convection+viscous+damping" : "viscous+damping",
+        t.steps, t.ghosts * per,
+        std::string(fused ? "convection+viscous+damping" : "viscous+damping") + (div_fused ? "+divergence" : ""),
         t.viscous * per,
         fused ? std::string() : fmt::format("convection {:.1f}, ", t.convection * per),
-        t.divergence * per, t.pressure * per, t.projection * per, t.total() * per,
-        1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
+        div_fused ? std::string() : fmt::format("divergence {:.1f}, ", t.divergence * per), t.pressure * per,
+        t.projection * per, t.total() * per, 1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
   }
 #ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());

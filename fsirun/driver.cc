@@ -114,8 +114,12 @@ std::string timing_table(const StageTimes& t, double output_s, double total_s, s
   };
   line("ghost fill", t.ghosts);
   if (t.convection * per >= 0.05) line("convection", t.convection);  // else fused into the next
-  line(t.convection * per >= 0.05 ? "viscous+update" : "convection+viscous", t.viscous);
-  line("divergence", t.divergence);
+  const bool div_fused = t.divergence == 0.0;  // taken inside the momentum pass (navier_stokes.cc)
+  line((std::string(t.convection * per >= 0.05 ? "viscous+update" : "convection+viscous") +
+        (div_fused ? "+divergence" : ""))
+           .c_str(),
+       t.viscous);
+  if (!div_fused) line("divergence", t.divergence);
   line("pressure solve", t.pressure);
   line("projection", t.projection);
   line("output", output_s);

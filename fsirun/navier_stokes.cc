@@ -60,14 +60,27 @@ GhostRule NavierStokes::ghost_rule(int component, int axis, int side) const {
 
 // u_n = g on velocity faces, u_n = 0 on the wall part of mixed faces.
 void NavierStokes::apply_velocity_conditions(FaceField& u) const {
+  apply_velocity_conditions(u, 0, std::numeric_limits<int>::max());
+}
+
+// The DOFs of face planes k_lo..k_hi (z index): the x and y faces' rows there, the z faces if
+// their plane (0 or n_z) is in the range.
+void NavierStokes::apply_velocity_conditions(FaceField& u, int k_lo, int k_hi) const {
   for (int f = 0; f < 6; ++f) {
     const FaceKind kind = bc_.kind(f);
     if (kind != FaceKind::kVelocity && kind != FaceKind::kMixed) continue;
     const int axis = f / 2, side = f % 2;
-    const auto ta = tangential_axes(axis);
+    const auto ta = tangential_axes(axis);  // ta[1] is z for the x and y faces
+    int b0 = 0, b1 = g_.n[ta[1]];
+    if (axis == 2) {
+      const int kz = side ? g_.n[2] : 0;
+      if (kz < k_lo || kz > k_hi) continue;
+    } else {
+      b0 = std::max(b0, k_lo), b1 = int(std::min<long>(b1, long(k_hi) + 1));
+    }
     const double gval = kind == FaceKind::kVelocity ? bc_.face(f).normal_velocity : 0.0;
     const auto& cls = bc_.cell_class(f);
-    for (int b = 0; b < g_.n[ta[1]]; ++b)
+    for (int b = b0; b < b1; ++b)
       for (int a = 0; a < g_.n[ta[0]]; ++a) {
         if (kind == FaceKind::kMixed && cls[a + bc_.stride(f) * b] >= 0) continue;
         std::array<int, 3> idx{};
@@ -118,52 +131,79 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.fused_convection = fused;
   ma.convection = props_.convection;
   ma.crank_nicolson = props_.crank_nicolson;
-  viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u);
+  // Without a Helmholtz solve after the pass (Crank-Nicolson), u*'s wall conditions and its
+  // divergence (the pressure solve's right-hand side) are taken plane by plane inside the
+  // momentum pass while the planes are in cache (the values are those of separate passes).
+  struct FusedDivergence : MomentumPlaneHook {
+    NavierStokes* ns;
+    double scale;
+    void plane_done(int k, int k0) override {
+      ns->apply_velocity_conditions(ns->s_.u, k, k);
+      // Cell plane k - 1 needs face planes k - 1 and k (this chunk's).
+      if (k - 1 >= k0) ns->divergence_plane(ns->s_.u, ns->psolve_.negated_rhs(), scale, k - 1);
+    }
+    void chunk_done(int k0, int k1) override {
+      // The chunk's last cell plane needs the next chunk's first face plane (or plane 0 of a
+      // periodic z axis).
+      if (k1 - 1 < ns->g_.n[2]) ns->divergence_plane(ns->s_.u, ns->psolve_.negated_rhs(), scale, k1 - 1);
+      (void)k0;
+    }
+  };
+  FusedDivergence hook;
+  hook.ns = this;
+  hook.scale = -props_.rho / dt;  // b = -(rho/dt) div u* (project())
+  const bool fuse_div = !helmholtz_ && props_.fuse_divergence;
+  viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u, fuse_div ? &hook : nullptr);
   if (helmholtz_)  // (rho/dt - mu/2 L) u* = work, per component
     for (int d = 0; d < 3; ++d)
       helmholtz_->solve(s_.u.c[d].data(), props_.rho / dt, 0.5 * props_.mu);
-  apply_velocity_conditions(s_.u);
+  if (!fuse_div) apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);
 
-  project(dt);
+  project(dt, /*rhs_ready=*/fuse_div);
   s_.t += dt;
   ++s_.step;
   ++times_.steps;
 }
 
 void NavierStokes::divergence(const FaceField& u, CellField& div, double scale) const {
-  const bool par = use_threads(g_.n_cells());
+#pragma omp parallel for schedule(static) if (use_threads(g_.n_cells()))
+  for (int k = 0; k < g_.n[2]; ++k) divergence_plane(u, div, scale, k);
+}
+
+void NavierStokes::divergence_plane(const FaceField& u, CellField& div, double scale, int k) const {
   const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
   const double ih = 1.0 / g_.h;
   const auto m0 = g_.face_dims(0), m1 = g_.face_dims(1), m2 = g_.face_dims(2);
   const bool px = g_.periodic[0], py = g_.periodic[1], pz = g_.periodic[2];
-#pragma omp parallel for schedule(static) if (par)
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double* u0 = u.c[0].data() + (size_t(k) * m0[1] + j) * m0[0];
-      const int jp = (j + 1 == ny && py) ? 0 : j + 1;
-      const int kp = (k + 1 == nz && pz) ? 0 : k + 1;
-      const double* v0 = u.c[1].data() + (size_t(k) * m1[1] + j) * m1[0];
-      const double* v1 = u.c[1].data() + (size_t(k) * m1[1] + jp) * m1[0];
-      const double* w0 = u.c[2].data() + (size_t(k) * m2[1] + j) * m2[0];
-      const double* w1 = u.c[2].data() + (size_t(kp) * m2[1] + j) * m2[0];
-      double* out = div.data() + g_.cell_index(0, j, k);
-      for (int i = 0; i < nx - 1; ++i)
-        out[i] = ((u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
-      const int i = nx - 1;
-      const double ue = px ? u0[0] : u0[i + 1];
-      out[i] = ((ue - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
-    }
+  for (int j = 0; j < ny; ++j) {
+    const double* u0 = u.c[0].data() + (size_t(k) * m0[1] + j) * m0[0];
+    const int jp = (j + 1 == ny && py) ? 0 : j + 1;
+    const int kp = (k + 1 == nz && pz) ? 0 : k + 1;
+    const double* v0 = u.c[1].data() + (size_t(k) * m1[1] + j) * m1[0];
+    const double* v1 = u.c[1].data() + (size_t(k) * m1[1] + jp) * m1[0];
+    const double* w0 = u.c[2].data() + (size_t(k) * m2[1] + j) * m2[0];
+    const double* w1 = u.c[2].data() + (size_t(kp) * m2[1] + j) * m2[0];
+    double* out = div.data() + g_.cell_index(0, j, k);
+    for (int i = 0; i < nx - 1; ++i)
+      out[i] = ((u0[i + 1] - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
+    const int i = nx - 1;
+    const double ue = px ? u0[0] : u0[i + 1];
+    out[i] = ((ue - u0[i] + v1[i] - v0[i] + w1[i] - w0[i]) * ih) * scale;
+  }
 }
 
-void NavierStokes::project(double dt) {
+void NavierStokes::project(double dt, bool rhs_ready) {
   const bool par = use_threads(g_.n_cells());
   auto t0 = Clock::now();
   const double rdt = props_.rho / dt;
   // L phi = (rho/dt) div u*, the scaling in the same pass, written as b = -(rho/dt) div u*
-  // into the pressure solver's own buffer (x * -s is -(x * s) exactly).
-  divergence(s_.u, psolve_.negated_rhs(), -rdt);
-  times_.divergence += since(t0);
+  // into the pressure solver's own buffer (x * -s is -(x * s) exactly); rhs_ready: the
+  // momentum pass wrote it.
+  if (!rhs_ready) {
+    divergence(s_.u, psolve_.negated_rhs(), -rdt);
+    times_.divergence += since(t0);
+  }
 
   t0 = Clock::now();
   last_report_ = psolve_.solve_negated(s_.p, bc_);

@@ -42,6 +42,10 @@ struct FluidProperties {
   // Convection computed row by row inside the momentum pass (the rows stay in cache; the same
   // numbers): StageTimes::convection is then 0 and StageTimes::viscous holds both.
   bool fuse_convection = true;
+  // u*'s wall conditions and divergence taken plane by plane inside the momentum pass (the
+  // same numbers; not with Crank-Nicolson): StageTimes::divergence is then 0 and
+  // StageTimes::viscous holds it.
+  bool fuse_divergence = true;
   // Viscosity by Crank-Nicolson (PeriodicHelmholtz): no nu dt / h^2 limit. Periodic boxes
   // without damping only (refused otherwise); false = explicit AB2, limited to 1/12.
   bool crank_nicolson = false;
@@ -103,6 +107,7 @@ class NavierStokes : public FluidInterface {
   const FluidProperties& properties() const { return props_; }
   // Enforces the prescribed normal velocity on wall DOFs (call after setting an initial u).
   void apply_velocity_conditions(FaceField& u) const;
+  void apply_velocity_conditions(FaceField& u, int k_lo, int k_hi) const;  // face planes k_lo..k_hi
 
   // Diagnostics.
   // max |u| over the DOFs (cm/s); NaN if some value is NaN or infinite. Right after a step
@@ -119,9 +124,10 @@ class NavierStokes : public FluidInterface {
   const PressureSolver& pressure_solver() const { return psolve_; }
   // div = (div u) * scale, the two products rounded in that order (scale 1 is exact).
   void divergence(const FaceField& u, CellField& div, double scale = 1.0) const;
+  void divergence_plane(const FaceField& u, CellField& div, double scale, int k) const;  // cell plane k
 
  private:
-  void project(double dt);
+  void project(double dt, bool rhs_ready);
 
   MacGrid g_;
   BoxBoundary bc_;

@@ -1,6 +1,8 @@
 #include "fsirun/deterministic_sum.h"
 #include "fsirun/viscous.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 
@@ -170,7 +172,7 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
 
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
-                             FaceField& work) {
+                             FaceField& work, MomentumPlaneHook* hook) {
   const bool par = use_threads(g.n_cells());
   std::array<PlaneArgs, 3> pas;
   int nk_max = 0;
@@ -196,10 +198,25 @@ void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const Fac
   // two near plane k, and the damped faces read p^n there, so those planes come from cache
   // (one pass per component read each padded component and p three times from memory). The
   // rows are independent, so the order changes no value.
+  if (!hook) {
 #pragma omp parallel for schedule(static) if (par)
-  for (int k = 0; k < nk_max; ++k)
-    for (int d = 0; d < 3; ++d)
-      if (k < pad.c[d].m[2]) momentum_plane(pas[d], k);
+    for (int k = 0; k < nk_max; ++k)
+      for (int d = 0; d < 3; ++d)
+        if (k < pad.c[d].m[2]) momentum_plane(pas[d], k);
+    return;
+  }
+#pragma omp parallel if (par)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int k0 = int(long(nk_max) * t / nt), k1 = int(long(nk_max) * (t + 1) / nt);
+    for (int k = k0; k < k1; ++k) {
+      for (int d = 0; d < 3; ++d)
+        if (k < pad.c[d].m[2]) momentum_plane(pas[d], k);
+      hook->plane_done(k, k0);
+    }
+#pragma omp barrier
+    if (k1 > k0) hook->chunk_done(k0, k1);
+  }
 }
 
 }  // namespace hv::fsi

@@ -45,11 +45,22 @@ struct MomentumArgs {
   bool crank_nicolson = false;
 };
 
+// Work of the caller's fused into the pass (NavierStokes: the wall conditions on u* and the
+// divergence of u*, while the planes are in cache). The pass runs face planes k (z index, all
+// components) in contiguous chunks, one per thread: plane_done(k, k0) right after plane k of
+// the chunk that starts at k0, then, after every thread's chunk is done (a barrier),
+// chunk_done(k0, k1) once per chunk [k0, k1). One call per plane, none per point.
+struct MomentumPlaneHook {
+  virtual ~MomentumPlaneHook() = default;
+  virtual void plane_done(int k, int k0) = 0;
+  virtual void chunk_done(int k0, int k1) = 0;
+};
+
 // work: in -rho N^n (or 0 for Stokes; computed row by row here with fused_convection), out u*.
 // h_old: in H^{n-1}, out H^n. f: body force (empty components = 0). kappa: per component, empty =
-// no damping.
+// no damping. hook: optional (above).
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
                              const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
-                             FaceField& work);
+                             FaceField& work, MomentumPlaneHook* hook = nullptr);
 
 }  // namespace hv::fsi

@@ -12,15 +12,17 @@
 namespace hv::fsi {
 namespace {
 
-FaceField run(int threads, bool fuse_convection = true) {
+FaceField run(int threads, bool fuse_convection = true, bool fuse_divergence = true, bool periodic_z = false) {
   using namespace test;
   omp_set_num_threads(threads);
   std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
                                      traction(0), mixed({circle_opening(1.0, 0.6, 0.4, 5.0)})};
+  if (periodic_z) faces[4] = faces[5] = periodic();
   const MacGrid g = make_grid({40, 24, 40}, 0.05, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   FluidProperties fp;
   fp.fuse_convection = fuse_convection;
+  fp.fuse_divergence = fuse_divergence;
   NavierStokes ns(g, bc, fp);
   for (int s = 0; s < 8; ++s) ns.advance(2e-4);
   return ns.velocity();
@@ -49,6 +51,19 @@ TEST(FluidThreads, FusedConvectionIsBitIdenticalToItsOwnPass) {
     ASSERT_EQ(std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)),
               0)
         << "component " << d;
+}
+
+// The wall conditions and the divergence of u* taken plane by plane inside the momentum pass
+// (each thread's chunk of planes, its last plane after a barrier) give the same bits as their
+// own passes, with 1 and 2 threads, on a bounded and on a periodic z axis.
+TEST(FluidThreads, FusedDivergenceIsBitIdenticalToItsOwnPass) {
+  for (int threads : {1, 2})
+    for (bool periodic_z : {false, true}) {
+      const FaceField fused = run(threads, true, true, periodic_z), apart = run(threads, true, false, periodic_z);
+      for (int d = 0; d < 3; ++d)
+        ASSERT_EQ(std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)), 0)
+            << "component " << d << ", " << threads << " threads, periodic z " << periodic_z;
+    }
 }
 
 // The projection also writes u^{n+1} into the padded copy the next momentum pass reads; a
