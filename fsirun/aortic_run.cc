@@ -572,11 +572,13 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         "fluid stages (ns per cell-step, {} steps): ghosts {:.1f}, {} {:.1f}, {}{}"
         "pressure {:.1f}, projection {:.1f}, fluid total {:.1f}; whole step {:.1f}",
         t.steps, t.ghosts * per,
-        std::string(fused ? "convection+viscous+damping" : "viscous+damping") + (div_fused ? "+divergence" : ""),
+        std::string(fused ? "convection+viscous+damping" : "viscous+damping") +
+            (div_fused ? "+divergence" : ""),
         t.viscous * per,
         fused ? std::string() : fmt::format("convection {:.1f}, ", t.convection * per),
-        div_fused ? std::string() : fmt::format("divergence {:.1f}, ", t.divergence * per), t.pressure * per,
-        t.projection * per, t.total() * per, 1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
+        div_fused ? std::string() : fmt::format("divergence {:.1f}, ", t.divergence * per),
+        t.pressure * per, t.projection * per, t.total() * per,
+        1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
   }
 #ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());

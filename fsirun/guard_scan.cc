@@ -22,8 +22,9 @@ void scan_scalar(const double* a, size_t n, double& max_abs, double& zero_sum) {
   max_abs = m, zero_sum = z;
 }
 
-__attribute__((target("avx2"), always_inline)) inline void scan4(__m256d& m, __m256d& z, const double* p,
-                                                                __m256d sign, __m256d zero) {
+__attribute__((target("avx2"), always_inline)) inline void scan4(__m256d& m, __m256d& z,
+                                                                 const double* p, __m256d sign,
+                                                                 __m256d zero) {
   const __m256d x = _mm256_loadu_pd(p);
   m = _mm256_max_pd(_mm256_andnot_pd(sign, x), m);  // the second operand where x is NaN
   z = _mm256_add_pd(z, _mm256_mul_pd(x, zero));
@@ -33,7 +34,8 @@ __attribute__((target("avx2"))) void scan_avx2(const double* a, size_t n, double
                                                double& zero_sum) {
   const __m256d sign = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd();
   // Four independent max and sum chains (one chain is bound by the max's latency).
-  __m256d m0 = _mm256_set1_pd(max_abs), m1 = m0, m2 = m0, m3 = m0, z0 = zero, z1 = zero, z2 = zero, z3 = zero;
+  __m256d m0 = _mm256_set1_pd(max_abs), m1 = m0, m2 = m0, m3 = m0, z0 = zero, z1 = zero, z2 = zero,
+          z3 = zero;
   size_t i = 0;
   for (; i + 16 <= n; i += 16) {
     scan4(m0, z0, a + i, sign, zero);

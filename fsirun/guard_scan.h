@@ -9,8 +9,8 @@
 namespace hv::fsi {
 
 struct GuardScan {
-  double max_abs = 0.0;  // max |a[i]| over the finite values seen
-  double zero_sum = 0.0; // sum a[i] * 0: 0 exactly when every a[i] is finite, else NaN
+  double max_abs = 0.0;   // max |a[i]| over the finite values seen
+  double zero_sum = 0.0;  // sum a[i] * 0: 0 exactly when every a[i] is finite, else NaN
 
   // max |a[i]|, or NaN when some value seen is NaN or infinite.
   double max_abs_or_nan() const {

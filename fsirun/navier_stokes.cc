@@ -145,7 +145,8 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
     void chunk_done(int k0, int k1) override {
       // The chunk's last cell plane needs the next chunk's first face plane (or plane 0 of a
       // periodic z axis).
-      if (k1 - 1 < ns->g_.n[2]) ns->divergence_plane(ns->s_.u, ns->psolve_.negated_rhs(), scale, k1 - 1);
+      if (k1 - 1 < ns->g_.n[2])
+        ns->divergence_plane(ns->s_.u, ns->psolve_.negated_rhs(), scale, k1 - 1);
       (void)k0;
     }
   };
@@ -153,7 +154,8 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   hook.ns = this;
   hook.scale = -props_.rho / dt;  // b = -(rho/dt) div u* (project())
   const bool fuse_div = !helmholtz_ && props_.fuse_divergence;
-  viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u, fuse_div ? &hook : nullptr);
+  viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u,
+                          fuse_div ? &hook : nullptr);
   if (helmholtz_)  // (rho/dt - mu/2 L) u* = work, per component
     for (int d = 0; d < 3; ++d)
       helmholtz_->solve(s_.u.c[d].data(), props_.rho / dt, 0.5 * props_.mu);

@@ -124,7 +124,8 @@ class NavierStokes : public FluidInterface {
   const PressureSolver& pressure_solver() const { return psolve_; }
   // div = (div u) * scale, the two products rounded in that order (scale 1 is exact).
   void divergence(const FaceField& u, CellField& div, double scale = 1.0) const;
-  void divergence_plane(const FaceField& u, CellField& div, double scale, int k) const;  // cell plane k
+  void divergence_plane(const FaceField& u, CellField& div, double scale,
+                        int k) const;  // cell plane k
 
  private:
   void project(double dt, bool rhs_ready);

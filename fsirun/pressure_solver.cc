@@ -33,15 +33,17 @@ AxisBc axis_bc(bool lo_dirichlet, bool hi_dirichlet) {
 }
 
 // row[i] *= si[i] (an AVX2 clone is picked at load time).
-__attribute__((target_clones("avx2", "default"))) void scale_row(double* row, const double* si, int nx) {
+__attribute__((target_clones("avx2", "default"))) void scale_row(double* row, const double* si,
+                                                                 int nx) {
   for (int i = 0; i < nx; ++i) row[i] *= si[i];
 }
 
 // row[i] -= coef[p] vec[p][i] si[i], one plane p at a time (each loop vectorises; an AVX2
 // clone is picked at load time).
 __attribute__((target_clones("avx2", "default"))) void correct_row(double* row, const double* si,
-                                                                  const double* const* vec,
-                                                                  const double* coef, int np, int nx) {
+                                                                   const double* const* vec,
+                                                                   const double* coef, int np,
+                                                                   int nx) {
   if (np == 2) {  // two openings (the aortic case): one pass, the same operations per value
     const double c0 = coef[0], c1 = coef[1];
     const double *v0 = vec[0], *v1 = vec[1];
@@ -64,8 +66,8 @@ __attribute__((target_clones("avx2", "default"))) void correct_row(double* row, 
 // clone), zero B(q, j) skipped (adding 0 * A(i, q) to a sum started at +0 changes nothing).
 // The axpy over the column vectorises; an AVX2 clone is picked at load time.
 __attribute__((target_clones("avx2", "default"))) void small_gemm(const double* a, int m, int k,
-                                                                 const double* b, long bq, long bj,
-                                                                 int n, double* c) {
+                                                                  const double* b, long bq, long bj,
+                                                                  int n, double* c) {
   for (int j = 0; j < n; ++j) {
     double* cj = c + size_t(j) * size_t(m);
     std::fill(cj, cj + m, 0.0);
@@ -188,7 +190,8 @@ void PressureSolver::build_capacitance() {
     // Kept as C^{-1} (its packed lower triangle): one symmetric product per step reads half
     // of what the two triangular solves with the Cholesky factor read.
     const Eigen::LLT<Eigen::MatrixXd> llt(C);
-    if (llt.info() != Eigen::Success) throw hv::ConvergenceError("capacitance matrix is not positive definite");
+    if (llt.info() != Eigen::Success)
+      throw hv::ConvergenceError("capacitance matrix is not positive definite");
     cap_inv_ = SymmetricPacked(llt.solve(Eigen::MatrixXd::Identity(long(k), long(k))));
   }
   cap_z_.resize(long(k));
@@ -408,7 +411,8 @@ void PressureSolver::solve_capacitance(double* phi) {
   // 4. Zhat = F_b Z F_c^T per plane (Z: z on the plane's cells).
   for (CapPlane& pl : cap_planes_) {
     pl.Z.setZero();
-    for (size_t t = 0; t < pl.rows.size(); ++t) pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_z_[long(pl.rows[t])];
+    for (size_t t = 0; t < pl.rows.size(); ++t)
+      pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_z_[long(pl.rows[t])];
     const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
     double* T = cap_work_.data();  // T = F_b Z: n_b x m_c
     small_gemm(pl.Fb.data(), nb, pl.mb, pl.Z.data(), 1, pl.mb, pl.mc, T);
@@ -450,8 +454,8 @@ void PressureSolver::solve_capacitance(double* phi) {
 
 std::string PressureSolver::description() const {
   if (capacitance_)
-    return "transform + capacitance matrix (" + std::to_string(cap_cells_.size()) + " opening cells, setup " +
-           std::to_string(setup_seconds_) + " s)";
+    return "transform + capacitance matrix (" + std::to_string(cap_cells_.size()) +
+           " opening cells, setup " + std::to_string(setup_seconds_) + " s)";
   return iterative_ ? "transform-preconditioned CG" : "direct transform";
 }
 

@@ -10,13 +10,13 @@
 //       y = A0^{-1} b,  z = C^{-1} P^T y,  phi = A0^{-1} (b - P z),  C = D^{-1} + P^T A0^{-1} P,
 //     exact (round-off); C (k x k, SPD) is built once (separable eigenvector sums) and
 //     inverted through its Cholesky factor; C^{-1} is kept as a packed symmetric triangle
-//     (one pass over it per step: 1,436 opening cells and 8 MB on the coarse grid). Per step one forward and one backward 3-D transform: with
-//     A0^{-1} = s B Lambda^{-1} F and yhat = s Lambda^{-1} F b, the opening values
-//     P^T y = (B yhat) on the opening's plane are a sum along the normal axis and a 2-D
-//     backward transform (dense, over the openings' bounding box), and the correction
-//     A0^{-1} P z = s B Lambda^{-1} (F_a e_I) (x) (F_b Z F_c^T) is added in the spectrum, so
-//     phi = B (yhat - s Lambda^{-1} F P z) needs no second solve. With the type-IV transform
-//     the spectral correction runs inside the backward transform's first pass.
+//     (one pass over it per step: 1,436 opening cells and 8 MB on the coarse grid). Per step one
+//     forward and one backward 3-D transform: with A0^{-1} = s B Lambda^{-1} F and yhat = s
+//     Lambda^{-1} F b, the opening values P^T y = (B yhat) on the opening's plane are a sum along
+//     the normal axis and a 2-D backward transform (dense, over the openings' bounding box), and
+//     the correction A0^{-1} P z = s B Lambda^{-1} (F_a e_I) (x) (F_b Z F_c^T) is added in the
+//     spectrum, so phi = B (yhat - s Lambda^{-1} F P z) needs no second solve. With the type-IV
+//     transform the spectral correction runs inside the backward transform's first pass.
 //   kPcg: conjugate gradients on A preconditioned by the transform solve with each mixed face
 //     treated as a whole wall (zero mode regularised) or a whole traction face; M^{-1} A =
 //     I + low rank, warm started from the previous phi.
@@ -87,8 +87,8 @@ class PressureSolver {
   bool capacitance_ = false;
   double setup_seconds_ = 0.0;
   std::vector<size_t> cap_cells_;  // the k opening cells (P)
-  SymmetricPacked cap_inv_;          // C^{-1}
-  Eigen::VectorXd cap_rhs_, cap_z_;  // P^T y and z = C^{-1} P^T y
+  SymmetricPacked cap_inv_;        // C^{-1}
+  Eigen::VectorXd cap_rhs_, cap_z_;                   // P^T y and z = C^{-1} P^T y
   std::map<int, std::vector<size_t>> cap_face_rows_;  // their rows in cap_cells_
   // One mixed face's plane (normal axis a at index I, tangential axes b < c) with the dense
   // 1-D transforms the spectral correction needs, restricted to the openings' bounding box

@@ -36,7 +36,8 @@ void multiply_scalar(const double* p, size_t n, const double* x, double* y) {
   }
 }
 
-__attribute__((target("avx2"))) void multiply_avx2(const double* p, size_t n, const double* x, double* y) {
+__attribute__((target("avx2"))) void multiply_avx2(const double* p, size_t n, const double* x,
+                                                   double* y) {
   for (size_t i = 0; i < n; ++i) y[i] = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const double* a = p + i * (i + 1) / 2;
@@ -72,7 +73,8 @@ double lane_dot_scalar(const double* a, const double* x, size_t n) {
 __attribute__((target("avx2"))) double lane_dot_avx2(const double* a, const double* x, size_t n) {
   __m256d s = _mm256_setzero_pd();
   size_t j = 0;
-  for (; j + 4 <= n; j += 4) s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_loadu_pd(a + j), _mm256_loadu_pd(x + j)));
+  for (; j + 4 <= n; j += 4)
+    s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_loadu_pd(a + j), _mm256_loadu_pd(x + j)));
   alignas(32) double sl[4];
   _mm256_store_pd(sl, s);
   for (; j < n; ++j) sl[j % 4] += a[j] * x[j];

@@ -1,10 +1,11 @@
-#include "fsirun/deterministic_sum.h"
 #include "fsirun/viscous.h"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
+
+#include "fsirun/deterministic_sum.h"
 
 namespace hv::fsi {
 
@@ -171,8 +172,8 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
 }  // namespace
 
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
-                             const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
-                             FaceField& work, MomentumPlaneHook* hook) {
+                             const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a,
+                             FaceField& h_old, FaceField& work, MomentumPlaneHook* hook) {
   const bool par = use_threads(g.n_cells());
   std::array<PlaneArgs, 3> pas;
   int nk_max = 0;

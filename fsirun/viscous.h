@@ -60,7 +60,7 @@ struct MomentumPlaneHook {
 // h_old: in H^{n-1}, out H^n. f: body force (empty components = 0). kappa: per component, empty =
 // no damping. hook: optional (above).
 void viscous_ab2_and_damping(const MacGrid& g, const PaddedField& pad, const FaceField& f,
-                             const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a, FaceField& h_old,
-                             FaceField& work, MomentumPlaneHook* hook = nullptr);
+                             const std::array<std::vector<double>, 3>& kappa, const MomentumArgs& a,
+                             FaceField& h_old, FaceField& work, MomentumPlaneHook* hook = nullptr);
 
 }  // namespace hv::fsi

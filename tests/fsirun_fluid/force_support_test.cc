@@ -21,7 +21,8 @@ bool same_bits(const FaceField& a, const FaceField& b) {
 TEST(FluidForceSupport, NarrowSupportGivesTheSameStep) {
   using namespace test;
   const auto open_x = circle_opening(0.45, 0.6, 0.22, 50.0);
-  const std::array<FaceCondition, 6> faces = {traction(0), mixed({open_x}), wall(), wall(), traction(0), wall()};
+  const std::array<FaceCondition, 6> faces = {traction(0), mixed({open_x}), wall(),
+                                              wall(),      traction(0),     wall()};
   const MacGrid g = make_grid({12, 9, 14}, 0.1, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   FaceField f;
@@ -31,7 +32,8 @@ TEST(FluidForceSupport, NarrowSupportGivesTheSameStep) {
     const auto m = g.face_dims(d);
     const size_t plane = size_t(m[0]) * size_t(m[1]);
     for (int k = k_lo; k <= k_hi; ++k)
-      for (size_t i = 0; i < plane; ++i) f.c[d][size_t(k) * plane + i] = 100.0 * std::sin(0.3 * double(i + k + d));
+      for (size_t i = 0; i < plane; ++i)
+        f.c[d][size_t(k) * plane + i] = 100.0 * std::sin(0.3 * double(i + k + d));
   }
   FaceField narrow = f, wrong = f;
   narrow.support_z_lo = k_lo, narrow.support_z_hi = k_hi;
@@ -52,8 +54,9 @@ TEST(FluidForceSupport, NarrowSupportGivesTheSameStep) {
 }
 
 TEST(FluidForceSupport, ResizeAndFillResetTheSupport) {
-  const MacGrid g = test::make_grid({4, 4, 4}, 0.1, {0, 0, 0}, {test::periodic(), test::periodic(), test::periodic(),
-                                                                  test::periodic(), test::periodic(), test::periodic()});
+  const MacGrid g = test::make_grid({4, 4, 4}, 0.1, {0, 0, 0},
+                                    {test::periodic(), test::periodic(), test::periodic(),
+                                     test::periodic(), test::periodic(), test::periodic()});
   FaceField f;
   f.support_z_lo = 2, f.support_z_hi = 1;
   f.resize(g);

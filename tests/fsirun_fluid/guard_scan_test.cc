@@ -2,6 +2,8 @@
 // infinities caught anywhere (in the four-lane blocks and in the tail), the AVX2 and scalar
 // rows alike; and NavierStokes' per-step values (taken inside the projection) equal a full
 // scan of the fields after the step.
+#include "fsirun/guard_scan.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,13 +11,13 @@
 #include <vector>
 
 #include "fluid_test_util.h"
-#include "fsirun/guard_scan.h"
 
 namespace hv::fsi {
 namespace {
 
 TEST(GuardScan, MaxAbsAndFiniteness) {
-  for (size_t n : {size_t(0), size_t(1), size_t(3), size_t(4), size_t(7), size_t(97), size_t(100000)}) {
+  for (size_t n :
+       {size_t(0), size_t(1), size_t(3), size_t(4), size_t(7), size_t(97), size_t(100000)}) {
     std::vector<double> a(n);
     double ref = 0.0;
     for (size_t i = 0; i < n; ++i) {
@@ -27,8 +29,9 @@ TEST(GuardScan, MaxAbsAndFiniteness) {
     EXPECT_TRUE(s.finite()) << n;
     for (size_t at : {size_t(0), n / 2, n > 0 ? n - 1 : 0}) {
       if (n == 0) break;
-      for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                         -std::numeric_limits<double>::infinity()}) {
+      for (double bad :
+           {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+            -std::numeric_limits<double>::infinity()}) {
         std::vector<double> b = a;
         b[at] = bad;
         const GuardScan t = guard_scan(b.data(), n);
@@ -51,7 +54,8 @@ TEST(GuardScan, RowsAccumulate) {
 TEST(GuardScan, StepValuesEqualAFullScan) {
   using namespace test;
   const auto open_x = circle_opening(0.45, 0.35, 0.22, 50.0);
-  const std::array<FaceCondition, 6> faces = {traction(0), mixed({open_x}), traction(0), wall(), traction(0), wall()};
+  const std::array<FaceCondition, 6> faces = {traction(0), mixed({open_x}), traction(0),
+                                              wall(),      traction(0),     wall()};
   const MacGrid g = make_grid({16, 9, 9}, 0.1, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   NavierStokes ns(g, bc, FluidProperties{});
@@ -60,7 +64,8 @@ TEST(GuardScan, StepValuesEqualAFullScan) {
   for (int s = 0; s < 3; ++s) {
     ns.advance(0.01);
     double full = 0.0;
-    for (const auto& c : ns.velocity().c) full = std::max(full, guard_scan(c.data(), c.size()).max_abs_or_nan());
+    for (const auto& c : ns.velocity().c)
+      full = std::max(full, guard_scan(c.data(), c.size()).max_abs_or_nan());
     EXPECT_EQ(ns.max_velocity(), full);
     EXPECT_GT(full, 0.0);
     EXPECT_TRUE(ns.pressure_finite());

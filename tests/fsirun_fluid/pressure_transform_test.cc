@@ -1,5 +1,7 @@
 // The transform solve inverts the 7-point operator exactly (to round-off) for every per-axis
 // condition, checked against an independent stencil application (PressureSolver::apply).
+#include "fsirun/pressure_transform.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -8,7 +10,6 @@
 #include "fluid_test_util.h"
 #include "fsirun/deterministic_sum.h"
 #include "fsirun/pressure_solver.h"
-#include "fsirun/pressure_transform.h"
 
 namespace hv::fsi {
 namespace {
@@ -102,7 +103,8 @@ TEST(FluidPressureTransform, MixedFaceSolversAreExact) {
 // by row) gives forward_scaled's spectrum bit for bit; a singular operator is refused.
 TEST(FluidPressureTransform, UnscaledForwardThenDivisionEqualsScaledForward) {
   const std::array<int, 3> n = {8, 6, 10};
-  const std::array<AxisBc, 3> bc = {AxisBc::kNeumannDirichlet, AxisBc::kNeumannNeumann, AxisBc::kDirichletNeumann};
+  const std::array<AxisBc, 3> bc = {AxisBc::kNeumannDirichlet, AxisBc::kNeumannNeumann,
+                                    AxisBc::kDirichletNeumann};
   for (bool type4 : {true, false}) {
     TransformPoisson a(n, 0.1, bc, false, false, type4), b(n, 0.1, bc, false, false, type4);
     const size_t cells = size_t(n[0]) * n[1] * n[2];
@@ -111,9 +113,11 @@ TEST(FluidPressureTransform, UnscaledForwardThenDivisionEqualsScaledForward) {
     a.forward_scaled(r.data());
     b.forward_unscaled(r.data());
     for (size_t c = 0; c < cells; ++c) b.spectrum()[c] *= b.scaled_inverse()[c];
-    EXPECT_EQ(std::memcmp(a.spectrum(), b.spectrum(), cells * sizeof(double)), 0) << "type4 " << type4;
+    EXPECT_EQ(std::memcmp(a.spectrum(), b.spectrum(), cells * sizeof(double)), 0)
+        << "type4 " << type4;
   }
-  TransformPoisson s(n, 0.1, {AxisBc::kNeumannNeumann, AxisBc::kNeumannNeumann, AxisBc::kNeumannNeumann});
+  TransformPoisson s(n, 0.1,
+                     {AxisBc::kNeumannNeumann, AxisBc::kNeumannNeumann, AxisBc::kNeumannNeumann});
   std::vector<double> r(size_t(n[0]) * n[1] * n[2], 1.0);
   EXPECT_THROW(s.forward_unscaled(r.data()), std::logic_error);
 }

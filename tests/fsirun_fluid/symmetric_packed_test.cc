@@ -1,16 +1,15 @@
 // SymmetricPacked (the capacitance solve's C^{-1}): y = A x from the packed lower triangle
 // equals the dense product to round-off, for sizes around the four-lane blocks, and the AVX2
 // and scalar paths give the same bits.
+#include "fsirun/symmetric_packed.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
-
-#include "fsirun/symmetric_packed.h"
 
 namespace hv::fsi {
 namespace {
@@ -56,7 +55,8 @@ TEST(SymmetricPacked, VectorPathEqualsScalarPath) {
 }
 
 TEST(SymmetricPacked, LaneDotIsADotProductWithTheSameBitsOnBothPaths) {
-  for (size_t n : {size_t(0), size_t(1), size_t(3), size_t(4), size_t(6), size_t(96), size_t(97), size_t(1001)}) {
+  for (size_t n : {size_t(0), size_t(1), size_t(3), size_t(4), size_t(6), size_t(96), size_t(97),
+                   size_t(1001)}) {
     std::vector<double> a(n), x(n);
     double ref = 0.0;
     for (size_t i = 0; i < n; ++i) {

@@ -12,7 +12,8 @@
 namespace hv::fsi {
 namespace {
 
-FaceField run(int threads, bool fuse_convection = true, bool fuse_divergence = true, bool periodic_z = false) {
+FaceField run(int threads, bool fuse_convection = true, bool fuse_divergence = true,
+              bool periodic_z = false) {
   using namespace test;
   omp_set_num_threads(threads);
   std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
@@ -59,9 +60,12 @@ TEST(FluidThreads, FusedConvectionIsBitIdenticalToItsOwnPass) {
 TEST(FluidThreads, FusedDivergenceIsBitIdenticalToItsOwnPass) {
   for (int threads : {1, 2})
     for (bool periodic_z : {false, true}) {
-      const FaceField fused = run(threads, true, true, periodic_z), apart = run(threads, true, false, periodic_z);
+      const FaceField fused = run(threads, true, true, periodic_z),
+                      apart = run(threads, true, false, periodic_z);
       for (int d = 0; d < 3; ++d)
-        ASSERT_EQ(std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)), 0)
+        ASSERT_EQ(
+            std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)),
+            0)
             << "component " << d << ", " << threads << " threads, periodic z " << periodic_z;
     }
 }

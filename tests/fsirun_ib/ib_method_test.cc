@@ -152,7 +152,8 @@ class SupportCheckingFluid : public DampedFluid {
         }
       }
     }
-    support_planes = std::max(support_planes, std::min(f.support_z_hi, grid().n[2]) - f.support_z_lo + 1);
+    support_planes =
+        std::max(support_planes, std::min(f.support_z_hi, grid().n[2]) - f.support_z_lo + 1);
     DampedFluid::advance(f, dt);
   }
   long outside_violations = 0;

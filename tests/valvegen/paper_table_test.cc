@@ -23,9 +23,12 @@ TEST(ValvegenPaperTable, RestLengthsMatchCommitTitlesAtN384) {
     const DesignResult d = solve_design(c);
     const DesignSummary& s = d.summary;
     const double by_cm = std::abs(s.free_edge_rest_cm - pc.title_free_edge_cm);
-    const double by_d = pc.title_free_edge_d > 0 ? std::abs(s.free_edge_rest_cm - 2.5 * pc.title_free_edge_d) : by_cm;
-    EXPECT_LE(std::min(by_cm, by_d), 0.05) << pc.name << ": " << s.free_edge_rest_cm << " cm against the title's "
-                                           << pc.title_free_edge_cm << " cm / " << pc.title_free_edge_d << "d";
+    const double by_d = pc.title_free_edge_d > 0
+                            ? std::abs(s.free_edge_rest_cm - 2.5 * pc.title_free_edge_d)
+                            : by_cm;
+    EXPECT_LE(std::min(by_cm, by_d), 0.05)
+        << pc.name << ": " << s.free_edge_rest_cm << " cm against the title's "
+        << pc.title_free_edge_cm << " cm / " << pc.title_free_edge_d << "d";
     EXPECT_NEAR(s.radial_height_rest_cm, pc.title_radial_height_cm, 0.05) << pc.name;
     char buf[256];
     std::snprintf(buf, sizeof buf, "| %-26s | %.4f | %.4f | %.4f | %5.2f / %4.2f | %+.3f / %+.3f | %.1f s |",
