@@ -110,16 +110,21 @@ TEST(IBMethod, MidpointRuleAdvectsWithAUniformFlowExactly) {
   for (size_t k = 0; k < X0.size(); ++k) EXPECT_LT((ib.positions()[k] - (X0[k] + 100 * dt * V)).norm(), 1e-12);
 }
 
-TEST(IBMethod, SpringPairRelaxesToRestLengthAndConservesMomentum) {
-  const MacGrid g = periodic_box(16);
-  DampedFluid fluid(g, 50.0);
-  IBMethod ib(g, ghost_rules_of(fluid));
+// Two markers joined by a linear spring of stiffness 20 dyn/cm and rest length 0.15 cm.
+void add_spring_pair(IBMethod& ib, const Vec3& a, const Vec3& b) {
   hv::Structure s;
-  s.vertices = {Vec3(0.40, 0.5, 0.5), Vec3(0.65, 0.52, 0.5)};
+  s.vertices = {a, b};
   s.springs = {{0, 1, 20.0, 0.15, 0, {}, ""}};
   StructureOptions opt;
   opt.name = "pair";
   ib.add_structure(s, opt);
+}
+
+TEST(IBMethod, SpringPairRelaxesToRestLengthAndConservesMomentum) {
+  const MacGrid g = periodic_box(16);
+  DampedFluid fluid(g, 50.0);
+  IBMethod ib(g, ghost_rules_of(fluid));
+  add_spring_pair(ib, Vec3(0.40, 0.5, 0.5), Vec3(0.65, 0.52, 0.5));
   const Vec3 c0 = 0.5 * (ib.positions()[0] + ib.positions()[1]);
   for (int n = 0; n < 1500; ++n) ib.step(fluid, 0.005);
   const double L = (ib.positions()[1] - ib.positions()[0]).norm();
@@ -167,12 +172,7 @@ TEST(IBMethod, SpreadForceIsZeroOutsideItsSupport) {
   g.periodic[2] = false;
   SupportCheckingFluid fluid(g, 50.0);
   IBMethod ib(g, ghost_rules_of(fluid));
-  hv::Structure s;
-  s.vertices = {Vec3(0.40, 0.5, 1.30), Vec3(0.65, 0.52, 1.36)};
-  s.springs = {{0, 1, 20.0, 0.15, 0, {}, ""}};
-  StructureOptions opt;
-  opt.name = "pair";
-  ib.add_structure(s, opt);
+  add_spring_pair(ib, Vec3(0.40, 0.5, 1.30), Vec3(0.65, 0.52, 1.36));
   for (int n = 0; n < 20; ++n) ib.step(fluid, 0.005);
   EXPECT_EQ(fluid.outside_violations, 0);
   EXPECT_TRUE(fluid.nonzero_inside);
