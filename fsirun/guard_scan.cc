@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fsirun/cpu_features.h"
 #include "fsirun/deterministic_sum.h"
 
 namespace hv::fsi {
@@ -55,9 +56,7 @@ __attribute__((target("avx2"))) void scan_avx2(const double* a, size_t n, double
   max_abs = mm, zero_sum = zz;
 }
 
-// A dynamic initializer: __builtin_cpu_init() first (its order against libgcc's own CPU
-// detection is not guaranteed).
-const bool g_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+const bool g_avx2 = cpu_has_avx2();
 
 }  // namespace
 

@@ -142,12 +142,11 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
       // Cell plane k - 1 needs face planes k - 1 and k (this chunk's).
       if (k - 1 >= k0) ns->divergence_plane(ns->s_.u, ns->psolve_.negated_rhs(), scale, k - 1);
     }
-    void chunk_done(int k0, int k1) override {
+    void chunk_done(int /*k0*/, int k1) override {
       // The chunk's last cell plane needs the next chunk's first face plane (or plane 0 of a
       // periodic z axis).
       if (k1 - 1 < ns->g_.n[2])
         ns->divergence_plane(ns->s_.u, ns->psolve_.negated_rhs(), scale, k1 - 1);
-      (void)k0;
     }
   };
   FusedDivergence hook;

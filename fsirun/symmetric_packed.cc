@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "fsirun/cpu_features.h"
+
 namespace hv::fsi {
 
 namespace {
@@ -81,9 +83,7 @@ __attribute__((target("avx2"))) double lane_dot_avx2(const double* a, const doub
   return (sl[0] + sl[1]) + (sl[2] + sl[3]);
 }
 
-// A dynamic initializer: __builtin_cpu_init() first (its order against libgcc's own CPU
-// detection is not guaranteed).
-bool g_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+bool g_avx2 = cpu_has_avx2();
 
 }  // namespace
 
@@ -106,7 +106,7 @@ double lane_dot(const double* a, const double* x, size_t n) {
 }
 
 void SymmetricPacked::set_vector_path_for_tests(bool on) {
-  g_avx2 = on && __builtin_cpu_supports("avx2");
+  g_avx2 = on && cpu_has_avx2();
 }
 
 }  // namespace hv::fsi

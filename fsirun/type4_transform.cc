@@ -9,6 +9,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "fsirun/cpu_features.h"
 #include "fsirun/deterministic_sum.h"
 
 namespace hv::fsi {
@@ -180,14 +181,12 @@ Type4Transform3D::~Type4Transform3D() {
 }
 
 namespace {
-// A dynamic initializer: __builtin_cpu_init() first, since the order against libgcc's own
-// CPU-detection constructor is not guaranteed here.
-bool g_vector_path = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+bool g_vector_path = cpu_has_avx2();
 }  // namespace
 
 bool Type4Transform3D::vector_path() { return g_vector_path; }
 void Type4Transform3D::set_vector_path_for_tests(bool on) {
-  g_vector_path = on && __builtin_cpu_supports("avx2");
+  g_vector_path = on && cpu_has_avx2();
 }
 
 // The x rows, then the y lines, of one z plane (nx * ny doubles, x fastest), read from in
