@@ -105,8 +105,6 @@ double lane_dot(const double* a, const double* x, size_t n) {
   return g_avx2 ? lane_dot_avx2(a, x, n) : lane_dot_scalar(a, x, n);
 }
 
-void SymmetricPacked::set_vector_path_for_tests(bool on) {
-  g_avx2 = on && cpu_has_avx2();
-}
+void SymmetricPacked::set_vector_path_for_tests(bool on) { g_avx2 = on && cpu_has_avx2(); }
 
 }  // namespace hv::fsi

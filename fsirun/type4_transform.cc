@@ -185,9 +185,7 @@ bool g_vector_path = cpu_has_avx2();
 }  // namespace
 
 bool Type4Transform3D::vector_path() { return g_vector_path; }
-void Type4Transform3D::set_vector_path_for_tests(bool on) {
-  g_vector_path = on && cpu_has_avx2();
-}
+void Type4Transform3D::set_vector_path_for_tests(bool on) { g_vector_path = on && cpu_has_avx2(); }
 
 // The x rows, then the y lines, of one z plane (nx * ny doubles, x fastest), read from in
 // and written to out (which may be in).
