@@ -36,8 +36,23 @@ target_link_libraries(fsirun PRIVATE hv_fsirun CLI11::CLI11)
 # faces' select (two divisions, one kept) becomes a vector blend; without it GCC keeps that
 # row loop scalar. The values are unchanged (IEEE operations round the same; nothing reads
 # floating-point exception flags).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/convection.cc ${CMAKE_CURRENT_SOURCE_DIR}/ib/spread_interpolate.cc
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/convection.cc
                             ${CMAKE_CURRENT_SOURCE_DIR}/type4_transform.cc ${CMAKE_CURRENT_SOURCE_DIR}/symmetric_packed.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# ib/spread_interpolate.cc, -fno-math-errno: the IB_5 stencils' square roots become vsqrtpd
+# (with errno GCC keeps each one scalar, with a test and a libm call for a negative
+# argument); a square root rounds the same either way, and nothing reads errno.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ib/spread_interpolate.cc
+                            PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/viscous.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
+
+# CGAL::CGAL (linked PUBLIC for fsirun/aortic/side_of_mesh_mask.cc, the one file that includes
+# CGAL) adds -frounding-math to every source of hv_fsirun. It is for CGAL's interval
+# arithmetic, which switches the rounding mode; nothing else here does. With it GCC keeps the
+# square roots scalar (the IB_5 stencils: 8 vsqrtsd where one vsqrtpd does) and folds no
+# inexact constant. The other sources are built with -fno-rounding-math: in the default
+# rounding mode every operation rounds the same, so the numbers are unchanged.
+set(hv_fsirun_default_rounding ${HV_FSIRUN_SOURCES})
+list(FILTER hv_fsirun_default_rounding EXCLUDE REGEX ".*/fsirun/aortic/side_of_mesh_mask\\.cc$")
+set_property(SOURCE ${hv_fsirun_default_rounding} APPEND PROPERTY COMPILE_OPTIONS "-fno-rounding-math")

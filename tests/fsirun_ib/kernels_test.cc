@@ -114,7 +114,8 @@ TEST(Kernels, StencilWeightsMatchPointValues) {
   }
 }
 
-// The batched IB_5 stencils (prepare's hot path) equal the one-at-a-time ones.
+// The batched IB_5 stencils (prepare's hot path) equal the one-at-a-time ones bit for bit
+// (prepare() computes a marker's stencils in a batch or alone, by its place in the order).
 TEST(Kernels, BatchedIB5StencilsMatchSingle) {
   double e = 0;
   for (int t = 0; t < kShifts; t += kBatch) {
@@ -130,7 +131,7 @@ TEST(Kernels, BatchedIB5StencilsMatchSingle) {
       for (int q = 0; q < 5; ++q) e = std::max(e, std::fabs(out[i].w[q] - one.w[q]));
     }
   }
-  EXPECT_LT(e, 1e-16);
+  EXPECT_EQ(e, 0.0);
 }
 
 TEST(Kernels, Names) {

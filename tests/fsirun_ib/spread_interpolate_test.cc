@@ -375,10 +375,13 @@ TEST(Transfer, InterpolatedCombinationEqualsCombinedInterpolations) {
 // prepare_keep_order(): the same interpolated values as a sorted prepare() (bit for bit: each
 // marker's sum does not depend on the order), the box check kept, spreading refused until the
 // next prepare().
+// n = 3005: the stencils of the last chunk's last 5 markers (prepare works in chunks of 1024
+// and batches of 8) are computed one at a time, in the other order those of other markers,
+// which then have to come out the same as in a batch.
 TEST(Transfer, KeepOrderPrepareInterpolatesTheSame) {
   const MacGrid g = make_grid({false, true, false});
   SpreadInterpolate t(g, make_rules(g, 2));
-  const size_t n = 3000;
+  const size_t n = 3005;
   const auto X0 = random_markers(g, n, 51);
   std::vector<Vec> X1 = X0;
   const auto hi = g.hi();
