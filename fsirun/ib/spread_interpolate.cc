@@ -73,7 +73,9 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   // 1. The tile of each marker (and the box check).
   bool bad = false;
   size_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
+  int x_lo = grid_.n[0], x_hi = -1, y_lo = grid_.n[1], y_hi = -1;
+#pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
+    reduction(max : x_hi, y_hi) if (n > kParallelMin)
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d& x = X[k];
     if (!inside_box(x)) {
@@ -94,11 +96,14 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
       }
       cell[e] = c;
     }
+    x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
+    y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
     tile_of_[k] = (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
                       uint32_t(n_tiles_x_) +
                   uint32_t(cell[0] / kTile);
   }
   if (bad) throw_outside(X, first_bad);
+  cell_lo_[0] = x_lo, cell_hi_[0] = x_hi, cell_lo_[1] = y_lo, cell_hi_[1] = y_hi;
   // 2. Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
   // index; a tile's markers touch one small block of faces (cache reuse).
   std::fill(tile_count_.begin(), tile_count_.end(), 0u);
@@ -364,13 +369,14 @@ template <int W>
 void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const {
   if (F.size() != order_.size()) throw std::invalid_argument("IB spread: force count != markers");
   if (order_stale_) throw std::logic_error("IB spread: markers prepared with prepare_keep_order()");
-  int lo = 0, hi = -1;
-  marker_z_reach(lo, hi);
-  if (hi >= lo) {
-    if (spread_z_hi_ < spread_z_lo_) {
-      spread_z_lo_ = lo, spread_z_hi_ = hi;
+  const Reach r = marker_reach();
+  if (!r.empty()) {
+    if (spread_reach_.empty()) {
+      spread_reach_ = r;
     } else {
-      spread_z_lo_ = std::min(spread_z_lo_, lo), spread_z_hi_ = std::max(spread_z_hi_, hi);
+      for (int e = 0; e < 3; ++e)
+        spread_reach_.lo[e] = std::min(spread_reach_.lo[e], r.lo[e]),
+        spread_reach_.hi[e] = std::max(spread_reach_.hi[e], r.hi[e]);
     }
   }
   // Two colours of slabs; within a slab the sorted order. No two slabs of one colour touch a
@@ -383,32 +389,44 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
   }
 }
 
-// A marker of slab [z0, z1] reaches faces z0 - 2 .. z1 + 3; folded weight lands within 3 of a
-// bounded face, inside that range.
-void SpreadInterpolate::marker_z_reach(int& lo, int& hi) const {
-  lo = 0, hi = -1;
+// A marker of slab [z0, z1] (of cells [c0, c1] along x or y) reaches faces z0 - 2 .. z1 + 3;
+// folded weight lands within 3 of a bounded face, inside that range.
+SpreadInterpolate::Reach SpreadInterpolate::marker_reach() const {
+  Reach r;
   const int nz = grid_.n[2];
   for (int s = 0; s < n_slabs_; ++s) {
     if (slab_begin_[s] == slab_begin_[s + 1]) continue;
     const int z0 = s * slab_width_, z1 = s + 1 == n_slabs_ ? nz - 1 : z0 + slab_width_ - 1;
     const int l = grid_.periodic[2] ? 0 : std::max(0, z0 - 3);
     const int h = grid_.periodic[2] ? nz : std::min(nz, z1 + 4);
-    if (hi < lo)
-      lo = l, hi = h;
+    if (r.hi[2] < r.lo[2])
+      r.lo[2] = l, r.hi[2] = h;
     else
-      lo = std::min(lo, l), hi = std::max(hi, h);
+      r.lo[2] = std::min(r.lo[2], l), r.hi[2] = std::max(r.hi[2], h);
   }
+  if (r.hi[2] < r.lo[2]) return Reach{};
+  for (int e = 0; e < 2; ++e) {
+    r.lo[e] = grid_.periodic[e] ? 0 : std::max(0, cell_lo_[e] - 3);
+    r.hi[e] = grid_.periodic[e] ? grid_.n[e] : std::min(grid_.n[e], cell_hi_[e] + 4);
+  }
+  return r;
 }
 
 void SpreadInterpolate::clear_last_spread(FaceField& f) const {
-  if (spread_z_hi_ < spread_z_lo_) return;
+  const Reach& r = spread_reach_;
+  if (r.empty()) return;
   for (int d = 0; d < 3; ++d) {
     const auto m = grid_.face_dims(d);
-    const size_t plane = size_t(m[0]) * m[1];
-    const int hi = std::min(spread_z_hi_, m[2] - 1);
-    std::fill(f.c[d].begin() + long(plane * size_t(spread_z_lo_)), f.c[d].begin() + long(plane * size_t(hi + 1)), 0.0);
+    const int x1 = std::min(r.hi[0], m[0] - 1), y1 = std::min(r.hi[1], m[1] - 1),
+              z1 = std::min(r.hi[2], m[2] - 1);
+    double* a = f.c[d].data();
+    for (int z = r.lo[2]; z <= z1; ++z)
+      for (int y = r.lo[1]; y <= y1; ++y) {
+        double* row = a + (size_t(z) * size_t(m[1]) + size_t(y)) * size_t(m[0]);
+        std::fill(row + r.lo[0], row + x1 + 1, 0.0);
+      }
   }
-  spread_z_lo_ = 0, spread_z_hi_ = -1;
+  spread_reach_ = Reach{};
 }
 
 void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
@@ -480,18 +498,22 @@ void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, do
   if (order_stale_)
     throw std::logic_error("IB interpolation: markers prepared with prepare_keep_order()");
   if (combination_.c[0].size() != u.c[0].size()) combination_.resize(grid_);
-  int lo = 0, hi = -1;
-  marker_z_reach(lo, hi);
-  for (int d = 0; d < 3 && hi >= lo; ++d) {
+  // Formed only where the markers' stencils reach (the box of faces they can read).
+  const Reach r = marker_reach();
+  for (int d = 0; d < 3 && !r.empty(); ++d) {
     const auto m = grid_.face_dims(d);
-    const size_t plane = size_t(m[0]) * m[1];
-    const size_t begin = plane * size_t(std::max(lo, 0)),
-                 end = plane * size_t(std::min(hi, m[2] - 1) + 1);
+    const int x0 = r.lo[0], x1 = std::min(r.hi[0], m[0] - 1), y0 = r.lo[1],
+              y1 = std::min(r.hi[1], m[1] - 1), z0 = r.lo[2], z1 = std::min(r.hi[2], m[2] - 1);
     const double* ud = u.c[d].data();
     const double* vd = v.c[d].data();
     double* w = combination_.c[d].data();
-#pragma omp parallel for schedule(static) if (end - begin > 65536)
-    for (size_t i = begin; i < end; ++i) w[i] = a * ud[i] + b * vd[i];
+    const size_t faces = size_t(z1 - z0 + 1) * size_t(y1 - y0 + 1) * size_t(x1 - x0 + 1);
+#pragma omp parallel for schedule(static) if (faces > 65536)
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y) {
+        const size_t row = (size_t(z) * size_t(m[1]) + size_t(y)) * size_t(m[0]);
+        for (size_t i = row + size_t(x0); i <= row + size_t(x1); ++i) w[i] = a * ud[i] + b * vd[i];
+      }
   }
   interpolate(combination_, U);
 }

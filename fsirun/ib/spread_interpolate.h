@@ -75,7 +75,7 @@ class SpreadInterpolate {
   void clear_last_spread(FaceField& f) const;
   // The z planes (face z index, [lo, hi]; lo > hi: none) that the spread() calls since the
   // last clear_last_spread() may have written.
-  void last_spread_z_range(int& lo, int& hi) const { lo = spread_z_lo_, hi = spread_z_hi_; }
+  void last_spread_z_range(int& lo, int& hi) const { lo = spread_reach_.lo[2], hi = spread_reach_.hi[2]; }
   // U = J u for the prepared markers (U resized to the marker count if needed).
   void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
   // U = J (a u + b v): the combination is formed on the z planes the prepared markers reach
@@ -114,9 +114,15 @@ class SpreadInterpolate {
                     size_t p1) const;
   void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
                          size_t p1) const;
-  // Face z planes [lo, hi] the prepared markers' stencils can touch (folding included; all
-  // planes on a periodic z axis); hi < lo when there are no markers.
-  void marker_z_reach(int& lo, int& hi) const;
+  // Face index ranges [lo[e], hi[e]] along each axis e that the prepared markers' stencils can
+  // touch (folding included; the whole axis where it is periodic; hi is clamped to a
+  // component's last face by the user); empty() when there are no markers.
+  struct Reach {
+    int lo[3] = {0, 0, 0};
+    int hi[3] = {-1, -1, -1};
+    bool empty() const { return hi[0] < lo[0] || hi[1] < lo[1] || hi[2] < lo[2]; }
+  };
+  Reach marker_reach() const;
   bool inside_box(const Eigen::Vector3d& x) const;  // finite, and within every bounded axis
   void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
   static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
@@ -130,7 +136,8 @@ class SpreadInterpolate {
   int slab_width_ = 5;
   int n_slabs_ = 1;
   std::vector<int> slab_of_z_;            // cell z index -> slab
-  mutable int spread_z_lo_ = 0, spread_z_hi_ = -1;  // z planes the last spread() wrote (face z index)
+  int cell_lo_[2] = {0, 0}, cell_hi_[2] = {-1, -1};  // the prepared markers' x and y cells: min, max
+  mutable Reach spread_reach_;  // where the spread() calls since the last clear_last_spread() wrote
   FaceField combination_;                           // interpolate_combination's a u + b v
   std::vector<MarkerStencils> stencils_;            // per marker, in the sorted order (order_)
   static constexpr int kTile = 4;         // y and x cells per tile

@@ -372,6 +372,57 @@ TEST(Transfer, InterpolatedCombinationEqualsCombinedInterpolations) {
   }
 }
 
+// Markers in a small cluster (the valve in its box): the combination is formed, and the spread
+// cleared, only in the box of faces the cluster's stencils reach. Clusters on a bounded x or y
+// face (folding), at corners, in the middle and on a periodic y axis, one after the other (the
+// workspace's values from the last cluster must not leak in); spreads of several clusters
+// before one clear (the union is cleared).
+TEST(Transfer, ClusteredMarkersReachOnlyTheirBox) {
+  for (const bool periodic_y : {false, true}) {
+    const MacGrid g = make_grid({false, periodic_y, false});
+    SpreadInterpolate t(g, make_rules(g, 0));
+    const auto hi = g.hi();
+    FaceField f;
+    f.resize(g);
+    // cluster centres as fractions of the box; 0 and 1: on a face
+    const double centres[][3] = {{0.0, 0.5, 0.5}, {1.0, 1.0, 0.3}, {0.5, 0.0, 0.7}, {0.45, 0.55, 0.5}};
+    int cluster = 0;
+    for (const auto& c : centres) {
+      std::vector<Vec> X = random_markers(g, 200, 60 + unsigned(cluster), 0.0);
+      for (size_t k = 0; k < X.size(); ++k)
+        for (int e = 0; e < 3; ++e) {
+          const double centre = g.lo[e] + c[e] * (hi[e] - g.lo[e]);
+          const double offset = (k % 5 == size_t(e)) ? 0.0 : 1.5 * g.h * std::sin(double(7 * k + e));
+          X[k][e] = std::clamp(centre + offset, g.lo[e], hi[e]);
+        }
+      const std::vector<Kernel> kern(X.size(), cluster % 2 ? Kernel::kIB4 : Kernel::kIB5);
+      t.prepare(X, kern);
+      const FaceField u = random_field(g, 70 + unsigned(cluster)), v = random_field(g, 80 + unsigned(cluster));
+      std::vector<Vec> Uc, Uu, Uv;
+      t.interpolate_combination(0.3, u, 0.7, v, Uc);
+      t.interpolate(u, Uu);
+      t.interpolate(v, Uv);
+      double err = 0.0;
+      for (size_t k = 0; k < X.size(); ++k)
+        err = std::max(err, (Uc[k] - (0.3 * Uu[k] + 0.7 * Uv[k])).cwiseAbs().maxCoeff());
+      EXPECT_LT(err, 1e-14) << "cluster " << cluster << " periodic y " << periodic_y;
+      t.spread(random_vectors(X.size(), 90 + unsigned(cluster)), f);
+      if (cluster % 2 == 1) {  // two clusters spread, then one clear
+        double written = 0.0;
+        for (int d = 0; d < 3; ++d)
+          for (double w : f.c[d]) written = std::max(written, std::fabs(w));
+        ASSERT_GT(written, 0.0);
+        t.clear_last_spread(f);
+        for (int d = 0; d < 3; ++d)
+          for (size_t i = 0; i < f.c[d].size(); ++i)
+            ASSERT_EQ(f.c[d][i], 0.0) << "component " << d << " index " << i << " cluster " << cluster
+                                      << " periodic y " << periodic_y;
+      }
+      ++cluster;
+    }
+  }
+}
+
 // prepare_keep_order(): the same interpolated values as a sorted prepare() (bit for bit: each
 // marker's sum does not depend on the order), the box check kept, spreading refused until the
 // next prepare().
