@@ -134,85 +134,109 @@ GhostFill::GhostFill(const MacGrid& g, const BoxBoundary& bc) : g_(g) {
 
 void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad,
                      bool copy_interior) const {
-  const MacGrid& g = g_;
-  const bool par = use_threads(g.n_cells());
+  const bool par = use_threads(g_.n_cells());
   for (int d = 0; d < 3; ++d) {
     PaddedComponent& pc = pad.c[d];
     const auto m = pc.m;
     double* base = pc.v.data();
-    if (copy_interior) {
-      const std::vector<double>& src = u.c[d];
+    const std::vector<double>& src = u.c[d];
 #pragma omp parallel for schedule(static) if (par)
-      for (int k = 0; k < m[2]; ++k)
+    for (int k = 0; k < m[2]; ++k) {
+      if (copy_interior)
         for (int j = 0; j < m[1]; ++j)
           std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0],
                       sizeof(double) * m[0]);
+      fill_plane(bc, d, k, pad);
     }
-    const long px = pc.p[0];
-    // x: the two ends of every interior row (j, k).
-    {
-      const int n = m[0];
-      const bool per = g.periodic[0], normal = d == 0;
-      const double g_lo = wall_normal_velocity(bc, 0, 0);
-      const double g_hi = wall_normal_velocity(bc, 0, 1);
-#pragma omp parallel for schedule(static) if (par)
-      for (int k = 0; k < m[2]; ++k)
-        for (int j = 0; j < m[1]; ++j) {
-          double* q = base + pc.at(0, j, k);
-          if (per) {
-            for (int gg = 1; gg <= kGhost; ++gg) q[-gg] = q[n - gg], q[n - 1 + gg] = q[gg - 1];
-          } else if (!normal) {
-            for (int gg = 1; gg <= kGhost; ++gg) q[-gg] = -q[gg - 1], q[n - 1 + gg] = -q[n - gg];
-          } else {
-            const size_t line = size_t(k) * size_t(m[1]) + size_t(j);
-            const bool elo = even_[0][0][line], ehi = even_[0][1][line];
-            const int top = n - 1;
-            for (int gg = 1; gg <= kGhost; ++gg) {
-              q[-gg] = elo ? q[gg] : 2.0 * g_lo - q[gg];
-              q[top + gg] = ehi ? q[top - gg] : 2.0 * g_hi - q[top - gg];
-            }
-          }
-        }
-    }
-    // y, then z: whole ghost rows (x over the padded range), each from one interior row.
-    for (int axis = 1; axis < 3; ++axis) {
-      const int n = m[axis];
-      const bool per = g.periodic[axis], normal = d == axis;
-      const double g_lo = wall_normal_velocity(bc, axis, 0);
-      const double g_hi = wall_normal_velocity(bc, axis, 1);
-      const long s = axis == 1 ? pc.sy() : pc.sz();
-      // Rows of x along the other axis o (z for the y ghosts over the interior, y for the z
-      // ghosts over the padded range); the rule table's line (i1 = x, i2 = o).
-      const int o_lo = axis == 1 ? 0 : -kGhost, o_hi = axis == 1 ? m[2] : m[1] + kGhost;
-      const unsigned char* elo = normal && !per ? even_[d][0].data() : nullptr;
-      const unsigned char* ehi = normal && !per ? even_[d][1].data() : nullptr;
-      const size_t n1 = size_t(n1_[d]);
-#pragma omp parallel for schedule(static) if (par)
-      for (int o = o_lo; o < o_hi; ++o) {
-        // x = -kGhost of the row at index 0 along axis and o along the other
-        double* q0 = base + (axis == 1 ? pc.at(-kGhost, 0, o) : pc.at(-kGhost, o, 0));
-        const size_t line0 = size_t(o - o_lo) * n1;
+    fill_z(bc, d, pad);
+  }
+}
+
+std::array<double, 6> GhostFill::wall_velocities(const BoxBoundary& bc) {
+  std::array<double, 6> v{};
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) v[size_t(face_id(axis, side))] = wall_normal_velocity(bc, axis, side);
+  return v;
+}
+
+void GhostFill::fill_plane(const BoxBoundary& bc, int d, int k, PaddedField& pad) const {
+  const MacGrid& g = g_;
+  PaddedComponent& pc = pad.c[d];
+  const auto m = pc.m;
+  double* base = pc.v.data();
+  // x: the two ends of every row (j, k) of the plane.
+  {
+    const int n = m[0];
+    const bool per = g.periodic[0], normal = d == 0;
+    const double g_lo = wall_normal_velocity(bc, 0, 0);
+    const double g_hi = wall_normal_velocity(bc, 0, 1);
+    for (int j = 0; j < m[1]; ++j) {
+      double* q = base + pc.at(0, j, k);
+      if (per) {
+        for (int gg = 1; gg <= kGhost; ++gg) q[-gg] = q[n - gg], q[n - 1 + gg] = q[gg - 1];
+      } else if (!normal) {
+        for (int gg = 1; gg <= kGhost; ++gg) q[-gg] = -q[gg - 1], q[n - 1 + gg] = -q[n - gg];
+      } else {
+        const size_t line = size_t(k) * size_t(m[1]) + size_t(j);
+        const bool elo = even_[0][0][line], ehi = even_[0][1][line];
+        const int top = n - 1;
         for (int gg = 1; gg <= kGhost; ++gg) {
-          double* dlo = q0 - gg * s;
-          double* dhi = q0 + (n - 1 + gg) * s;
-          if (per) {
-            const double* slo = q0 + (n - gg) * s;
-            const double* shi = q0 + (gg - 1) * s;
-            for (long i = 0; i < px; ++i) dlo[i] = slo[i], dhi[i] = shi[i];
-          } else if (!normal) {
-            const double* slo = q0 + (gg - 1) * s;
-            const double* shi = q0 + (n - gg) * s;
-            for (long i = 0; i < px; ++i) dlo[i] = -slo[i], dhi[i] = -shi[i];
-          } else {
-            const int top = n - 1;
-            const double* slo = q0 + gg * s;
-            const double* shi = q0 + (top - gg) * s;
-            for (long i = 0; i < px; ++i) {
-              dlo[i] = elo[line0 + size_t(i)] ? slo[i] : 2.0 * g_lo - slo[i];
-              dhi[i] = ehi[line0 + size_t(i)] ? shi[i] : 2.0 * g_hi - shi[i];
-            }
-          }
+          q[-gg] = elo ? q[gg] : 2.0 * g_lo - q[gg];
+          q[top + gg] = ehi ? q[top - gg] : 2.0 * g_hi - q[top - gg];
         }
+      }
+    }
+  }
+  // y: whole ghost rows of the plane (x over the padded range), each from one interior row.
+  fill_rows(bc, d, 1, k, pad);
+}
+
+void GhostFill::fill_z(const BoxBoundary& bc, int d, PaddedField& pad) const {
+  const bool par = use_threads(g_.n_cells());
+  const auto m = pad.c[d].m;
+#pragma omp parallel for schedule(static) if (par)
+  for (int o = -kGhost; o < m[1] + kGhost; ++o) fill_rows(bc, d, 2, o, pad);
+}
+
+// The ghost rows beyond both faces of `axis` (1: y, 2: z) at index o along the other axis (z
+// for the y ghosts over the interior, y for the z ghosts over the padded range); the rule
+// table's line (i1 = x, i2 = o).
+void GhostFill::fill_rows(const BoxBoundary& bc, int d, int axis, int o, PaddedField& pad) const {
+  const MacGrid& g = g_;
+  PaddedComponent& pc = pad.c[d];
+  const auto m = pc.m;
+  double* base = pc.v.data();
+  const long px = pc.p[0];
+  const int n = m[axis];
+  const bool per = g.periodic[axis], normal = d == axis;
+  const double g_lo = wall_normal_velocity(bc, axis, 0);
+  const double g_hi = wall_normal_velocity(bc, axis, 1);
+  const long s = axis == 1 ? pc.sy() : pc.sz();
+  const int o_lo = axis == 1 ? 0 : -kGhost;
+  const unsigned char* elo = normal && !per ? even_[d][0].data() : nullptr;
+  const unsigned char* ehi = normal && !per ? even_[d][1].data() : nullptr;
+  const size_t n1 = size_t(n1_[d]);
+  // x = -kGhost of the row at index 0 along axis and o along the other
+  double* q0 = base + (axis == 1 ? pc.at(-kGhost, 0, o) : pc.at(-kGhost, o, 0));
+  const size_t line0 = size_t(o - o_lo) * n1;
+  for (int gg = 1; gg <= kGhost; ++gg) {
+    double* dlo = q0 - gg * s;
+    double* dhi = q0 + (n - 1 + gg) * s;
+    if (per) {
+      const double* slo = q0 + (n - gg) * s;
+      const double* shi = q0 + (gg - 1) * s;
+      for (long i = 0; i < px; ++i) dlo[i] = slo[i], dhi[i] = shi[i];
+    } else if (!normal) {
+      const double* slo = q0 + (gg - 1) * s;
+      const double* shi = q0 + (n - gg) * s;
+      for (long i = 0; i < px; ++i) dlo[i] = -slo[i], dhi[i] = -shi[i];
+    } else {
+      const int top = n - 1;
+      const double* slo = q0 + gg * s;
+      const double* shi = q0 + (top - gg) * s;
+      for (long i = 0; i < px; ++i) {
+        dlo[i] = elo[line0 + size_t(i)] ? slo[i] : 2.0 * g_lo - slo[i];
+        dhi[i] = ehi[line0 + size_t(i)] ? shi[i] : 2.0 * g_hi - shi[i];
       }
     }
   }

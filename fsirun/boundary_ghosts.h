@@ -54,6 +54,14 @@ class GhostFill {
   // The normal velocities of velocity faces are read from bc at each call.
   // copy_interior = false when pad's interior already holds u (only the ghosts are filled).
   void fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad, bool copy_interior) const;
+  // fill()'s pieces, for a caller that writes pad's interior itself plane by plane
+  // (NavierStokes::project): fill_plane(d, k) once the rows of plane k of component d are in
+  // pad (the x ghosts of its rows, then its y ghost rows), fill_z(d) once all planes are (the
+  // z ghost planes). fill() is these in this order, so they give its values.
+  void fill_plane(const BoxBoundary& bc, int d, int k, PaddedField& pad) const;
+  void fill_z(const BoxBoundary& bc, int d, PaddedField& pad) const;
+  // The normal velocities the ghosts depend on (per face id; 0 where not a velocity face).
+  static std::array<double, 6> wall_velocities(const BoxBoundary& bc);
 
  private:
   MacGrid g_;
@@ -62,6 +70,7 @@ class GhostFill {
   // ranges fill_ghosts() uses (earlier axes padded, later ones interior).
   std::array<std::array<std::vector<unsigned char>, 2>, 3> even_;
   std::array<int, 3> lo1_{}, n1_{}, lo2_{}, n2_{};  // per axis: first index and count of i1, i2
+  void fill_rows(const BoxBoundary& bc, int d, int axis, int o, PaddedField& pad) const;
 };
 
 }  // namespace hv::fsi

@@ -107,7 +107,9 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
 
   auto t0 = Clock::now();
-  ghost_fill_.fill(bc_, u_prev_, pad_, /*copy_interior=*/!pad_current_);
+  if (!pad_current_ || !ghosts_current_ || GhostFill::wall_velocities(bc_) != ghost_wall_velocity_)
+    ghost_fill_.fill(bc_, u_prev_, pad_, /*copy_interior=*/!pad_current_);
+  ghosts_current_ = false;  // the projection below refills them
   times_.ghosts += since(t0);
 
   // -rho N^n: in the momentum pass row by row (fused), or a pass of its own.
@@ -278,8 +280,11 @@ void NavierStokes::project(double dt, bool rhs_ready) {
       }
       guard_scan_row(ud + size_t(k) * plane, plane, u_max, u_zero);
       if (d == 0) guard_scan_row(phi.data() + size_t(k) * ny * nx, size_t(ny) * nx, p_max, p_zero);
+      if (props_.fuse_ghosts) ghost_fill_.fill_plane(bc_, d, k, pad_);  // the plane is in cache
     }
+    if (props_.fuse_ghosts) ghost_fill_.fill_z(bc_, d, pad_);
   }
+  if (props_.fuse_ghosts) ghosts_current_ = true, ghost_wall_velocity_ = GhostFill::wall_velocities(bc_);
   u_scan_.max_abs = u_max, u_scan_.zero_sum = u_zero;
   p_scan_.max_abs = p_max, p_scan_.zero_sum = p_zero;
   pad_current_ = true;

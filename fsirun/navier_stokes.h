@@ -46,6 +46,11 @@ struct FluidProperties {
   // same numbers; not with Crank-Nicolson): StageTimes::divergence is then 0 and
   // StageTimes::viscous holds it.
   bool fuse_divergence = true;
+  // The ghost layers of the padded u^{n+1} filled inside the projection, plane by plane as it
+  // writes the padded copy (the same numbers): StageTimes::ghosts is then ~0 and
+  // StageTimes::projection holds it. Refilled at the next step where a wall's normal velocity
+  // changed in between.
+  bool fuse_ghosts = true;
   // Viscosity by Crank-Nicolson (PeriodicHelmholtz): no nu dt / h^2 limit. Periodic boxes
   // without damping only (refused otherwise); false = explicit AB2, limited to 1/12.
   bool crank_nicolson = false;
@@ -100,7 +105,7 @@ class NavierStokes : public FluidInterface {
   // For writing the state (initial fields, restart): marks the padded copy of u stale, so the
   // next step refills it from u. (Reads go through state(), which keeps the copy.)
   FluidState& mutable_state() {
-    pad_current_ = false;
+    pad_current_ = false, ghosts_current_ = false;
     return s_;
   }
   const CellField& pressure() const { return s_.p; }
@@ -140,6 +145,8 @@ class NavierStokes : public FluidInterface {
   PaddedField pad_;
   GhostFill ghost_fill_;
   bool pad_current_ = false;  // pad_'s interior holds s_.u (written by the projection)
+  bool ghosts_current_ = false;  // and its ghosts too, filled with the wall velocities below
+  std::array<double, 6> ghost_wall_velocity_{};
   GuardScan u_scan_, p_scan_;  // the projection's scans of u^{n+1} and p (valid while pad_current_)
   std::array<std::vector<double>, 3> kappa_;
   std::array<double, 3> const_force_{0, 0, 0};

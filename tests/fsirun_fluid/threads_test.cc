@@ -13,7 +13,7 @@ namespace hv::fsi {
 namespace {
 
 FaceField run(int threads, bool fuse_convection = true, bool fuse_divergence = true,
-              bool periodic_z = false) {
+              bool periodic_z = false, bool fuse_ghosts = true) {
   using namespace test;
   omp_set_num_threads(threads);
   std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
@@ -24,6 +24,7 @@ FaceField run(int threads, bool fuse_convection = true, bool fuse_divergence = t
   FluidProperties fp;
   fp.fuse_convection = fuse_convection;
   fp.fuse_divergence = fuse_divergence;
+  fp.fuse_ghosts = fuse_ghosts;
   NavierStokes ns(g, bc, fp);
   for (int s = 0; s < 8; ++s) ns.advance(2e-4);
   return ns.velocity();
@@ -68,6 +69,47 @@ TEST(FluidThreads, FusedDivergenceIsBitIdenticalToItsOwnPass) {
             0)
             << "component " << d << ", " << threads << " threads, periodic z " << periodic_z;
     }
+}
+
+// The ghost layers of the padded u^{n+1} filled plane by plane inside the projection give the
+// same bits as the ghost fill's own pass at the start of the next step.
+TEST(FluidThreads, FusedGhostsAreBitIdenticalToTheirOwnPass) {
+  for (int threads : {1, 2})
+    for (bool periodic_z : {false, true}) {
+      const FaceField fused = run(threads, true, true, periodic_z, true),
+                      apart = run(threads, true, true, periodic_z, false);
+      for (int d = 0; d < 3; ++d)
+        ASSERT_EQ(
+            std::memcmp(fused.c[d].data(), apart.c[d].data(), fused.c[d].size() * sizeof(double)),
+            0)
+            << "component " << d << ", " << threads << " threads, periodic z " << periodic_z;
+    }
+}
+
+// A wall's normal velocity changed between steps (boundary().set_normal_velocity()): the
+// ghosts the projection filled with the old one are refilled, so the run is bit-identical to
+// one that fills them at each step.
+TEST(FluidThreads, WallVelocityChangedBetweenStepsRefillsTheGhosts) {
+  using namespace test;
+  omp_set_num_threads(2);
+  std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}),
+                                     wall(0.5),   wall(-1.0),
+                                     traction(0), mixed({circle_opening(1.0, 0.6, 0.4, 5.0)})};
+  const MacGrid g = make_grid({40, 24, 40}, 0.05, {0, 0, 0}, faces);
+  BoxBoundary bc(g, faces);
+  FluidProperties fused, apart;
+  apart.fuse_ghosts = false;
+  NavierStokes a(g, bc, fused), b(g, bc, apart);
+  for (int s = 0; s < 6; ++s) {
+    if (s == 3)
+      for (NavierStokes* ns : {&a, &b}) ns->boundary().set_normal_velocity(face_id(1, 0), 2.0);
+    a.advance(2e-4), b.advance(2e-4);
+  }
+  for (int d = 0; d < 3; ++d)
+    ASSERT_EQ(std::memcmp(a.velocity().c[d].data(), b.velocity().c[d].data(),
+                          a.velocity().c[d].size() * sizeof(double)),
+              0)
+        << "component " << d;
 }
 
 // The projection also writes u^{n+1} into the padded copy the next momentum pass reads; a
