@@ -74,8 +74,10 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   bool bad = false;
   size_t first_bad = n;
   int x_lo = grid_.n[0], x_hi = -1, y_lo = grid_.n[1], y_hi = -1;
+  // clang-format off
 #pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
     reduction(max : x_hi, y_hi) if (n > kParallelMin)
+  // clang-format on
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d& x = X[k];
     if (!inside_box(x)) {

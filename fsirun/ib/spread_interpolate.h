@@ -136,7 +136,9 @@ class SpreadInterpolate {
   int slab_width_ = 5;
   int n_slabs_ = 1;
   std::vector<int> slab_of_z_;            // cell z index -> slab
-  int cell_lo_[2] = {0, 0}, cell_hi_[2] = {-1, -1};  // the prepared markers' x and y cells: min, max
+  // The prepared markers' x and y cells: min, max.
+  int cell_lo_[2] = {0, 0};
+  int cell_hi_[2] = {-1, -1};
   mutable Reach spread_reach_;  // where the spread() calls since the last clear_last_spread() wrote
   FaceField combination_;                           // interpolate_combination's a u + b v
   std::vector<MarkerStencils> stencils_;            // per marker, in the sorted order (order_)
