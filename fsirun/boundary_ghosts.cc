@@ -155,7 +155,8 @@ void GhostFill::fill(const BoxBoundary& bc, const FaceField& u, PaddedField& pad
 std::array<double, 6> GhostFill::wall_velocities(const BoxBoundary& bc) {
   std::array<double, 6> v{};
   for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) v[size_t(face_id(axis, side))] = wall_normal_velocity(bc, axis, side);
+    for (int side = 0; side < 2; ++side)
+      v[size_t(face_id(axis, side))] = wall_normal_velocity(bc, axis, side);
   return v;
 }
 

@@ -284,7 +284,8 @@ void NavierStokes::project(double dt, bool rhs_ready) {
     }
     if (props_.fuse_ghosts) ghost_fill_.fill_z(bc_, d, pad_);
   }
-  if (props_.fuse_ghosts) ghosts_current_ = true, ghost_wall_velocity_ = GhostFill::wall_velocities(bc_);
+  if (props_.fuse_ghosts)
+    ghosts_current_ = true, ghost_wall_velocity_ = GhostFill::wall_velocities(bc_);
   u_scan_.max_abs = u_max, u_scan_.zero_sum = u_zero;
   p_scan_.max_abs = p_max, p_scan_.zero_sum = p_zero;
   pad_current_ = true;

@@ -189,7 +189,8 @@ SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vec
       // kBatch IB_5 markers: each of the six 1-D stencils (axis e; cell centres or faces) for
       // all of them at once, so every vector lane holds a marker (vsqrtpd in the clones).
       if (p + kBatch + kPrefetchAhead < p1)
-        for (int i = 0; i < kBatch; i += 2) __builtin_prefetch(X[order[p + kPrefetchAhead + size_t(i)]].data());
+        for (int i = 0; i < kBatch; i += 2)
+          __builtin_prefetch(X[order[p + kPrefetchAhead + size_t(i)]].data());
       double sg[3][kBatch];  // grid coordinates of the faces along e
       for (int i = 0; i < kBatch; ++i) {
         const Eigen::Vector3d& x = X[order[p + size_t(i)]];

@@ -75,7 +75,9 @@ class SpreadInterpolate {
   void clear_last_spread(FaceField& f) const;
   // The z planes (face z index, [lo, hi]; lo > hi: none) that the spread() calls since the
   // last clear_last_spread() may have written.
-  void last_spread_z_range(int& lo, int& hi) const { lo = spread_reach_.lo[2], hi = spread_reach_.hi[2]; }
+  void last_spread_z_range(int& lo, int& hi) const {
+    lo = spread_reach_.lo[2], hi = spread_reach_.hi[2];
+  }
   // U = J u for the prepared markers (U resized to the marker count if needed).
   void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
   // U = J (a u + b v): the combination is formed on the z planes the prepared markers reach

@@ -385,19 +385,22 @@ TEST(Transfer, ClusteredMarkersReachOnlyTheirBox) {
     FaceField f;
     f.resize(g);
     // cluster centres as fractions of the box; 0 and 1: on a face
-    const double centres[][3] = {{0.0, 0.5, 0.5}, {1.0, 1.0, 0.3}, {0.5, 0.0, 0.7}, {0.45, 0.55, 0.5}};
+    const double centres[][3] = {
+        {0.0, 0.5, 0.5}, {1.0, 1.0, 0.3}, {0.5, 0.0, 0.7}, {0.45, 0.55, 0.5}};
     int cluster = 0;
     for (const auto& c : centres) {
       std::vector<Vec> X = random_markers(g, 200, 60 + unsigned(cluster), 0.0);
       for (size_t k = 0; k < X.size(); ++k)
         for (int e = 0; e < 3; ++e) {
           const double centre = g.lo[e] + c[e] * (hi[e] - g.lo[e]);
-          const double offset = (k % 5 == size_t(e)) ? 0.0 : 1.5 * g.h * std::sin(double(7 * k + e));
+          const double offset =
+              (k % 5 == size_t(e)) ? 0.0 : 1.5 * g.h * std::sin(double(7 * k + e));
           X[k][e] = std::clamp(centre + offset, g.lo[e], hi[e]);
         }
       const std::vector<Kernel> kern(X.size(), cluster % 2 ? Kernel::kIB4 : Kernel::kIB5);
       t.prepare(X, kern);
-      const FaceField u = random_field(g, 70 + unsigned(cluster)), v = random_field(g, 80 + unsigned(cluster));
+      const FaceField u = random_field(g, 70 + unsigned(cluster)),
+                      v = random_field(g, 80 + unsigned(cluster));
       std::vector<Vec> Uc, Uu, Uv;
       t.interpolate_combination(0.3, u, 0.7, v, Uc);
       t.interpolate(u, Uu);
@@ -415,8 +418,8 @@ TEST(Transfer, ClusteredMarkersReachOnlyTheirBox) {
         t.clear_last_spread(f);
         for (int d = 0; d < 3; ++d)
           for (size_t i = 0; i < f.c[d].size(); ++i)
-            ASSERT_EQ(f.c[d][i], 0.0) << "component " << d << " index " << i << " cluster " << cluster
-                                      << " periodic y " << periodic_y;
+            ASSERT_EQ(f.c[d][i], 0.0) << "component " << d << " index " << i << " cluster "
+                                      << cluster << " periodic y " << periodic_y;
       }
       ++cluster;
     }
