@@ -69,8 +69,8 @@ class SpreadInterpolate {
 
   // f += S F for the prepared markers (f must be sized for the grid).
   void spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const;
-  // Zeroes f where the last spread() may have written (the z planes of the slabs that held
-  // markers, widened by the kernel and its folding; all of f on a periodic z axis), for an f
+  // Zeroes f where the spread() calls since the last clear may have written (the box of faces
+  // the markers' stencils reach, folding included; the whole of a periodic axis), for an f
   // that is zero elsewhere: a field only this object spreads into.
   void clear_last_spread(FaceField& f) const;
   // The z planes (face z index, [lo, hi]; lo > hi: none) that the spread() calls since the
@@ -80,8 +80,8 @@ class SpreadInterpolate {
   }
   // U = J u for the prepared markers (U resized to the marker count if needed).
   void interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const;
-  // U = J (a u + b v): the combination is formed on the z planes the prepared markers reach
-  // (a workspace field, allocated on the first call), then interpolated once.
+  // U = J (a u + b v): the combination is formed in the box of faces the prepared markers'
+  // stencils reach (a workspace field, allocated on the first call), then interpolated once.
   void interpolate_combination(double a, const FaceField& u, double b, const FaceField& v,
                                std::vector<Eigen::Vector3d>& U);
 
