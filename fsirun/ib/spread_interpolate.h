@@ -126,6 +126,9 @@ class SpreadInterpolate {
   };
   Reach marker_reach() const;
   bool inside_box(const Eigen::Vector3d& x) const;  // finite, and within every bounded axis
+  // All six stencils 5 wide and every component's block free of ghost points: spread() and
+  // interpolate() take the three blocks unrolled, without the per-component tests.
+  bool interior5(const MarkerStencils& ms) const;
   void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
   static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
                              const std::vector<Kernel>& kernel, const uint32_t* order,
