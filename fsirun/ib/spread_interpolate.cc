@@ -50,10 +50,10 @@ SpreadInterpolate::SpreadInterpolate(const MacGrid& grid, const GhostRules& rule
   }
   // Slabs of >= 5 cells along z: markers of two slabs of one parity never share a face.
   const int nz = grid.n[2];
-  n_slabs_ = std::max(1, nz / slab_width_);
+  n_slabs_ = std::max(1, nz / kSlabWidth);
   if (grid.periodic[2] && n_slabs_ > 1 && n_slabs_ % 2 == 1) --n_slabs_;  // wrap: last slab odd
   slab_of_z_.resize(nz);
-  for (int k = 0; k < nz; ++k) slab_of_z_[k] = std::min(k / slab_width_, n_slabs_ - 1);
+  for (int k = 0; k < nz; ++k) slab_of_z_[k] = std::min(k / kSlabWidth, n_slabs_ - 1);
   n_tiles_y_ = (grid.n[1] + kTile - 1) / kTile;
   n_tiles_x_ = (grid.n[0] + kTile - 1) / kTile;
   tile_count_.assign(size_t(n_slabs_) * n_tiles_y_ * n_tiles_x_ + 1, 0);
@@ -82,35 +82,75 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   bool bad = false;
   size_t first_bad = n;
   int x_lo = grid_.n[0], x_hi = -1, y_lo = grid_.n[1], y_hi = -1;
-  // clang-format off
+  if (!grid_.periodic[0] && !grid_.periodic[1] && !grid_.periodic[2]) {
+    // Every axis bounded (the aortic box): branch-free, with the grid's numbers in private
+    // locals (a store into tile_of_, uint32_t, may alias its ints). Inside the box
+    // (x - lo) / h >= 0, so the truncation is the floor; a marker outside gets a clamped tile
+    // and sets `bad` (NaN fails both tests), and the rescan below names the first one.
+    // 169 -> 67 instructions per marker (callgrind, bench_fsirun_ib BM_Stencils/192).
+    const auto hi = grid_.hi();
+    const double lo0 = grid_.lo[0], lo1 = grid_.lo[1], lo2 = grid_.lo[2];
+    const double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];
+    // the last cell, as a double: the clamp comes before the conversion, which is thus
+    // defined for any x (NaN -> 0)
+    const double last0 = grid_.n[0] - 1, last1 = grid_.n[1] - 1, last2 = grid_.n[2] - 1;
+    const uint32_t last_slab = uint32_t(n_slabs_ - 1);
+    const uint32_t tiles_y = uint32_t(n_tiles_y_), tiles_x = uint32_t(n_tiles_x_);
+    uint32_t* tile_of = tile_of_.data();
+    const Eigen::Vector3d* xs = X.data();
+    // clang-format off
+#pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
+    reduction(max : x_hi, y_hi) if (n > kParallelMin) \
+    firstprivate(lo0, lo1, lo2, hi0, hi1, hi2, last0, last1, last2, last_slab, tiles_y, tiles_x, tile_of, xs, inv_h)
+    // clang-format on
+    for (size_t k = 0; k < n; ++k) {
+      const double x0 = xs[k][0], x1 = xs[k][1], x2 = xs[k][2];
+      const bool in =
+          (x0 >= lo0) & (x0 <= hi0) & (x1 >= lo1) & (x1 <= hi1) & (x2 >= lo2) & (x2 <= hi2);
+      bad |= !in;
+      const int c0 = int(std::min(std::max(0.0, (x0 - lo0) * inv_h), last0));
+      const int c1 = int(std::min(std::max(0.0, (x1 - lo1) * inv_h), last1));
+      const int c2 = int(std::min(std::max(0.0, (x2 - lo2) * inv_h), last2));
+      x_lo = std::min(x_lo, c0), x_hi = std::max(x_hi, c0);
+      y_lo = std::min(y_lo, c1), y_hi = std::max(y_hi, c1);
+      const uint32_t slab = std::min(uint32_t(c2) / uint32_t(kSlabWidth), last_slab);  // slab_of_z_
+      tile_of[k] = (slab * tiles_y + uint32_t(c1) / kTile) * tiles_x + uint32_t(c0) / kTile;
+    }
+    if (bad)
+      for (size_t k = 0; k < n && first_bad == n; ++k)
+        if (!inside_box(X[k])) first_bad = k;
+  } else {
+    // clang-format off
 #pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
     reduction(max : x_hi, y_hi) if (n > kParallelMin)
-  // clang-format on
-  for (size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d& x = X[k];
-    if (!inside_box(x)) {
-      bad = true;
-      tile_of_[k] = 0;
+    // clang-format on
+    for (size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3d& x = X[k];
+      if (!inside_box(x)) {
+        bad = true;
+        tile_of_[k] = 0;
 #pragma omp critical(hv_ib_first_bad)
-      first_bad = std::min(first_bad, k);
-      continue;
-    }
-    int cell[3];
-    for (int e = 0; e < 3; ++e) {
-      int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
-      if (grid_.periodic[e]) {
-        c %= grid_.n[e];
-        if (c < 0) c += grid_.n[e];
-      } else {
-        c = std::clamp(c, 0, grid_.n[e] - 1);
+        first_bad = std::min(first_bad, k);
+        continue;
       }
-      cell[e] = c;
+      int cell[3];
+      for (int e = 0; e < 3; ++e) {
+        int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
+        if (grid_.periodic[e]) {
+          c %= grid_.n[e];
+          if (c < 0) c += grid_.n[e];
+        } else {
+          c = std::clamp(c, 0, grid_.n[e] - 1);
+        }
+        cell[e] = c;
+      }
+      x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
+      y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
+      tile_of_[k] =
+          (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
+              uint32_t(n_tiles_x_) +
+          uint32_t(cell[0] / kTile);
     }
-    x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
-    y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
-    tile_of_[k] = (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
-                      uint32_t(n_tiles_x_) +
-                  uint32_t(cell[0] / kTile);
   }
   if (bad) throw_outside(X, first_bad);
   cell_lo_[0] = x_lo, cell_hi_[0] = x_hi, cell_lo_[1] = y_lo, cell_hi_[1] = y_hi;
@@ -425,7 +465,7 @@ SpreadInterpolate::Reach SpreadInterpolate::marker_reach() const {
   const int nz = grid_.n[2];
   for (int s = 0; s < n_slabs_; ++s) {
     if (slab_begin_[s] == slab_begin_[s + 1]) continue;
-    const int z0 = s * slab_width_, z1 = s + 1 == n_slabs_ ? nz - 1 : z0 + slab_width_ - 1;
+    const int z0 = s * kSlabWidth, z1 = s + 1 == n_slabs_ ? nz - 1 : z0 + kSlabWidth - 1;
     const int l = grid_.periodic[2] ? 0 : std::max(0, z0 - 3);
     const int h = grid_.periodic[2] ? nz : std::min(nz, z1 + 4);
     if (r.hi[2] < r.lo[2])

@@ -138,7 +138,7 @@ class SpreadInterpolate {
 
   MacGrid grid_;
   AxisRule rule_[3][3];  // [component d][axis e]
-  int slab_width_ = 5;
+  static constexpr int kSlabWidth = 5;  // z cells per slab (the last takes the rest)
   int n_slabs_ = 1;
   std::vector<int> slab_of_z_;            // cell z index -> slab
   // The prepared markers' x and y cells: min, max.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -256,39 +257,45 @@ TEST(Interpolate, GhostRulesAreExactForCompatibleFieldsAtWallsAndCorners) {
   }
 }
 
+// Periodic y, and every axis bounded (prepare()'s branch-free tile pass, which must put each
+// marker in its own slab for the two-colour spread).
 TEST(Transfer, BitIdenticalAcrossRunsAndThreadCounts) {
-  const MacGrid g = make_grid({false, true, false});
-  SpreadInterpolate t(g, make_rules(g, 2));
-  ASSERT_GE(t.n_slabs(), 4);
-  const size_t n = 20000;
-  auto X = random_markers(g, n, 41);
-  t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
-  const auto F = random_vectors(n, 43);
-  const FaceField u = random_field(g, 47);
-  auto run = [&](int threads, FaceField& f, std::vector<Vec>& U) {
-    omp_set_num_threads(threads);
-    f.resize(g);
+  for (const auto periodic :
+       {std::array<bool, 3>{false, true, false}, std::array<bool, 3>{false, false, false}}) {
+    const MacGrid g = make_grid(periodic);
+    SpreadInterpolate t(g, make_rules(g, 2));
+    ASSERT_GE(t.n_slabs(), 4);
+    const size_t n = 20000;
+    auto X = random_markers(g, n, 41);
     t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
-    t.spread(F, f);
-    t.interpolate(u, U);
-  };
-  FaceField f1, f2, f2b;
-  std::vector<Vec> U1, U2, U2b;
-  run(1, f1, U1);
-  run(2, f2, U2);
-  run(2, f2b, U2b);
-  omp_set_num_threads(2);
-  double max_diff = 0.0;
-  for (int d = 0; d < 3; ++d)
-    for (size_t i = 0; i < f1.c[d].size(); ++i) max_diff = std::max(max_diff, std::fabs(f1.c[d][i] - f2.c[d][i]));
-  std::printf("spread 1 vs 2 threads: max |difference| = %.3e\n", max_diff);
-  // The slab colouring fixes the summation order: identical for any thread count, and a fortiori
-  // for two runs with the same count.
-  EXPECT_EQ(f2.c, f2b.c);
-  EXPECT_EQ(f1.c, f2.c);
-  for (size_t k = 0; k < n; ++k) {
-    ASSERT_EQ(U2[k], U2b[k]);
-    ASSERT_EQ(U1[k], U2[k]);
+    const auto F = random_vectors(n, 43);
+    const FaceField u = random_field(g, 47);
+    auto run = [&](int threads, FaceField& f, std::vector<Vec>& U) {
+      omp_set_num_threads(threads);
+      f.resize(g);
+      t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+      t.spread(F, f);
+      t.interpolate(u, U);
+    };
+    FaceField f1, f2, f2b;
+    std::vector<Vec> U1, U2, U2b;
+    run(1, f1, U1);
+    run(2, f2, U2);
+    run(2, f2b, U2b);
+    omp_set_num_threads(2);
+    double max_diff = 0.0;
+    for (int d = 0; d < 3; ++d)
+      for (size_t i = 0; i < f1.c[d].size(); ++i)
+        max_diff = std::max(max_diff, std::fabs(f1.c[d][i] - f2.c[d][i]));
+    std::printf("spread 1 vs 2 threads: max |difference| = %.3e\n", max_diff);
+    // The slab colouring fixes the summation order: identical for any thread count, and a fortiori
+    // for two runs with the same count.
+    EXPECT_EQ(f2.c, f2b.c);
+    EXPECT_EQ(f1.c, f2.c);
+    for (size_t k = 0; k < n; ++k) {
+      ASSERT_EQ(U2[k], U2b[k]);
+      ASSERT_EQ(U1[k], U2[k]);
+    }
   }
 }
 
@@ -472,6 +479,39 @@ TEST(Transfer, RejectsMarkersOutsideTheBox) {
   EXPECT_NO_THROW(t.prepare(X, std::vector<Kernel>(2, Kernel::kIB4)));
   X[0][0] = std::nan("");
   EXPECT_THROW(t.prepare(X, std::vector<Kernel>(2, Kernel::kIB4)), std::out_of_range);
+}
+
+// A box bounded on every axis takes prepare()'s branch-free tile pass: the markers on the
+// faces are accepted, and the first marker outside (each side, NaN, infinity) is the one the
+// error names.
+TEST(Transfer, BoundedBoxAcceptsItsFacesAndNamesTheFirstMarkerOutside) {
+  const MacGrid g = make_grid({false, false, false});
+  SpreadInterpolate t(g, make_rules(g, -1));
+  const auto hi = g.hi();
+  const Vec lo(g.lo[0], g.lo[1], g.lo[2]), top(hi[0], hi[1], hi[2]);
+  const Vec mid = 0.5 * (lo + top);
+  std::vector<Vec> X = {mid, lo, top, mid, mid};
+  const std::vector<Kernel> k(X.size(), Kernel::kIB5);
+  EXPECT_NO_THROW(t.prepare(X, k));
+  FaceField u;  // the markers on the faces read only faces of the grid
+  u.resize(g);
+  std::vector<Vec> U;
+  EXPECT_NO_THROW(t.interpolate(u, U));
+  ASSERT_EQ(U.size(), X.size());
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < 3; ++e)
+    for (double bad : {lo[e] - 1e-9, top[e] + 1e-9, nan, inf, -inf}) {
+      std::vector<Vec> Y = X;
+      Y[3][e] = bad;
+      Y[4][e] = bad;  // a second one after it: the first is named
+      try {
+        t.prepare(Y, k);
+        ADD_FAILURE() << "axis " << e << " value " << bad << " accepted";
+      } catch (const std::out_of_range& ex) {
+        EXPECT_NE(std::string(ex.what()).find("marker 3 "), std::string::npos) << ex.what();
+      }
+    }
+  EXPECT_NO_THROW(t.prepare(X, k));  // and usable again
 }
 
 TEST(Transfer, RejectsInconsistentRules) {
