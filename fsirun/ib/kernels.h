@@ -52,6 +52,9 @@ inline void stencil_weights(Kernel k, double s, Stencil1D& out);
 // vectorises the square roots): out[i] = stencil_weights(kIB5, s[i]) to round-off.
 constexpr int kBatch = 8;
 inline void stencil_weights_ib5_batch(const double (&s)[kBatch], Stencil1D (&out)[kBatch]);
+// The same, lane by lane: w[q][i] is weight q of point i, first[i] its first point (width 5).
+inline void stencil_weights_ib5_batch(const double (&s)[kBatch], double (&w)[5][kBatch],
+                                      int (&first)[kBatch]);
 
 // ---- inline implementation (the per-marker hot path) ---------------------------------------
 
@@ -109,9 +112,10 @@ inline void stencil_weights(Kernel k, double s, Stencil1D& out) {
   out.w[4] = outer(-r);  // point c+2 at distance 2 - r
 }
 
-inline void stencil_weights_ib5_batch(const double (&s)[kBatch], Stencil1D (&out)[kBatch]) {
+inline void stencil_weights_ib5_batch(const double (&s)[kBatch], double (&w)[5][kBatch],
+                                      int (&first)[kBatch]) {
   constexpr double K = detail::kK5;
-  double c[kBatch], r[kBatch], p[kBatch], w[5][kBatch];
+  double c[kBatch], r[kBatch], p[kBatch];
   for (int i = 0; i < kBatch; ++i) {
     c[i] = std::floor(s[i] + 0.5);
     r[i] = s[i] - c[i];
@@ -126,8 +130,15 @@ inline void stencil_weights_ib5_batch(const double (&s)[kBatch], Stencil1D (&out
     w[3][i] = (4.0 - 4.0 * p[i] - K - t * ((3.0 * K - 4.0) - t * (-t - 1.0))) * (1.0 / 6.0);
     w[4][i] = (-2.0 + 2.0 * p[i] + 2.0 * K - t * ((1.0 - 3.0 * K) - t * (2.0 + t))) * (1.0 / 12.0);
   }
+  for (int i = 0; i < kBatch; ++i) first[i] = int(c[i]) - 2;
+}
+
+inline void stencil_weights_ib5_batch(const double (&s)[kBatch], Stencil1D (&out)[kBatch]) {
+  double w[5][kBatch];
+  int first[kBatch];
+  stencil_weights_ib5_batch(s, w, first);
   for (int i = 0; i < kBatch; ++i) {
-    out[i].first = int(c[i]) - 2;
+    out[i].first = first[i];
     out[i].width = 5;
     for (int q = 0; q < 5; ++q) out[i].w[q] = w[q][i];
   }

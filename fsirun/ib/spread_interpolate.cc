@@ -15,6 +15,14 @@ constexpr size_t kParallelMin = 4096;
 // Markers ahead whose X, F or U (read or written in the marker file's order, through order_)
 // the range loops prefetch: the sorted order scatters them over ~1 MB.
 constexpr size_t kPrefetchAhead = 16;
+
+// Four doubles as one vector value (GCC vector extension: a ymm register in the AVX2 and
+// x86-64-v4 clones, two SSE2 registers in the default one), read and written unaligned through
+// memcpy. Written out because the compiler keeps these loops scalar otherwise (it cannot rule
+// out a store into the field landing on the stencil weights). No contraction to FMA in any
+// clone, so every clone gives the same numbers.
+typedef double V4 __attribute__((vector_size(32)));
+typedef long long I4 __attribute__((vector_size(32)));  // lane indices of __builtin_shuffle
 }  // namespace
 
 GhostRules ghost_rules_of(const FluidInterface& fluid) {
@@ -239,10 +247,34 @@ SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vec
       for (int e = 0; e < 3; ++e)
         for (int face = 0; face < 2; ++face) {
           double sb[kBatch];
-          Stencil1D out[kBatch];
+          double w[5][kBatch];
+          int first[kBatch];
           for (int i = 0; i < kBatch; ++i) sb[i] = face ? sg[e][i] : sg[e][i] - 0.5;
-          stencil_weights_ib5_batch(sb, out);
-          for (int i = 0; i < kBatch; ++i) out_st[p + size_t(i)].st[e][face] = out[i];
+          stencil_weights_ib5_batch(sb, w, first);
+          // Lanes to markers: weights 0-3 of four markers by a 4 x 4 transpose (shuffles, one
+          // vector store per marker instead of four).
+          for (int i0 = 0; i0 < kBatch; i0 += 4) {
+            V4 a, b, c, d;
+            std::memcpy(&a, &w[0][i0], sizeof a);
+            std::memcpy(&b, &w[1][i0], sizeof b);
+            std::memcpy(&c, &w[2][i0], sizeof c);
+            std::memcpy(&d, &w[3][i0], sizeof d);
+            const V4 ab0 = __builtin_shuffle(a, b, I4{0, 4, 2, 6});  // a0 b0 a2 b2
+            const V4 ab1 = __builtin_shuffle(a, b, I4{1, 5, 3, 7});  // a1 b1 a3 b3
+            const V4 cd0 = __builtin_shuffle(c, d, I4{0, 4, 2, 6});
+            const V4 cd1 = __builtin_shuffle(c, d, I4{1, 5, 3, 7});
+            const V4 row[4] = {__builtin_shuffle(ab0, cd0, I4{0, 1, 4, 5}),
+                               __builtin_shuffle(ab1, cd1, I4{0, 1, 4, 5}),
+                               __builtin_shuffle(ab0, cd0, I4{2, 3, 6, 7}),
+                               __builtin_shuffle(ab1, cd1, I4{2, 3, 6, 7})};
+            for (int l = 0; l < 4; ++l) {
+              Stencil1D& st = out_st[p + size_t(i0 + l)].st[e][face];
+              st.first = first[i0 + l];
+              st.width = 5;
+              std::memcpy(st.w, &row[l], sizeof row[l]);
+              st.w[4] = w[4][i0 + l];
+            }
+          }
         }
       p += kBatch;
       continue;
@@ -302,13 +334,6 @@ void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out)
 namespace {
 
 inline bool inside(const Stencil1D& s, int m) { return s.first >= 0 && s.first + s.width <= m; }
-
-// Four doubles as one vector value (GCC vector extension: a ymm register in the AVX2 and
-// x86-64-v4 clones, two SSE2 registers in the default one), read and written unaligned through
-// memcpy. Written out because the compiler keeps these loops scalar otherwise (it cannot rule
-// out a store into the field landing on the stencil weights). No contraction to FMA in any
-// clone, so every clone gives the same numbers.
-typedef double V4 __attribute__((vector_size(32)));
 
 // f[z][y][x] += F wz wy wx over a W^3 block (W = 4 or 5) with no ghost point (the common
 // case): per row, x lanes 0-3 as one vector, lane 4 (W = 5) scalar; each face gets
