@@ -209,6 +209,8 @@ void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, siz
 void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X,
                                          const std::vector<Kernel>& kernel) {
   const size_t n = X.size();
+  all_ib4_ = n > 0 && std::all_of(kernel.begin(), kernel.end(),  // stops at the first IB_5
+                                  [](Kernel k) { return k == Kernel::kIB4; });
   constexpr size_t kChunk = 1024;
   const size_t chunks = (n + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -397,18 +399,19 @@ template <int W>
 
 }  // namespace
 
-// Every one of the marker's six stencils is 5 wide and no component's block needs a ghost:
+// Every one of the marker's six stencils is W wide and no component's block needs a ghost:
 // the face blocks of all three components lie inside (their DOF counts are those of the
 // cells, plus one along a bounded axis that is the component's own). Taking the three blocks
 // unrolled on this test measured interpolation 54 -> 45 and spreading 70 -> 58 ns per marker
-// (bench_fsirun_ib, /192); the same block functions, so the same numbers.
-[[gnu::always_inline]] inline bool SpreadInterpolate::interior5(const MarkerStencils& ms) const {
+// for IB_5 (bench_fsirun_ib, /192); the same block functions, so the same numbers.
+template <int W>
+[[gnu::always_inline]] inline bool SpreadInterpolate::interior(const MarkerStencils& ms) const {
   bool ok = true;
   for (int e = 0; e < 3; ++e) {
     const Stencil1D& c = ms.st[e][0];
     const Stencil1D& f = ms.st[e][1];
-    ok &= (c.width == 5) & (f.width == 5) & (c.first >= 0) & (f.first >= 0) &
-          (c.first + 5 <= rule_[(e + 1) % 3][e].m) & (f.first + 5 <= rule_[e][e].m);
+    ok &= (c.width == W) & (f.width == W) & (c.first >= 0) & (f.first >= 0) &
+          (c.first + W <= rule_[(e + 1) % 3][e].m) & (f.first + W <= rule_[e][e].m);
   }
   return ok;
 }
@@ -418,7 +421,7 @@ template <int W>
                                                                     FaceField& f) const {
   const MarkerStencils& ms = stencils_[p];
   const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
-  if (interior5(ms)) {  // the common case: IB_5, no ghost weight for any component
+  if (interior<5>(ms)) {  // the common case: IB_5, no ghost weight for any component
 #pragma GCC unroll 3
     for (int d = 0; d < 3; ++d) {
       const double Fd = F[d] * inv_h3;
@@ -528,6 +531,12 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
   if (U.size() != n) U.resize(n);
   constexpr size_t kBlock = 256;  // markers per call of the clone
   const long nb = long((n + kBlock - 1) / kBlock);
+  if (all_ib4_) {
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (long b = 0; b < nb; ++b)
+      interpolate_range_ib4(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
+    return;
+  }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (long b = 0; b < nb; ++b)
     interpolate_range(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
@@ -536,18 +545,20 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
 // them (x86-64-v4: interpolation 56 -> 49 ns per marker, bench_fsirun_ib); none contracts to
 // FMA, so all give the same numbers.
-__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
-SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
-                                     size_t p1) const {
+// Sorted markers [p0, p1), the blocks of width W taken unrolled (the others component by
+// component, folded where they reach a ghost).
+template <int W>
+[[gnu::always_inline]] inline void SpreadInterpolate::interpolate_markers(
+    const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const {
   for (size_t p = p0; p < p1; ++p) {
     if (p + kPrefetchAhead < p1) __builtin_prefetch(U[order_[p + kPrefetchAhead]].data(), 1);
     const uint32_t k = order_[p];
     const MarkerStencils& ms = stencils_[p];
     Eigen::Vector3d Uk;
-    if (interior5(ms)) {  // the common case: IB_5, no ghost weight for any component
+    if (interior<W>(ms)) {  // the common case: no ghost weight for any component
 #pragma GCC unroll 3
       for (int d = 0; d < 3; ++d)
-        Uk[d] = interpolate_block<5>(u.c[d].data(), size_t(rule_[d][0].m), size_t(rule_[d][1].m),
+        Uk[d] = interpolate_block<W>(u.c[d].data(), size_t(rule_[d][0].m), size_t(rule_[d][1].m),
                                      ms.st[0][d == 0], ms.st[1][d == 1], ms.st[2][d == 2]);
       U[k] = Uk;
       continue;
@@ -583,6 +594,22 @@ SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vect
     }
     U[k] = Uk;
   }
+}
+
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
+SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+                                     size_t p1) const {
+  interpolate_markers<5>(u, U, p0, p1);
+}
+
+// Every marker IB_4 (the aortic run's valve-ring meter, 4,992 samples per step on the coarse
+// case): its 4-wide blocks unrolled, 117 -> 45 ns per sample (0.58 -> 0.22 ms per step). A
+// function of its own: with the second fast path inside interpolate_range() the IB_5
+// interpolation and spreading ran about 3% slower (two runs of the coarse case).
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
+SpreadInterpolate::interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U,
+                                         size_t p0, size_t p1) const {
+  interpolate_markers<4>(u, U, p0, p1);
 }
 
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void

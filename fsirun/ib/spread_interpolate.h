@@ -116,6 +116,11 @@ class SpreadInterpolate {
                     size_t p1) const;
   void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
                          size_t p1) const;
+  void interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+                             size_t p1) const;  // every marker IB_4
+  template <int W>
+  void interpolate_markers(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+                           size_t p1) const;
   // Face index ranges [lo[e], hi[e]] along each axis e that the prepared markers' stencils can
   // touch (folding included; the whole axis where it is periodic; hi is clamped to a
   // component's last face by the user); empty() when there are no markers.
@@ -126,15 +131,17 @@ class SpreadInterpolate {
   };
   Reach marker_reach() const;
   bool inside_box(const Eigen::Vector3d& x) const;  // finite, and within every bounded axis
-  // All six stencils 5 wide and every component's block free of ghost points: spread() and
+  // All six stencils W wide and every component's block free of ghost points: spread() and
   // interpolate() take the three blocks unrolled, without the per-component tests.
-  bool interior5(const MarkerStencils& ms) const;
+  template <int W>
+  bool interior(const MarkerStencils& ms) const;
   void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
   static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
                              const std::vector<Kernel>& kernel, const uint32_t* order,
                              MarkerStencils* out, size_t p0, size_t p1);
   [[noreturn]] static void throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k);
   bool order_stale_ = false;  // prepare_keep_order(): slabs and tiles are not those of X
+  bool all_ib4_ = false;      // every prepared marker IB_4 (interpolate_range_ib4)
 
   MacGrid grid_;
   AxisRule rule_[3][3];  // [component d][axis e]

@@ -185,27 +185,62 @@ TEST(Spread, PreservesTorqueAwayFromWalls) {
 }
 
 TEST(Interpolate, ReproducesLinearFieldsAwayFromWalls) {
-  // Zero first moment: J of a linear field is exact.
-  const MacGrid g = make_grid({false, false, false});
-  SpreadInterpolate t(g, make_rules(g, -1));
-  const size_t n = 300;
-  auto X = random_markers(g, n, 31, 3.01 * g.h);
-  t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
-  FaceField u;
-  u.resize(g);
-  auto lin = [](int d, const Vec& x) { return 1.0 + d + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; };
-  for (int d = 0; d < 3; ++d) {
-    const auto m = g.face_dims(d);
-    for (int k = 0; k < m[2]; ++k)
-      for (int j = 0; j < m[1]; ++j)
-        for (int i = 0; i < m[0]; ++i) u.c[d][g.face_index(d, i, j, k)] = lin(d, g.face_position(d, i, j, k));
+  // Zero first moment: J of a linear field is exact (both kernels; a set of IB_4 markers only
+  // takes interpolate_range_ib4).
+  for (Kernel kernel : {Kernel::kIB4, Kernel::kIB5}) {
+    SCOPED_TRACE(kernel_name(kernel));
+    const MacGrid g = make_grid({false, false, false});
+    SpreadInterpolate t(g, make_rules(g, -1));
+    const size_t n = 300;
+    auto X = random_markers(g, n, 31, 3.01 * g.h);
+    t.prepare(X, std::vector<Kernel>(n, kernel));
+    FaceField u;
+    u.resize(g);
+    auto lin = [](int d, const Vec& x) { return 1.0 + d + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; };
+    for (int d = 0; d < 3; ++d) {
+      const auto m = g.face_dims(d);
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j)
+          for (int i = 0; i < m[0]; ++i)
+            u.c[d][g.face_index(d, i, j, k)] = lin(d, g.face_position(d, i, j, k));
+    }
+    std::vector<Vec> U;
+    t.interpolate(u, U);
+    double e = 0;
+    for (size_t k = 0; k < n; ++k)
+      for (int d = 0; d < 3; ++d) e = std::max(e, std::fabs(U[k][d] - lin(d, X[k])));
+    EXPECT_LT(e, 1e-12);
   }
-  std::vector<Vec> U;
-  t.interpolate(u, U);
-  double e = 0;
+}
+
+// IB_4 markers give the same values through both paths: the unrolled blocks of a set of IB_4
+// markers only (interpolate_range_ib4) and the per-component blocks they take next to one
+// IB_5 marker (interpolate_range); both sum in tensor order, so to the bit. Near the walls
+// (folded stencils) included.
+TEST(Interpolate, AllIB4MarkersTakeTheSameValuesAsMixedOnes) {
+  const MacGrid g = make_grid({false, false, false});
+  const FaceField u = random_field(g, 41);
+  const size_t n = 600;
+  auto X = random_markers(g, n, 43);
+  SpreadInterpolate all4(g, make_rules(g, 2));
+  all4.prepare(X, std::vector<Kernel>(n, Kernel::kIB4));
+  std::vector<Vec> U4;
+  all4.interpolate(u, U4);
+  auto Xm = X;
+  Xm.push_back(X[0]);
+  std::vector<Kernel> km(n, Kernel::kIB4);
+  km.push_back(Kernel::kIB5);
+  SpreadInterpolate mixed(g, make_rules(g, 2));
+  mixed.prepare(Xm, km);
+  std::vector<Vec> Um;
+  mixed.interpolate(u, Um);
+  size_t differ = 0;
   for (size_t k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) e = std::max(e, std::fabs(U[k][d] - lin(d, X[k])));
-  EXPECT_LT(e, 1e-12);
+    if (U4[k] != Um[k]) ++differ;
+  EXPECT_EQ(differ, 0u);
+  double norm = 0.0;
+  for (size_t k = 0; k < n; ++k) norm += U4[k].squaredNorm();
+  EXPECT_GT(norm, 0.0);
 }
 
 // The folding itself (not only its adjointness): fields that obey the ghost rules and are
