@@ -178,13 +178,10 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
   return ib;
 }
 
-void IBMethod::prepare_stencils(const std::vector<Vec3>& X, bool keep_order) {
+void IBMethod::prepare_stencils(const std::vector<Vec3>& X) {
   const auto t0 = Clock::now();
   try {
-    if (keep_order)
-      transfer_.prepare_keep_order(X, kernel_);
-    else
-      transfer_.prepare(X, kernel_);
+    transfer_.prepare(X, kernel_);
   } catch (const std::out_of_range& e) {
     throw hv::GuardError(std::string("immersed boundary: ") + e.what());
   }
@@ -268,10 +265,14 @@ void IBMethod::step(FluidInterface& fluid, double dt) {
   interpolate_half_step(fluid);
   correct_markers(dt);
   // U^{n+1} = J(X^{n+1}) u^{n+1} for the next predictor (in the order sorted for X^{n+1/2},
-  // a fraction of a cell away: an interpolation's value does not depend on the order).
-  prepare_stencils(X_, /*keep_order=*/true);
+  // a fraction of a cell away: an interpolation's value does not depend on the order); the
+  // stencils of X^{n+1} are made and used block by block (in the interpolation's time).
   const auto t0 = Clock::now();
-  transfer_.interpolate(fluid.velocity(), U_);
+  try {
+    transfer_.interpolate_at(X_, kernel_, fluid.velocity(), U_);
+  } catch (const std::out_of_range& e) {
+    throw hv::GuardError(std::string("immersed boundary: ") + e.what());
+  }
   times_.interpolation += seconds_since(t0);
   ++times_.steps;
 }

@@ -140,9 +140,7 @@ class IBMethod {
   void spread_forces();
   void interpolate_half_step(const FluidInterface& fluid);
   void correct_markers(double dt);
-  void prepare_stencils(
-      const std::vector<Vec3>& X,
-      bool keep_order = false);  // keep_order: SpreadInterpolate::prepare_keep_order
+  void prepare_stencils(const std::vector<Vec3>& X);
 
   MacGrid grid_;
   SpreadInterpolate transfer_;

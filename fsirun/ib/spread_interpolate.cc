@@ -1,5 +1,7 @@
 #include "fsirun/ib/spread_interpolate.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -171,19 +173,12 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   for (int s = 0; s < n_slabs_; ++s) slab_begin_[s] = tile_count_[size_t(s) * tiles_per_slab];
   slab_begin_[n_slabs_] = uint32_t(n);
   for (size_t k = 0; k < n; ++k) order_[tile_count_[tile_of_[k]]++] = uint32_t(k);
-  order_stale_ = false;
   // 3. Stencils, stored in the sorted order.
   compute_stencils(X, kernel);
 }
 
-void SpreadInterpolate::prepare_keep_order(const std::vector<Eigen::Vector3d>& X,
-                                           const std::vector<Kernel>& kernel) {
+void SpreadInterpolate::check_inside(const std::vector<Eigen::Vector3d>& X) const {
   const size_t n = X.size();
-  if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
-  if (n != order_.size() || n != stencils_.size()) {
-    prepare(X, kernel);
-    return;
-  }
   bool bad = false;
   size_t first_bad = n;
 #pragma omp parallel for schedule(static) reduction(|| : bad) if (n > kParallelMin)
@@ -194,8 +189,39 @@ void SpreadInterpolate::prepare_keep_order(const std::vector<Eigen::Vector3d>& X
       first_bad = std::min(first_bad, k);
     }
   if (bad) throw_outside(X, first_bad);
-  order_stale_ = true;
-  compute_stencils(X, kernel);
+}
+
+// Per block of kBlock markers in the sorted order: their stencils at X into the thread's
+// buffer (72 KB, in L2), then the interpolation with them. Stored stencils (288 bytes per
+// marker, 11 MB on the coarse case) were written and read back through memory: stencils and
+// this interpolation 7.2 -> 6.8 ms per coarse step.
+void SpreadInterpolate::interpolate_at(const std::vector<Eigen::Vector3d>& X,
+                                       const std::vector<Kernel>& kernel, const FaceField& u,
+                                       std::vector<Eigen::Vector3d>& U) {
+  const size_t n = X.size();
+  if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
+  if (n != order_.size() || n != stencils_.size()) {  // no order to keep
+    prepare(X, kernel);
+    interpolate(u, U);
+    return;
+  }
+  check_inside(X);
+  if (U.size() != n) U.resize(n);
+  const size_t threads = size_t(std::max(1, omp_get_max_threads()));
+  if (block_stencils_.size() < threads * kBlock) block_stencils_.resize(threads * kBlock);
+  const long nb = long((n + kBlock - 1) / kBlock);
+  const bool ib4 = all_ib4_;  // the kernels are those of the last prepare()
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (long b = 0; b < nb; ++b) {
+    const size_t p0 = size_t(b) * kBlock, m = std::min(n, p0 + kBlock) - p0;
+    MarkerStencils* buf = block_stencils_.data() + size_t(omp_get_thread_num()) * kBlock;
+    const uint32_t* order = order_.data() + p0;
+    stencils_range(grid_, X, kernel, order, buf, 0, m);
+    if (ib4)
+      interpolate_range_ib4(u, U, buf, order, 0, m);
+    else
+      interpolate_range(u, U, buf, order, 0, m);
+  }
 }
 
 void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k) {
@@ -465,7 +491,6 @@ template <int W>
 
 void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const {
   if (F.size() != order_.size()) throw std::invalid_argument("IB spread: force count != markers");
-  if (order_stale_) throw std::logic_error("IB spread: markers prepared with prepare_keep_order()");
   const Reach r = marker_reach();
   if (!r.empty()) {
     if (spread_reach_.empty()) {
@@ -529,17 +554,19 @@ void SpreadInterpolate::clear_last_spread(FaceField& f) const {
 void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
   const size_t n = order_.size();
   if (U.size() != n) U.resize(n);
-  constexpr size_t kBlock = 256;  // markers per call of the clone
   const long nb = long((n + kBlock - 1) / kBlock);
+  const MarkerStencils* st = stencils_.data();
+  const uint32_t* order = order_.data();
   if (all_ib4_) {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (long b = 0; b < nb; ++b)
-      interpolate_range_ib4(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
+      interpolate_range_ib4(u, U, st, order, size_t(b) * kBlock,
+                            std::min(n, size_t(b + 1) * kBlock));
     return;
   }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (long b = 0; b < nb; ++b)
-    interpolate_range(u, U, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
+    interpolate_range(u, U, st, order, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
 }
 
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
@@ -549,11 +576,12 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
 // component, folded where they reach a ghost).
 template <int W>
 [[gnu::always_inline]] inline void SpreadInterpolate::interpolate_markers(
-    const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0, size_t p1) const {
+    const FaceField& u, std::vector<Eigen::Vector3d>& U, const MarkerStencils* st,
+    const uint32_t* order, size_t p0, size_t p1) const {
   for (size_t p = p0; p < p1; ++p) {
-    if (p + kPrefetchAhead < p1) __builtin_prefetch(U[order_[p + kPrefetchAhead]].data(), 1);
-    const uint32_t k = order_[p];
-    const MarkerStencils& ms = stencils_[p];
+    if (p + kPrefetchAhead < p1) __builtin_prefetch(U[order[p + kPrefetchAhead]].data(), 1);
+    const uint32_t k = order[p];
+    const MarkerStencils& ms = st[p];
     Eigen::Vector3d Uk;
     if (interior<W>(ms)) {  // the common case: no ghost weight for any component
 #pragma GCC unroll 3
@@ -597,9 +625,10 @@ template <int W>
 }
 
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
-SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U,
+                                     const MarkerStencils* st, const uint32_t* order, size_t p0,
                                      size_t p1) const {
-  interpolate_markers<5>(u, U, p0, p1);
+  interpolate_markers<5>(u, U, st, order, p0, p1);
 }
 
 // Every marker IB_4 (the aortic run's valve-ring meter, 4,992 samples per step on the coarse
@@ -608,8 +637,9 @@ SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vect
 // interpolation and spreading ran about 3% slower (two runs of the coarse case).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
 SpreadInterpolate::interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U,
-                                         size_t p0, size_t p1) const {
-  interpolate_markers<4>(u, U, p0, p1);
+                                         const MarkerStencils* st, const uint32_t* order, size_t p0,
+                                         size_t p1) const {
+  interpolate_markers<4>(u, U, st, order, p0, p1);
 }
 
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
@@ -624,8 +654,6 @@ SpreadInterpolate::spread_range(const std::vector<Eigen::Vector3d>& F, FaceField
 void SpreadInterpolate::interpolate_combination(double a, const FaceField& u, double b,
                                                 const FaceField& v,
                                                 std::vector<Eigen::Vector3d>& U) {
-  if (order_stale_)
-    throw std::logic_error("IB interpolation: markers prepared with prepare_keep_order()");
   if (combination_.c[0].size() != u.c[0].size()) combination_.resize(grid_);
   // Formed only where the markers' stencils reach (the box of faces they can read).
   const Reach r = marker_reach();

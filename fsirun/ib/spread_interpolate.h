@@ -59,13 +59,16 @@ class SpreadInterpolate {
   // std::out_of_range naming the first marker outside the box (a bounded axis) or with a
   // non-finite coordinate.
   void prepare(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
-  // Stencils of X in the marker order of the previous prepare() (no tile sort), for a plain
-  // interpolate() at positions near the last sorted ones (the midpoint step's X^{n+1}, a
-  // fraction of a cell from X^{n+1/2}): interpolate() gives the same numbers in any order,
-  // only its cache reuse depends on it. spread() and interpolate_combination() throw
-  // std::logic_error until the next prepare(). Same checks and exceptions as prepare(); a
-  // different marker count falls back to prepare().
-  void prepare_keep_order(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
+
+  // U = J u at positions X near the prepared ones (the midpoint step's X^{n+1}, a fraction of
+  // a cell from X^{n+1/2}), in the marker order of the last prepare() (no tile sort: an
+  // interpolation's value does not depend on the order, only its cache reuse does): X's
+  // stencils are made a block of markers at a time in a per-thread buffer (in cache) and used
+  // there, not stored. The values of prepare(X, kernel) and interpolate(u, U). The prepared
+  // stencils stay those of the last prepare(); spread() and interpolate*() keep using them.
+  // Throws as prepare() does; a different marker count falls back to prepare().
+  void interpolate_at(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
+                      const FaceField& u, std::vector<Eigen::Vector3d>& U);
 
   // f += S F for the prepared markers (f must be sized for the grid).
   void spread(const std::vector<Eigen::Vector3d>& F, FaceField& f) const;
@@ -114,13 +117,18 @@ class SpreadInterpolate {
   // clones).
   void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0,
                     size_t p1) const;
-  void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+  // Interpolation at the markers order[p] with the stencils st[p], p in [p0, p1).
+  void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U,
+                         const MarkerStencils* st, const uint32_t* order, size_t p0,
                          size_t p1) const;
-  void interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+  void interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U,
+                             const MarkerStencils* st, const uint32_t* order, size_t p0,
                              size_t p1) const;  // every marker IB_4
   template <int W>
-  void interpolate_markers(const FaceField& u, std::vector<Eigen::Vector3d>& U, size_t p0,
+  void interpolate_markers(const FaceField& u, std::vector<Eigen::Vector3d>& U,
+                           const MarkerStencils* st, const uint32_t* order, size_t p0,
                            size_t p1) const;
+  void check_inside(const std::vector<Eigen::Vector3d>& X) const;  // throw_outside for the first
   // Face index ranges [lo[e], hi[e]] along each axis e that the prepared markers' stencils can
   // touch (folding included; the whole axis where it is periodic; hi is clamped to a
   // component's last face by the user); empty() when there are no markers.
@@ -140,7 +148,6 @@ class SpreadInterpolate {
                              const std::vector<Kernel>& kernel, const uint32_t* order,
                              MarkerStencils* out, size_t p0, size_t p1);
   [[noreturn]] static void throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k);
-  bool order_stale_ = false;  // prepare_keep_order(): slabs and tiles are not those of X
   bool all_ib4_ = false;      // every prepared marker IB_4 (interpolate_range_ib4)
 
   MacGrid grid_;
@@ -154,6 +161,8 @@ class SpreadInterpolate {
   mutable Reach spread_reach_;  // where the spread() calls since the last clear_last_spread() wrote
   FaceField combination_;                           // interpolate_combination's a u + b v
   std::vector<MarkerStencils> stencils_;            // per marker, in the sorted order (order_)
+  std::vector<MarkerStencils> block_stencils_;      // interpolate_at(): kBlock per thread
+  static constexpr size_t kBlock = 256;             // markers per call of an interpolation clone
   static constexpr int kTile = 4;         // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;
   std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)

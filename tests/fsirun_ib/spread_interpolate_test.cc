@@ -468,40 +468,51 @@ TEST(Transfer, ClusteredMarkersReachOnlyTheirBox) {
   }
 }
 
-// prepare_keep_order(): the same interpolated values as a sorted prepare() (bit for bit: each
-// marker's sum does not depend on the order), the box check kept, spreading refused until the
-// next prepare().
-// n = 3005: the stencils of the last chunk's last 5 markers (prepare works in chunks of 1024
-// and batches of 8) are computed one at a time, in the other order those of other markers,
-// which then have to come out the same as in a batch.
-TEST(Transfer, KeepOrderPrepareInterpolatesTheSame) {
-  const MacGrid g = make_grid({false, true, false});
-  SpreadInterpolate t(g, make_rules(g, 2));
-  const size_t n = 3005;
-  const auto X0 = random_markers(g, n, 51);
-  std::vector<Vec> X1 = X0;
-  const auto hi = g.hi();
-  for (size_t k = 0; k < n; ++k)
-    for (int e = 0; e < 3; ++e)
-      X1[k][e] = std::clamp(X0[k][e] + 0.7 * g.h * std::sin(double(k + e)), g.lo[e], hi[e]);
-  const std::vector<Kernel> kern(n, Kernel::kIB5);
-  const FaceField u = random_field(g, 53);
-  std::vector<Vec> Ukeep, Usorted;
-  t.prepare(X0, kern);
-  t.prepare_keep_order(X1, kern);
-  t.interpolate(u, Ukeep);
-  EXPECT_THROW(t.spread(random_vectors(n, 1), *std::make_unique<FaceField>()), std::logic_error);
-  std::vector<Vec> Uc;
-  EXPECT_THROW(t.interpolate_combination(0.5, u, 0.5, u, Uc), std::logic_error);
-  t.prepare(X1, kern);
-  t.interpolate(u, Usorted);
-  for (size_t k = 0; k < n; ++k) ASSERT_EQ(Ukeep[k], Usorted[k]) << k;
-  FaceField f;
-  f.resize(g);
-  EXPECT_NO_THROW(t.spread(random_vectors(n, 1), f));  // sorted again
-  std::vector<Vec> Xbad = X1;
-  Xbad[17][0] = hi[0] + g.h;
-  EXPECT_THROW(t.prepare_keep_order(Xbad, kern), std::out_of_range);
+// interpolate_at(): U = J(X1) u with X1's stencils made per block, bit for bit what a sorted
+// prepare(X1) gives, for both kernels (more than one block, several walls); the stored
+// stencils stay those of X0 (interpolate() and spread() still act at X0). n = 3005: the last
+// 5 markers of the last block (blocks of 256, batches of 8) get their stencils one at a time,
+// in X0's order; in X1's sorted order other markers do, and all must come out as in a batch.
+TEST(Transfer, InterpolateAtGivesTheSortedValuesAndKeepsThePreparedStencils) {
+  for (Kernel kernel : {Kernel::kIB4, Kernel::kIB5}) {
+    SCOPED_TRACE(kernel_name(kernel));
+    const MacGrid g = make_grid({false, true, false});
+    const size_t n = 3005;
+    const auto X0 = random_markers(g, n, 61);
+    std::vector<Vec> X1 = X0;
+    const auto hi = g.hi();
+    for (size_t k = 0; k < n; ++k)
+      for (int e = 0; e < 3; ++e)
+        X1[k][e] = std::clamp(X0[k][e] + 0.7 * g.h * std::cos(double(k + 2 * e)), g.lo[e], hi[e]);
+    const std::vector<Kernel> kern(n, kernel);
+    const FaceField u = random_field(g, 63);
+    SpreadInterpolate t(g, make_rules(g, 2)), ref(g, make_rules(g, 2));
+    std::vector<Vec> Uat, U1, U0, U0ref;
+    t.prepare(X0, kern);
+    t.interpolate_at(X1, kern, u, Uat);
+    ref.prepare(X1, kern);
+    ref.interpolate(u, U1);
+    for (size_t k = 0; k < n; ++k) ASSERT_EQ(Uat[k], U1[k]) << k;
+    t.interpolate(u, U0);  // still at X0
+    ref.prepare(X0, kern);
+    ref.interpolate(u, U0ref);
+    for (size_t k = 0; k < n; ++k) ASSERT_EQ(U0[k], U0ref[k]) << k;
+    FaceField f, fref;
+    f.resize(g), fref.resize(g);
+    const auto F = random_vectors(n, 65);
+    t.spread(F, f);
+    ref.spread(F, fref);
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(f.c[d], fref.c[d]);
+    std::vector<Vec> Xbad = X1;
+    Xbad[17][0] = hi[0] + g.h;
+    Xbad[2000][2] = std::nan("");
+    try {
+      t.interpolate_at(Xbad, kern, u, Uat);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::out_of_range& e) {
+      EXPECT_NE(std::string(e.what()).find("marker 17 "), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Transfer, RejectsMarkersOutsideTheBox) {
