@@ -82,10 +82,13 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
                                 const std::vector<Kernel>& kernel) {
   const size_t n = X.size();
   if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
-  if (stencils_.size() != n) {
-    stencils_.resize(n);
+  if (order_.size() != n) {
     order_.resize(n);
     tile_of_.resize(n);
+    X_sorted_.resize(n);
+    kernel_sorted_.resize(n);
+    identity_.resize(n);
+    for (size_t p = 0; p < n; ++p) identity_[p] = uint32_t(p);
   }
   const double inv_h = 1.0 / grid_.h;
   // 1. The tile of each marker (and the box check).
@@ -173,8 +176,25 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   for (int s = 0; s < n_slabs_; ++s) slab_begin_[s] = tile_count_[size_t(s) * tiles_per_slab];
   slab_begin_[n_slabs_] = uint32_t(n);
   for (size_t k = 0; k < n; ++k) order_[tile_count_[tile_of_[k]]++] = uint32_t(k);
-  // 3. Stencils, stored in the sorted order.
-  compute_stencils(X, kernel);
+  // 3. The positions and kernels in the sorted order (a copy: spread() and interpolate() make
+  // the stencils from it, a block at a time).
+  for (size_t p = 0; p < n; ++p) {
+    if (p + kPrefetchAhead < n) __builtin_prefetch(X[order_[p + kPrefetchAhead]].data());
+    X_sorted_[p] = X[order_[p]];
+    kernel_sorted_[p] = kernel[order_[p]];
+  }
+  all_ib4_ = n > 0 && std::all_of(kernel.begin(), kernel.end(),  // stops at the first IB_5
+                                  [](Kernel k) { return k == Kernel::kIB4; });
+  size_block_buffers();
+}
+
+void SpreadInterpolate::size_block_buffers() const {
+  const size_t threads = size_t(std::max(1, omp_get_max_threads()));
+  if (block_stencils_.size() < threads * kBlock) block_stencils_.resize(threads * kBlock);
+}
+
+SpreadInterpolate::MarkerStencils* SpreadInterpolate::thread_block_buffer() const {
+  return block_stencils_.data() + size_t(omp_get_thread_num()) * kBlock;
 }
 
 void SpreadInterpolate::check_inside(const std::vector<Eigen::Vector3d>& X) const {
@@ -200,21 +220,20 @@ void SpreadInterpolate::interpolate_at(const std::vector<Eigen::Vector3d>& X,
                                        std::vector<Eigen::Vector3d>& U) {
   const size_t n = X.size();
   if (kernel.size() != n) throw std::invalid_argument("IB transfer: one kernel per marker");
-  if (n != order_.size() || n != stencils_.size()) {  // no order to keep
+  if (n != order_.size()) {  // no order to keep
     prepare(X, kernel);
     interpolate(u, U);
     return;
   }
   check_inside(X);
   if (U.size() != n) U.resize(n);
-  const size_t threads = size_t(std::max(1, omp_get_max_threads()));
-  if (block_stencils_.size() < threads * kBlock) block_stencils_.resize(threads * kBlock);
+  size_block_buffers();
   const long nb = long((n + kBlock - 1) / kBlock);
   const bool ib4 = all_ib4_;  // the kernels are those of the last prepare()
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (long b = 0; b < nb; ++b) {
     const size_t p0 = size_t(b) * kBlock, m = std::min(n, p0 + kBlock) - p0;
-    MarkerStencils* buf = block_stencils_.data() + size_t(omp_get_thread_num()) * kBlock;
+    MarkerStencils* buf = thread_block_buffer();
     const uint32_t* order = order_.data() + p0;
     stencils_range(grid_, X, kernel, order, buf, 0, m);
     if (ib4)
@@ -228,21 +247,6 @@ void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, siz
   std::ostringstream os;
   os << "marker " << k << " at (" << X[k].transpose() << ") is outside the fluid box or not finite";
   throw std::out_of_range(os.str());
-}
-
-// The stencils (the only place the kernel is evaluated) of the markers in order_, stored at
-// their sorted position, so spread() and interpolate() read them sequentially.
-void SpreadInterpolate::compute_stencils(const std::vector<Eigen::Vector3d>& X,
-                                         const std::vector<Kernel>& kernel) {
-  const size_t n = X.size();
-  all_ib4_ = n > 0 && std::all_of(kernel.begin(), kernel.end(),  // stops at the first IB_5
-                                  [](Kernel k) { return k == Kernel::kIB4; });
-  constexpr size_t kChunk = 1024;
-  const size_t chunks = (n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (size_t c = 0; c < chunks; ++c)
-    stencils_range(grid_, X, kernel, order_.data(), stencils_.data(), c * kChunk,
-                   std::min(n, (c + 1) * kChunk));
 }
 
 // x86-64-v4 (AVX-512) and AVX2 clones are picked at load time where the CPU has them (the
@@ -296,7 +300,7 @@ SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vec
                                __builtin_shuffle(ab0, cd0, I4{2, 3, 6, 7}),
                                __builtin_shuffle(ab1, cd1, I4{2, 3, 6, 7})};
             for (int l = 0; l < 4; ++l) {
-              Stencil1D& st = out_st[p + size_t(i0 + l)].st[e][face];
+              Stencil1D& st = out_st[p - p0 + size_t(i0 + l)].st[e][face];
               st.first = first[i0 + l];
               st.width = 5;
               std::memcpy(st.w, &row[l], sizeof row[l]);
@@ -311,7 +315,7 @@ SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vec
     // numbers as in a group.
     const uint32_t k = order[p];
     const Eigen::Vector3d& x = X[k];
-    MarkerStencils& ms = out_st[p];
+    MarkerStencils& ms = out_st[p - p0];
     for (int e = 0; e < 3; ++e) {
       const double sg = (x[e] - g.lo[e]) * inv_h;
       stencil_weights(kernel[k], sg - 0.5, ms.st[e][0]);  // cell centres
@@ -442,10 +446,9 @@ template <int W>
   return ok;
 }
 
-[[gnu::always_inline]] inline void SpreadInterpolate::spread_marker(size_t p,
+[[gnu::always_inline]] inline void SpreadInterpolate::spread_marker(const MarkerStencils& ms,
                                                                     const Eigen::Vector3d& F,
                                                                     FaceField& f) const {
-  const MarkerStencils& ms = stencils_[p];
   const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
   if (interior<5>(ms)) {  // the common case: IB_5, no ghost weight for any component
 #pragma GCC unroll 3
@@ -501,12 +504,18 @@ void SpreadInterpolate::spread(const std::vector<Eigen::Vector3d>& F, FaceField&
         spread_reach_.hi[e] = std::max(spread_reach_.hi[e], r.hi[e]);
     }
   }
+  size_block_buffers();
   // Two colours of slabs; within a slab the sorted order. No two slabs of one colour touch a
   // common face, so each face is summed in the same order whatever the thread count.
   for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1) if (order_.size() > kParallelMin)
     for (int s = colour; s < n_slabs_; s += 2) {
-      spread_range(F, f, slab_begin_[s], slab_begin_[s + 1]);
+      MarkerStencils* buf = thread_block_buffer();
+      for (size_t p0 = slab_begin_[s]; p0 < slab_begin_[s + 1]; p0 += kBlock) {
+        const size_t p1 = std::min<size_t>(slab_begin_[s + 1], p0 + kBlock);
+        stencils_range(grid_, X_sorted_, kernel_sorted_, identity_.data(), buf, p0, p1);
+        spread_range(F, f, buf, order_.data() + p0, p1 - p0);
+      }
     }
   }
 }
@@ -555,18 +564,18 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
   const size_t n = order_.size();
   if (U.size() != n) U.resize(n);
   const long nb = long((n + kBlock - 1) / kBlock);
-  const MarkerStencils* st = stencils_.data();
-  const uint32_t* order = order_.data();
-  if (all_ib4_) {
+  const bool ib4 = all_ib4_;
+  size_block_buffers();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (long b = 0; b < nb; ++b)
-      interpolate_range_ib4(u, U, st, order, size_t(b) * kBlock,
-                            std::min(n, size_t(b + 1) * kBlock));
-    return;
+  for (long b = 0; b < nb; ++b) {
+    const size_t p0 = size_t(b) * kBlock, p1 = std::min(n, p0 + kBlock);
+    MarkerStencils* buf = thread_block_buffer();
+    stencils_range(grid_, X_sorted_, kernel_sorted_, identity_.data(), buf, p0, p1);
+    if (ib4)
+      interpolate_range_ib4(u, U, buf, order_.data() + p0, 0, p1 - p0);
+    else
+      interpolate_range(u, U, buf, order_.data() + p0, 0, p1 - p0);
   }
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (long b = 0; b < nb; ++b)
-    interpolate_range(u, U, st, order, size_t(b) * kBlock, std::min(n, size_t(b + 1) * kBlock));
 }
 
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
@@ -643,11 +652,11 @@ SpreadInterpolate::interpolate_range_ib4(const FaceField& u, std::vector<Eigen::
 }
 
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
-SpreadInterpolate::spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0,
-                                size_t p1) const {
-  for (size_t p = p0; p < p1; ++p) {
-    if (p + kPrefetchAhead < p1) __builtin_prefetch(F[order_[p + kPrefetchAhead]].data());
-    spread_marker(p, F[order_[p]], f);
+SpreadInterpolate::spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f,
+                                const MarkerStencils* st, const uint32_t* order, size_t m) const {
+  for (size_t q = 0; q < m; ++q) {
+    if (q + kPrefetchAhead < m) __builtin_prefetch(F[order[q + kPrefetchAhead]].data());
+    spread_marker(st[q], F[order[q]], f);
   }
 }
 

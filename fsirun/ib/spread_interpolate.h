@@ -24,10 +24,14 @@
 // one fixed order: the result is bit-identical for any thread count. Interpolation is one
 // independent sum per marker.
 //
-// Weights are computed once per marker in prepare() (two 1-D stencils per axis: the
-// cell-centred and the face positions), stored in the sorted order; spread() and
-// interpolate() reuse them. Nothing is
-// allocated after the first prepare() for a given marker count.
+// prepare() keeps a copy of the positions and kernels in the sorted order; spread() and
+// interpolate() make the weights (two 1-D stencils per axis: the cell-centred and the face
+// positions) from it a block of kBlock markers at a time, into a per-thread buffer that stays
+// in cache, and use them there (stored for all markers, 288 bytes each, they went through
+// memory: 11 MB written and read twice per coarse step; stencils, spreading and
+// interpolation took 0.650 of the fluid's time in the same run, now 0.622, 3 runs each:
+// about 0.4 ms of the coarse step). Nothing is allocated after the first prepare() for a
+// given marker count and thread count.
 #pragma once
 
 #include "fsirun/fluid_interface.h"
@@ -112,11 +116,11 @@ class SpreadInterpolate {
   };
   static void fold(const Stencil1D& s, const AxisRule& a, Folded& out);
 
-  void spread_marker(size_t p, const Eigen::Vector3d& F, FaceField& f) const;  // p: sorted position
-  // Sorted markers [p0, p1): spread their forces / interpolate u at them (AVX2 and x86-64-v4
-  // clones).
-  void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, size_t p0,
-                    size_t p1) const;
+  void spread_marker(const MarkerStencils& ms, const Eigen::Vector3d& F, FaceField& f) const;
+  // Spread the forces of the markers order[q] with the stencils st[q], q < m (AVX2 and
+  // x86-64-v4 clones, as the interpolation's).
+  void spread_range(const std::vector<Eigen::Vector3d>& F, FaceField& f, const MarkerStencils* st,
+                    const uint32_t* order, size_t m) const;
   // Interpolation at the markers order[p] with the stencils st[p], p in [p0, p1).
   void interpolate_range(const FaceField& u, std::vector<Eigen::Vector3d>& U,
                          const MarkerStencils* st, const uint32_t* order, size_t p0,
@@ -143,7 +147,11 @@ class SpreadInterpolate {
   // interpolate() take the three blocks unrolled, without the per-component tests.
   template <int W>
   bool interior(const MarkerStencils& ms) const;
-  void compute_stencils(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
+  // kBlock stencils per thread of the coming parallel region (resized where the thread count
+  // grew), and this thread's.
+  void size_block_buffers() const;
+  MarkerStencils* thread_block_buffer() const;
+  // The stencils of the markers order[p], p in [p0, p1), into out[p - p0].
   static void stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
                              const std::vector<Kernel>& kernel, const uint32_t* order,
                              MarkerStencils* out, size_t p0, size_t p1);
@@ -160,8 +168,10 @@ class SpreadInterpolate {
   int cell_hi_[2] = {-1, -1};
   mutable Reach spread_reach_;  // where the spread() calls since the last clear_last_spread() wrote
   FaceField combination_;                           // interpolate_combination's a u + b v
-  std::vector<MarkerStencils> stencils_;            // per marker, in the sorted order (order_)
-  std::vector<MarkerStencils> block_stencils_;      // interpolate_at(): kBlock per thread
+  std::vector<Eigen::Vector3d> X_sorted_;           // the prepared positions in the sorted order
+  std::vector<Kernel> kernel_sorted_;               // and their kernels
+  std::vector<uint32_t> identity_;  // 0, 1, ..., n - 1 (stencils_range of the sorted copy)
+  mutable std::vector<MarkerStencils> block_stencils_;  // kBlock per thread, made and used in cache
   static constexpr size_t kBlock = 256;             // markers per call of an interpolation clone
   static constexpr int kTile = 4;         // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;

@@ -312,11 +312,20 @@ TEST(Transfer, BitIdenticalAcrossRunsAndThreadCounts) {
       t.spread(F, f);
       t.interpolate(u, U);
     };
-    FaceField f1, f2, f2b;
-    std::vector<Vec> U1, U2, U2b;
+    FaceField f1, f2, f2b, f3;
+    std::vector<Vec> U1, U2, U2b, U3;
     run(1, f1, U1);
     run(2, f2, U2);
     run(2, f2b, U2b);
+    // prepared on one thread, used on three (the per-thread stencil buffers grow on use)
+    omp_set_num_threads(1);
+    t.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+    omp_set_num_threads(3);
+    f3.resize(g);
+    t.spread(F, f3);
+    t.interpolate(u, U3);
+    EXPECT_EQ(f1.c, f3.c);
+    for (size_t k = 0; k < n; ++k) ASSERT_EQ(U1[k], U3[k]);
     omp_set_num_threads(2);
     double max_diff = 0.0;
     for (int d = 0; d < 3; ++d)
