@@ -100,7 +100,8 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     // locals (a store into tile_of_, uint32_t, may alias its ints). Inside the box
     // (x - lo) / h >= 0, so the truncation is the floor; a marker outside gets a clamped tile
     // and sets `bad` (NaN fails both tests), and the rescan below names the first one.
-    // 169 -> 67 instructions per marker (callgrind, bench_fsirun_ib BM_Stencils/192).
+    // 169 -> 67 instructions per marker (callgrind, bench_fsirun_ib BM_Stencils/192 at aa6d3f7,
+    // the tile pass of what is now BM_Prepare).
     const auto hi = grid_.hi();
     const double lo0 = grid_.lo[0], lo1 = grid_.lo[1], lo2 = grid_.lo[2];
     const double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];

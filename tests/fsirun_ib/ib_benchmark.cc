@@ -4,16 +4,21 @@
 //
 //   ./bench_fsirun_ib --benchmark_counters_tabular=true
 //
-// One IB step costs: stencils x2 (X^{n+1/2}, X^{n+1}), forces x1, spreading x1, interpolation x2.
-#include "fsirun/ib/lagrangian_forces.h"
-#include "fsirun/ib/spread_interpolate.h"
-#include "tests/fsirun_ib/synthetic_valve.h"
-
+// One IB step costs: prepare x1 (the tile sort and the sorted copy of X^{n+1/2}), forces x1,
+// spreading x1, interpolation x2 (the second at X^{n+1}: interpolate_at). Spreading and
+// interpolation make their markers' stencils a block at a time (spread_interpolate.h), so
+// BM_Spread and BM_Interpolate include them.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cmath>
 #include <memory>
 #include <random>
+
+#include "fsirun/ib/lagrangian_forces.h"
+#include "fsirun/ib/ring_meter.h"
+#include "fsirun/ib/spread_interpolate.h"
+#include "tests/fsirun_ib/synthetic_valve.h"
 
 namespace hv::fsi::ib {
 namespace {
@@ -70,7 +75,7 @@ void per_marker(benchmark::State& state, size_t n) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Stencils(benchmark::State& state) {
+void BM_Prepare(benchmark::State& state) {
   omp_set_num_threads(1);
   Workload& w = workload(int(state.range(0)));
   for (auto _ : state) w.transfer->prepare(w.X, w.kernel);
@@ -109,7 +114,7 @@ void BM_Interpolate(benchmark::State& state) {
   per_marker(state, w.X.size());
 }
 
-// All Lagrangian work of one midpoint step (stencils x2, forces, spread incl. zeroing f,
+// All Lagrangian work of one midpoint step (prepare, forces, spread incl. zeroing f,
 // interpolation x2), the fluid advance excluded.
 void BM_LagrangianStep(benchmark::State& state) {
   omp_set_num_threads(1);
@@ -120,18 +125,44 @@ void BM_LagrangianStep(benchmark::State& state) {
     for (auto& a : w.f.c) std::fill(a.begin(), a.end(), 0.0);
     w.transfer->spread(w.F, w.f);
     w.transfer->interpolate_combination(0.5, w.u, 0.5, w.u, w.U);
-    w.transfer->prepare(w.X, w.kernel);
-    w.transfer->interpolate(w.u, w.U);
+    w.transfer->interpolate_at(w.X, w.kernel, w.u, w.U);
     benchmark::DoNotOptimize(w.U.data());
   }
   per_marker(state, w.X.size());
 }
 
-BENCHMARK(BM_Stencils)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond);
+// The aortic run's Q_valve meter (fsirun/aortic_run.cc): the flux through a ring of N points
+// of radius 1.25 cm at the valve's height, web spacing h/2, IB_4 (4,992 samples for N = 192).
+// ns_per_marker is per sample.
+void BM_RingMeter(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Workload& w = workload(192);
+  GhostRules rules;
+  for (int d = 0; d < 3; ++d)
+    for (int e = 0; e < 3; ++e) rules[d][e] = {GhostRule::kOdd, GhostRule::kOdd};
+  RingMeter meter(w.grid, rules, 0.5 * w.grid.h, Kernel::kIB4);
+  const int n = int(state.range(0));
+  std::vector<Vec3> ring(static_cast<size_t>(n));
+  std::vector<size_t> loop(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * 3.141592653589793 * i / n;
+    ring[size_t(i)] = Vec3(4.8 + 1.25 * std::cos(t), 2.4 + 1.25 * std::sin(t), 5.8);
+    loop[size_t(i)] = size_t(i);
+  }
+  double q = 0.0;
+  for (auto _ : state) {
+    q += meter.flux(w.u, ring, loop, Vec3::UnitZ());
+    benchmark::DoNotOptimize(q);
+  }
+  per_marker(state, meter.samples());
+}
+
+BENCHMARK(BM_Prepare)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Forces)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Spread)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Interpolate)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LagrangianStep)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RingMeter)->Arg(192)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hv::fsi::ib
