@@ -156,7 +156,7 @@ class SpreadInterpolate {
                              const std::vector<Kernel>& kernel, const uint32_t* order,
                              MarkerStencils* out, size_t p0, size_t p1);
   [[noreturn]] static void throw_outside(const std::vector<Eigen::Vector3d>& X, size_t k);
-  bool all_ib4_ = false;      // every prepared marker IB_4 (interpolate_range_ib4)
+  bool all_ib4_ = false;  // every prepared marker IB_4 (interpolate_range_ib4)
 
   MacGrid grid_;
   AxisRule rule_[3][3];  // [component d][axis e]
@@ -172,7 +172,7 @@ class SpreadInterpolate {
   std::vector<Kernel> kernel_sorted_;               // and their kernels
   std::vector<uint32_t> identity_;  // 0, 1, ..., n - 1 (stencils_range of the sorted copy)
   mutable std::vector<MarkerStencils> block_stencils_;  // kBlock per thread, made and used in cache
-  static constexpr size_t kBlock = 256;             // markers per call of an interpolation clone
+  static constexpr size_t kBlock = 256;   // markers per call of an interpolation clone
   static constexpr int kTile = 4;         // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;
   std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)
