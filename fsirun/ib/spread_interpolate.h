@@ -148,7 +148,9 @@ class SpreadInterpolate {
   template <int W>
   bool interior(const MarkerStencils& ms) const;
   // kBlock stencils per thread of the coming parallel region (resized where the thread count
-  // grew), and this thread's.
+  // grew), and this thread's (by omp_get_thread_num(): spread() and the interpolations are not
+  // to be called from inside a parallel region of the caller's, where two callers would share
+  // one buffer).
   void size_block_buffers() const;
   MarkerStencils* thread_block_buffer() const;
   // The stencils of the markers order[p], p in [p0, p1), into out[p - p0].
