@@ -227,20 +227,29 @@ void SpreadInterpolate::interpolate_at(const std::vector<Eigen::Vector3d>& X,
     return;
   }
   check_inside(X);
+  interpolate_blocks(X, kernel, order_.data(), u, U);  // X in the marker file's order
+}
+
+// U = J u for the markers order_[p], their stencils made from X[at[p]], kernel[at[p]] a block
+// at a time into the thread's buffer.
+void SpreadInterpolate::interpolate_blocks(const std::vector<Eigen::Vector3d>& X,
+                                           const std::vector<Kernel>& kernel, const uint32_t* at,
+                                           const FaceField& u,
+                                           std::vector<Eigen::Vector3d>& U) const {
+  const size_t n = order_.size();
   if (U.size() != n) U.resize(n);
   size_block_buffers();
   const long nb = long((n + kBlock - 1) / kBlock);
   const bool ib4 = all_ib4_;  // the kernels are those of the last prepare()
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (long b = 0; b < nb; ++b) {
-    const size_t p0 = size_t(b) * kBlock, m = std::min(n, p0 + kBlock) - p0;
+    const size_t p0 = size_t(b) * kBlock, p1 = std::min(n, p0 + kBlock);
     MarkerStencils* buf = thread_block_buffer();
-    const uint32_t* order = order_.data() + p0;
-    stencils_range(grid_, X, kernel, order, buf, 0, m);
+    stencils_range(grid_, X, kernel, at, buf, p0, p1);
     if (ib4)
-      interpolate_range_ib4(u, U, buf, order, 0, m);
+      interpolate_range_ib4(u, U, buf, order_.data() + p0, 0, p1 - p0);
     else
-      interpolate_range(u, U, buf, order, 0, m);
+      interpolate_range(u, U, buf, order_.data() + p0, 0, p1 - p0);
   }
 }
 
@@ -562,21 +571,7 @@ void SpreadInterpolate::clear_last_spread(FaceField& f) const {
 }
 
 void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vector3d>& U) const {
-  const size_t n = order_.size();
-  if (U.size() != n) U.resize(n);
-  const long nb = long((n + kBlock - 1) / kBlock);
-  const bool ib4 = all_ib4_;
-  size_block_buffers();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (long b = 0; b < nb; ++b) {
-    const size_t p0 = size_t(b) * kBlock, p1 = std::min(n, p0 + kBlock);
-    MarkerStencils* buf = thread_block_buffer();
-    stencils_range(grid_, X_sorted_, kernel_sorted_, identity_.data(), buf, p0, p1);
-    if (ib4)
-      interpolate_range_ib4(u, U, buf, order_.data() + p0, 0, p1 - p0);
-    else
-      interpolate_range(u, U, buf, order_.data() + p0, 0, p1 - p0);
-  }
+  interpolate_blocks(X_sorted_, kernel_sorted_, identity_.data(), u, U);  // the sorted copy
 }
 
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has

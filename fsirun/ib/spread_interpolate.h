@@ -133,6 +133,11 @@ class SpreadInterpolate {
                            const MarkerStencils* st, const uint32_t* order, size_t p0,
                            size_t p1) const;
   void check_inside(const std::vector<Eigen::Vector3d>& X) const;  // throw_outside for the first
+  // interpolate() and interpolate_at(): the stencils of marker order_[p] from X[at[p]] and
+  // kernel[at[p]], made and used a block at a time.
+  void interpolate_blocks(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel,
+                          const uint32_t* at, const FaceField& u,
+                          std::vector<Eigen::Vector3d>& U) const;
   // Face index ranges [lo[e], hi[e]] along each axis e that the prepared markers' stencils can
   // touch (folding included; the whole axis where it is periodic; hi is clamped to a
   // component's last face by the user); empty() when there are no markers.
