@@ -202,6 +202,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   NavierStokes ns(cfg.grid, bc, cfg.fluid, cfg.pressure);
   DampingField kappa = ac.damping();
   for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
+  ns.set_variable_damping(ac.backflow_dof_indices());  // changed in place every step
   if (keys.closed_valve_wall_cm > 0) {
     const auto& vm = ac.vessel().manifest;
     const Eigen::Vector3d c = vm.annulus_frame.origin, nrm = vm.annulus_frame.normal.normalized();
@@ -505,6 +506,14 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     } catch (const GuardError& e) {
       spdlog::error("run guard at step {}: {}", n + 1, e.what());  // run.log too
       throw;
+    }
+    if (n == step0 && ns.darcy_region().darcy_dofs > 0) {
+      const auto& dr = ns.darcy_region();
+      spdlog::info(
+          "Darcy region (fsirun/darcy_region.h): {} of {} face DOFs ({:.1f} %) with H = 0 "
+          "(kappa dt / rho >= {}, {} cells from any other DOF)",
+          dr.darcy_dofs, dr.total_dofs, 100.0 * double(dr.darcy_dofs) / double(dr.total_dofs),
+          cfg.fluid.darcy_kappa_dt_min, cfg.fluid.darcy_margin_cells);
     }
     // Guards (before anything of this step is written).
     const double umax = ns.max_velocity();

@@ -30,7 +30,8 @@ template <ConvectionScheme S>
 // One row (k, j) of component d: o[i] = -rho N_d at DOF (i, j, k).
 template <ConvectionScheme S>
 [[gnu::always_inline]] inline void convective_row_t(const PaddedField& pad, double rho,
-                                                    double inv6h, int d, int j, int k, double* o) {
+                                                    double inv6h, int d, int j, int k, long i0,
+                                                    long i1, double* o) {
   const PaddedComponent& q = pad.c[d];
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
   const PaddedComponent& q1 = pad.c[e1];
@@ -46,8 +47,9 @@ template <ConvectionScheme S>
   const double* p1 = q1.v.data() + q1.at(0, j, k) - t1d;
   const double* p2 = q2.v.data() + q2.at(0, j, k) - t2d;
   const long n0 = q.m[0];
+  i0 = std::clamp(i0, 0L, n0), i1 = std::clamp(i1, i0, n0);
 #pragma GCC ivdep
-  for (long i = 0; i < n0; ++i) {  // o does not alias the padded inputs
+  for (long i = i0; i < i1; ++i) {  // o does not alias the padded inputs
     const double u1 = 0.25 * (p1[i] + p1[i + t1d] + p1[i + t1e] + p1[i + t1d + t1e]);
     const double u2 = 0.25 * (p2[i] + p2[i + t2d] + p2[i + t2e] + p2[i + t2d + t2e]);
     // N_d = u_d dq/dx_d + u_e1 dq/dx_e1 + u_e2 dq/dx_e2
@@ -58,21 +60,19 @@ template <ConvectionScheme S>
 
 // An AVX2 clone is picked at load time where the CPU has it (the row loop runs 4 wide); no
 // FMA contraction in either clone, so both give the same numbers.
-__attribute__((target_clones("avx2", "default"))) void convective_row(const MacGrid& g,
-                                                                      const PaddedField& pad,
-                                                                      double rho, int d, int j,
-                                                                      int k, double* out_row,
-                                                                      ConvectionScheme scheme) {
+__attribute__((target_clones("avx2", "default"))) void convective_row(
+    const MacGrid& g, const PaddedField& pad, double rho, int d, int j, int k, double* out_row,
+    ConvectionScheme scheme, long i0, long i1) {
   const double inv6h = 1.0 / (6.0 * g.h);
   switch (scheme) {
     case ConvectionScheme::kUpwindBiased3:
-      convective_row_t<ConvectionScheme::kUpwindBiased3>(pad, rho, inv6h, d, j, k, out_row);
+      convective_row_t<ConvectionScheme::kUpwindBiased3>(pad, rho, inv6h, d, j, k, i0, i1, out_row);
       break;
     case ConvectionScheme::kUpwind2:
-      convective_row_t<ConvectionScheme::kUpwind2>(pad, rho, inv6h, d, j, k, out_row);
+      convective_row_t<ConvectionScheme::kUpwind2>(pad, rho, inv6h, d, j, k, i0, i1, out_row);
       break;
     case ConvectionScheme::kCentred2:
-      convective_row_t<ConvectionScheme::kCentred2>(pad, rho, inv6h, d, j, k, out_row);
+      convective_row_t<ConvectionScheme::kCentred2>(pad, rho, inv6h, d, j, k, i0, i1, out_row);
       break;
   }
 }
@@ -86,7 +86,7 @@ void convective_term(const MacGrid& g, const PaddedField& pad, double rho, FaceF
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j)
-        convective_row(g, pad, rho, d, j, k, out + (size_t(k) * m[1] + j) * m[0], scheme);
+        convective_row(g, pad, rho, d, j, k, out + (size_t(k) * m[1] + j) * m[0], scheme, 0, m[0]);
   }
 }
 

@@ -20,9 +20,10 @@ enum class ConvectionScheme { kUpwindBiased3, kUpwind2, kCentred2 };
 // out_d = -rho N_d(u^n) at every DOF of component d (pad: u^n with ghosts).
 void convective_term(const MacGrid& g, const PaddedField& pad, double rho, FaceField& out,
                      ConvectionScheme scheme = ConvectionScheme::kUpwindBiased3);
-// The same for one row (j, k) of component d (out_row: its m_x DOFs), for a caller that uses
-// the row at once (viscous.h's fused momentum pass: the row stays in cache).
+// The same for the DOFs [i0, i1) of row (j, k) of component d (out_row: the row's m_x DOFs;
+// the others are left as they are), for a caller that uses the row at once (viscous.h's fused
+// momentum pass: the row stays in cache).
 void convective_row(const MacGrid& g, const PaddedField& pad, double rho, int d, int j, int k,
-                    double* out_row, ConvectionScheme scheme);
+                    double* out_row, ConvectionScheme scheme, long i0, long i1);
 
 }  // namespace hv::fsi

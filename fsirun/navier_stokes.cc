@@ -46,6 +46,17 @@ void NavierStokes::set_damping(int d, std::vector<double> kappa) {
       if (k != 0.0)
         throw std::invalid_argument("Crank-Nicolson viscosity does not take a damping field");
   kappa_[d] = std::move(kappa);
+  darcy_dt_ = 0.0;  // stale
+}
+
+void NavierStokes::set_variable_damping(std::array<std::vector<size_t>, 3> dofs) {
+  for (int d = 0; d < 3; ++d)
+    for (size_t i : dofs[d])
+      if (i >= g_.n_faces(d))
+        throw std::invalid_argument("variable damping DOF " + std::to_string(i) + " of component " +
+                                    std::to_string(d) + " is outside the grid");
+  variable_damping_ = std::move(dofs);
+  darcy_dt_ = 0.0;  // stale
 }
 
 GhostRule NavierStokes::ghost_rule(int component, int axis, int side) const {
@@ -132,6 +143,11 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.p_prev = props_.pressure_consistent_damping ? s_.p.data() : nullptr;  // p^n: pressure-consistent damping (viscous.h)
   ma.fused_convection = fused;
   ma.convection = props_.convection;
+  if (fused && props_.darcy_kappa_dt_min > 0.0) {
+    if (darcy_dt_ != dt) update_darcy_region(dt);
+    for (int d = 0; d < 3; ++d)
+      ma.darcy_rows[d] = darcy_.rows[d].empty() ? nullptr : darcy_.rows[d].data();
+  }
   ma.crank_nicolson = props_.crank_nicolson;
   // Without a Helmholtz solve after the pass (Crank-Nicolson), u*'s wall conditions and its
   // divergence (the pressure solve's right-hand side) are taken plane by plane inside the
@@ -167,6 +183,25 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   s_.t += dt;
   ++s_.step;
   ++times_.steps;
+}
+
+void NavierStokes::update_darcy_region(double dt) {
+  DarcyRegion r = hv::fsi::darcy_region(g_, kappa_, dt, props_.rho, props_.darcy_kappa_dt_min,
+                                        props_.darcy_margin_cells, variable_damping_);
+  // H^{n-1} is 0 in the old region but not stored: store it where a DOF leaves the region.
+  for (int d = 0; d < 3; ++d) {
+    const auto& old = darcy_.rows[d];
+    if (old.empty()) continue;
+    const int mx = g_.face_dims(d)[0];
+    for (size_t row = 0; row < old.size(); ++row) {
+      double* h = s_.h_prev.c[d].data() + row * size_t(mx);
+      const DarcyRow now = r.rows[d].empty() ? DarcyRow{0, mx, 0.0} : r.rows[d][row];
+      for (int i = now.first; i < now.last; ++i)
+        if (i < old[row].first || i >= old[row].last) h[i] = 0.0;
+    }
+  }
+  darcy_ = std::move(r);
+  darcy_dt_ = dt;
 }
 
 void NavierStokes::divergence(const FaceField& u, CellField& div, double scale) const {

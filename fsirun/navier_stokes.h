@@ -4,7 +4,8 @@
 //   2. H^n = -rho N^n + mu L u^n                                   (convection.h, viscous.h)
 //   3. (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1}  (AB2; FE on step 0;
 //      kappa implicit, and where kappa > 0 grad p^n is carried through the damping so a
-//      damped region holds pressure: viscous.h), u* = g on wall normal DOFs
+//      damped region holds pressure: viscous.h), u* = g on wall normal DOFs; H = 0 in the
+//      Darcy region deep inside a strongly damped one (darcy_region.h)
 //   4. L phi = (rho/dt) div u*, phi = p_b on traction faces/openings, dphi/dn = 0 on walls
 //                                                                   (pressure_solver.h)
 //   5. u^{n+1} = u* - (dt/rho) grad phi,  p^{n+1/2} = phi           (projection)
@@ -20,6 +21,7 @@
 #include "fsirun/boundary_conditions.h"
 #include "fsirun/boundary_ghosts.h"
 #include "fsirun/convection.h"
+#include "fsirun/darcy_region.h"
 #include "fsirun/fluid_interface.h"
 #include "fsirun/guard_scan.h"
 #include "fsirun/mac_grid.h"
@@ -54,6 +56,11 @@ struct FluidProperties {
   // Viscosity by Crank-Nicolson (PeriodicHelmholtz): no nu dt / h^2 limit. Periodic boxes
   // without damping only (refused otherwise); false = explicit AB2, limited to 1/12.
   bool crank_nicolson = false;
+  // The Darcy region (darcy_region.h): H = 0 at the DOFs whose neighbours within
+  // darcy_margin_cells all have kappa dt / rho >= darcy_kappa_dt_min (fused convection only).
+  // darcy_kappa_dt_min = 0: the whole balance everywhere.
+  double darcy_kappa_dt_min = 100.0;
+  int darcy_margin_cells = 3;
 };
 
 // Wall-clock seconds spent per stage, summed over steps.
@@ -96,8 +103,12 @@ class NavierStokes : public FluidInterface {
   const std::array<std::vector<double>, 3>& damping() const { return kappa_; }
   // The same arrays for an in-place update of a few DOFs between steps (the aortic case's
   // backflow damping): set_damping takes a whole field, which is a 14 MB copy on the coarse
-  // grid. Sizes must not change; an empty component stays off.
+  // grid. Sizes must not change; an empty component stays off. Only the DOFs named by
+  // set_variable_damping() may change this way (the Darcy region is not recomputed).
   std::array<std::vector<double>, 3>& damping_in_place() { return kappa_; }
+  // Per component the DOFs whose kappa damping_in_place() changes between steps: they and
+  // their neighbours stay out of the Darcy region (darcy_region.h).
+  void set_variable_damping(std::array<std::vector<size_t>, 3> dofs);
   // A constant body force density (dyn/cm^3), added to any force given to advance().
   void set_constant_force(std::array<double, 3> f) { const_force_ = f; }
 
@@ -125,6 +136,8 @@ class NavierStokes : public FluidInterface {
   // Outward flux (ml/s) through face f, or through its opening o (o >= 0, mixed faces).
   double face_flux(int f, int opening = -1) const;
   const StageTimes& times() const { return times_; }
+  // The Darcy region of the last step (darcy_region.h; empty before the first step).
+  const DarcyRegion& darcy_region() const { return darcy_; }
   const PressureSolveReport& last_pressure_report() const { return last_report_; }
   const PressureSolver& pressure_solver() const { return psolve_; }
   // div = (div u) * scale, the two products rounded in that order (scale 1 is exact).
@@ -134,6 +147,7 @@ class NavierStokes : public FluidInterface {
 
  private:
   void project(double dt, bool rhs_ready);
+  void update_darcy_region(double dt);  // darcy_ for kappa_ and dt
 
   MacGrid g_;
   BoxBoundary bc_;
@@ -149,6 +163,9 @@ class NavierStokes : public FluidInterface {
   std::array<double, 6> ghost_wall_velocity_{};
   GuardScan u_scan_, p_scan_;  // the projection's scans of u^{n+1} and p (valid while pad_current_)
   std::array<std::vector<double>, 3> kappa_;
+  std::array<std::vector<size_t>, 3> variable_damping_;
+  DarcyRegion darcy_;  // for darcy_dt_; recomputed when kappa_ or dt changes
+  double darcy_dt_ = 0.0;
   std::array<double, 3> const_force_{0, 0, 0};
   FaceField force_buf_;
   StageTimes times_;

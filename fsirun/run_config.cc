@@ -144,6 +144,12 @@ RunConfig read_run_config(ParamMap& root) {
         fl->choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
     if (c.fluid.crank_nicolson && !(c.grid.periodic[0] && c.grid.periodic[1] && c.grid.periodic[2]))
       fl->fail("viscous", "crank_nicolson needs every axis periodic", "viscous: explicit");
+    // The Darcy region (fsirun/darcy_region.h): H = 0 deep in strongly damped regions.
+    const bool darcy = fl->choice("damped_momentum", "darcy", {"darcy", "whole"}) == "darcy";
+    const double kdt = fl->number("darcy_kappa_dt_min", 100.0, Range::at_least(10.0));
+    const long margin = fl->integer("darcy_margin_cells", 3, Range::closed(2, 16));
+    c.fluid.darcy_kappa_dt_min = darcy ? kdt : 0.0;
+    c.fluid.darcy_margin_cells = int(margin);
     fl->done();
   }
 

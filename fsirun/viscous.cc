@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "fsirun/deterministic_sum.h"
 
@@ -87,6 +88,60 @@ template <bool kG>
   }
 }
 
+// The faces [i0, i1) of a row in the Darcy region (darcy_region.h): H^n = 0, so u* comes from
+// u^n, f, G and kappa alone, and the history is neither read nor written there (NavierStokes
+// stores the 0 where a DOF leaves the region). kC: the row's common kappa kc instead of the
+// kappa row (the same numbers: both multiply by the rounded 1 / (rho/dt + kappa)).
+template <bool kG, bool kF, bool kC>
+[[gnu::always_inline]] inline void darcy_row_t(const RowArgs& r, double kc, long i0, long i1) {
+  const double* c = r.c;
+  double* o = r.o;
+  const double inv_c = 1.0 / (r.rdt + kc);
+#pragma GCC ivdep
+  for (long i = i0; i < i1; ++i) {
+    double f = 0.0;
+    if constexpr (kF) f = r.f[i];
+    const double rhs = r.rdt * c[i] + r.fc + f;
+    double inv = inv_c;
+    if constexpr (!kC) inv = 1.0 / (r.rdt + r.kappa[i]);
+    if constexpr (kG) {
+      const double G = (r.pp[i] - r.pm[i]) * r.inv_h;
+      o[i] = (rhs - G) * inv + G * r.inv_rdt;
+    } else {
+      o[i] = rhs * inv;
+    }
+  }
+}
+
+// Faces [a, b) of a row whose faces [dr.first, dr.last) take the whole momentum balance and
+// the others the Darcy one (darcy_row_t; those have kappa > 0).
+template <bool kG>
+[[gnu::always_inline]] inline void momentum_segment(const RowArgs& r, long a, long b,
+                                                    const DarcyRow& dr) {
+  auto darcy = [&r, &dr](long x0, long x1) {
+    const bool common = !std::isnan(dr.kappa);
+    if (r.f) {
+      if (common)
+        darcy_row_t<kG, true, true>(r, dr.kappa, x0, x1);
+      else
+        darcy_row_t<kG, true, false>(r, 0.0, x0, x1);
+    } else {
+      if (common)
+        darcy_row_t<kG, false, true>(r, dr.kappa, x0, x1);
+      else
+        darcy_row_t<kG, false, false>(r, 0.0, x0, x1);
+    }
+  };
+  const long lo = std::max(a, long(dr.first)), hi = std::min(b, long(dr.last));
+  if (lo >= hi) {
+    darcy(a, b);
+    return;
+  }
+  if (a < lo) darcy(a, lo);
+  momentum_row<kG>(r, lo, hi);
+  if (hi < b) darcy(hi, b);
+}
+
 // One k plane of component d: every row j. An AVX2 clone is picked at load time where the
 // CPU has it (the row loops run 4 wide; 22 -> 14.6 ns per cell-step measured for this pass
 // on the coarse grid); neither clone contracts to FMA, so both give the same numbers. An
@@ -121,8 +176,11 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
     r.c = q.v.data() + q.at(0, j, k);
     const size_t row = (size_t(k) * m[1] + j) * m[0];
     r.o = pa.out + row;
+    // The faces outside [dr.first, dr.last) are in the Darcy region.
+    const DarcyRow dr =
+        a.darcy_rows[d] ? a.darcy_rows[d][size_t(k) * m[1] + j] : DarcyRow{0, m[0], 0.0};
     if (a.fused_convection)
-      convective_row(g, *pa.pad, a.rho, d, j, k, r.o, a.convection);  // -rho N^n
+      convective_row(g, *pa.pad, a.rho, d, j, k, r.o, a.convection, dr.first, dr.last);
     r.ho = pa.hd + row;
     r.f = pa.fd && k >= pa.f_z_lo && k <= pa.f_z_hi ? pa.fd + row : nullptr;  // + 0 either way
     r.kappa = pa.kd ? pa.kd + row : nullptr;
@@ -138,7 +196,10 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
       continue;
     }
     if (!pa.kd || !a.p_prev) {
-      momentum_row<false>(r, 0, n0);
+      if (pa.kd)
+        momentum_segment<false>(r, 0, n0, dr);
+      else
+        momentum_row<false>(r, 0, n0);  // no damping: no Darcy region
       continue;
     }
     // G = grad p^n at the row's faces: (pp[i] - pm[i]) / h on interior faces (periodic
@@ -150,20 +211,20 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
       if (per) {  // face 0 wraps to cell nx - 1
         RowArgs w = r;
         w.pm = prow + (nx - 1);
-        momentum_row<true>(w, 0, 1);
+        momentum_segment<true>(w, 0, 1, dr);
       } else {
-        momentum_row<false>(r, 0, 1);
+        momentum_segment<false>(r, 0, 1, dr);
       }
-      momentum_row<true>(r, 1, nx);
-      if (n0 > nx) momentum_row<false>(r, nx, n0);
+      momentum_segment<true>(r, 1, nx, dr);
+      if (n0 > nx) momentum_segment<false>(r, nx, n0, dr);
     } else {
       const int id = d == 1 ? j : k;
       if ((id > 0 && id < nd) || (per && id == 0)) {
         r.pp = a.p_prev + (size_t(k) * ny + j) * nx;  // the cell above face (j or k)
         r.pm = id == 0 ? r.pp + size_t(cs) * size_t(nd - 1) : r.pp - cs;
-        momentum_row<true>(r, 0, n0);
+        momentum_segment<true>(r, 0, n0, dr);
       } else {
-        momentum_row<false>(r, 0, n0);
+        momentum_segment<false>(r, 0, n0, dr);
       }
     }
   }

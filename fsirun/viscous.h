@@ -3,6 +3,7 @@
 //   H^n = -rho N^n + mu L u^n                         (L: 7-point Laplacian of padded u^n)
 //   (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1}    (AB2)
 //   (rho/dt + kappa) u* = (rho/dt) u^n + f + H^n                        (first step: FE)
+//   (rho/dt + kappa) u* = (rho/dt) u^n + f          (the Darcy region: darcy_region.h)
 // and H^{n-1} <- H^n. AB2 in the viscous term keeps second order in time; it is stable for
 // nu dt / h^2 <= 1/12 (checked by the caller); kappa >= 0 is implicit, so a damped region
 // never limits dt.
@@ -24,6 +25,7 @@
 
 #include "fsirun/boundary_ghosts.h"
 #include "fsirun/convection.h"
+#include "fsirun/darcy_region.h"
 #include "fsirun/mac_grid.h"
 
 namespace hv::fsi {
@@ -39,6 +41,10 @@ struct MomentumArgs {
   // used, instead of a whole pass of its own writing work (false: work holds -rho N^n already).
   bool fused_convection = false;
   ConvectionScheme convection = ConvectionScheme::kUpwindBiased3;
+  // Per damped component, per row (k * m_y + j): the DOFs with the whole balance and the
+  // Darcy region's kappa (darcy_region.h: H^n = 0 in the region, neither computed nor
+  // stored; fused convection only). null = every DOF takes the whole balance.
+  std::array<const DarcyRow*, 3> darcy_rows{nullptr, nullptr, nullptr};
   // Crank-Nicolson viscosity: work gets the right-hand side rho/dt u^n + (mu/2) L u^n + AB2 of
   // -rho N + f (h_old holds -rho N only), and the caller solves (rho/dt - (mu/2) L) u* = work
   // (PeriodicHelmholtz). Needs kappa empty.

@@ -91,6 +91,13 @@ void AorticCase::build_backflow_dofs() {
   }
 }
 
+std::array<std::vector<size_t>, 3> AorticCase::backflow_dof_indices() const {
+  std::array<std::vector<size_t>, 3> r;
+  for (const BackflowDof& b : backflow_)
+    r[b.inlet ? vessel_.inlet.axis : vessel_.outlet.axis].push_back(b.index);
+  return r;
+}
+
 void AorticCase::update_backflow_damping(const FaceField& u, DampingField& k) const {
   const double kappa0 = reference_kappa(rho_, dt_);
   // Net flux sign along +e_axis: the outward flux times the outward normal's sign.

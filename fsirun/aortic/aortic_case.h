@@ -78,6 +78,8 @@ class AorticCase {
   // damped). Touches only those DOFs of k.
   void update_backflow_damping(const FaceField& u, DampingField& k) const;
   size_t backflow_dofs() const { return backflow_.size(); }
+  // Per component the face DOFs whose kappa update_backflow_damping() sets.
+  std::array<std::vector<size_t>, 3> backflow_dof_indices() const;
 
   double inlet_pressure() const { return lv_pressure_cgs_; }      // dyn/cm^2, P_LV(t_n)
   double outlet_pressure() const { return windkessel_.P_Ao(); }   // dyn/cm^2

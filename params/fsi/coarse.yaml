@@ -37,7 +37,10 @@ faces:                             # fsi-spec.md §2.1; the openings are the ves
         pressure_mmHg: 0           # set every step to P_Ao (Windkessel) by the aortic case
         ring_file: ../../out/vessels/idealized_bent/aorta_outlet.vertex
 
-fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3}
+fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3, damped_momentum: darcy}
+# damped_momentum: darcy (default) | whole. darcy: H = -rho N + mu L u is dropped deep inside the
+# damped outside of the vessel (kappa dt / rho >= darcy_kappa_dt_min: 100, darcy_margin_cells: 3
+# from any other DOF; fsirun/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
 
 pressure_solver:
   fftw_planner: measure            # 38 vs 87 ns/cell-step for the pressure (measured); the plans

@@ -2,6 +2,7 @@
 set(HV_FLUID_TEST_LIBS hv_fsirun)
 hv_add_gtest(fsirun_fluid_pressure SOURCES pressure_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_symmetric_packed SOURCES symmetric_packed_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
+hv_add_gtest(fsirun_fluid_darcy_region SOURCES darcy_region_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_guard_scan SOURCES guard_scan_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_force_support SOURCES force_support_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_type4 SOURCES type4_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)

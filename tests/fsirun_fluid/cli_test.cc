@@ -48,6 +48,7 @@ TEST(FluidCli, BadInputsExit2NameFileLineAndWriteNothing) {
       {"bad_dt.yaml", "bad_dt.yaml:3:"},
       {"bad_periodic.yaml", "bad_periodic.yaml:3:"},
       {"bad_opening.yaml", "bad_opening.yaml:5:"},
+      {"bad_darcy.yaml", "bad_darcy.yaml:5:"},  // darcy_kappa_dt_min below 10
   };
   for (const auto& [file, where] : cases) {
     const fs::path out = fs::temp_directory_path() / ("fsirun_cli_out_" + std::to_string(::getpid()));
