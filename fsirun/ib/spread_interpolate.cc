@@ -25,6 +25,9 @@ constexpr size_t kPrefetchAhead = 16;
 // clone, so every clone gives the same numbers.
 typedef double V4 __attribute__((vector_size(32)));
 typedef long long I4 __attribute__((vector_size(32)));  // lane indices of __builtin_shuffle
+// Eight doubles: a 5-wide x row of an IB_5 block as one vector (one zmm register in the
+// x86-64-v4 clone, two ymm in the AVX2 one); lanes 5-7 are read but not summed.
+typedef double V8 __attribute__((vector_size(64)));
 }  // namespace
 
 GhostRules ghost_rules_of(const FluidInterface& fluid) {
@@ -437,7 +440,38 @@ template <int W>
   return sum;
 }
 
+// interpolate_block<5> with each x row as one 8-wide vector (lanes 5-7 never summed): per lane
+// the same operations in the same order, so the same value. The caller checks that every row
+// has 8 faces from sx.first on (wide_rows). BM_Interpolate/192: 59-61 -> 57-58 ns per marker.
+[[gnu::always_inline]] inline double interpolate_block5_wide(const double* u, size_t mx, size_t my,
+                                                             const Stencil1D& sx,
+                                                             const Stencil1D& sy,
+                                                             const Stencil1D& sz) {
+  V8 acc = {};
+  for (int c = 0; c < 5; ++c) {
+    const size_t oz = size_t(sz.first + c) * my;
+    V8 t = {};
+    for (int bb = 0; bb < 5; ++bb) {
+      const double* ur = u + (oz + size_t(sy.first + bb)) * mx + size_t(sx.first);
+      V8 r;
+      std::memcpy(&r, ur, sizeof r);
+      t += sy.w[bb] * r;
+    }
+    acc += sz.w[c] * t;
+  }
+  double sum = 0.0;
+  for (int q = 0; q < 5; ++q) sum += sx.w[q] * acc[q];
+  return sum;
+}
+
 }  // namespace
+
+// Every x row of the marker's three IB_5 blocks has 8 faces from its first one on (an 8-wide
+// vector row stays inside the field's row).
+[[gnu::always_inline]] inline bool SpreadInterpolate::wide_rows(const MarkerStencils& ms) const {
+  return (ms.st[0][1].first + 8 <= rule_[0][0].m) & (ms.st[0][0].first + 8 <= rule_[1][0].m) &
+         (ms.st[0][0].first + 8 <= rule_[2][0].m);
+}
 
 // Every one of the marker's six stencils is W wide and no component's block needs a ghost:
 // the face blocks of all three components lie inside (their DOF counts are those of the
@@ -589,6 +623,17 @@ template <int W>
     const MarkerStencils& ms = st[p];
     Eigen::Vector3d Uk;
     if (interior<W>(ms)) {  // the common case: no ghost weight for any component
+      if constexpr (W == 5) {
+        if (wide_rows(ms)) {
+#pragma GCC unroll 3
+          for (int d = 0; d < 3; ++d)
+            Uk[d] = interpolate_block5_wide(u.c[d].data(), size_t(rule_[d][0].m),
+                                            size_t(rule_[d][1].m), ms.st[0][d == 0],
+                                            ms.st[1][d == 1], ms.st[2][d == 2]);
+          U[k] = Uk;
+          continue;
+        }
+      }
 #pragma GCC unroll 3
       for (int d = 0; d < 3; ++d)
         Uk[d] = interpolate_block<W>(u.c[d].data(), size_t(rule_[d][0].m), size_t(rule_[d][1].m),

@@ -152,6 +152,8 @@ class SpreadInterpolate {
   // interpolate() take the three blocks unrolled, without the per-component tests.
   template <int W>
   bool interior(const MarkerStencils& ms) const;
+  // Every x row of the three IB_5 blocks has 8 faces from its first (8-wide vector rows).
+  bool wide_rows(const MarkerStencils& ms) const;
   // kBlock stencils per thread of the coming parallel region (resized where the thread count
   // grew), and this thread's (by omp_get_thread_num(): spread() and the interpolations are not
   // to be called from inside a parallel region of the caller's, where two callers would share
