@@ -627,9 +627,9 @@ template <int W>
         if (wide_rows(ms)) {
 #pragma GCC unroll 3
           for (int d = 0; d < 3; ++d)
-            Uk[d] = interpolate_block5_wide(u.c[d].data(), size_t(rule_[d][0].m),
-                                            size_t(rule_[d][1].m), ms.st[0][d == 0],
-                                            ms.st[1][d == 1], ms.st[2][d == 2]);
+            Uk[d] =
+                interpolate_block5_wide(u.c[d].data(), size_t(rule_[d][0].m), size_t(rule_[d][1].m),
+                                        ms.st[0][d == 0], ms.st[1][d == 1], ms.st[2][d == 2]);
           U[k] = Uk;
           continue;
         }
