@@ -179,7 +179,7 @@ __attribute__((target_clones("avx2", "default"))) void momentum_plane(const Plan
     // The faces outside [dr.first, dr.last) are in the Darcy region.
     const DarcyRow dr =
         a.darcy_rows[d] ? a.darcy_rows[d][size_t(k) * m[1] + j] : DarcyRow{0, m[0], 0.0};
-    if (a.fused_convection)
+    if (a.fused_convection && dr.first < dr.last)  // (no call for a row all in the region)
       convective_row(g, *pa.pad, a.rho, d, j, k, r.o, a.convection, dr.first, dr.last);
     r.ho = pa.hd + row;
     r.f = pa.fd && k >= pa.f_z_lo && k <= pa.f_z_hi ? pa.fd + row : nullptr;  // + 0 either way
