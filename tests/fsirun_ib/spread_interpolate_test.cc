@@ -243,6 +243,42 @@ TEST(Interpolate, AllIB4MarkersTakeTheSameValuesAsMixedOnes) {
   EXPECT_GT(norm, 0.0);
 }
 
+// IB_5 markers whose x rows have 8 faces from the stencil's first take 8-wide vector rows,
+// the others 4 + 1: the same values to the bit. The same markers and face values on a box 3
+// cells longer in x put the markers near the upper x end of the short box on the wide path.
+TEST(Interpolate, WideRowsGiveTheSameValuesAsNarrowOnes) {
+  MacGrid g_short = make_grid({false, false, false});
+  MacGrid g_long = g_short;
+  g_long.n[0] += 3;
+  const size_t n = 400;
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> ux(g_short.hi()[0] - 6.0 * g_short.h, g_short.hi()[0] - 3.0 * g_short.h);
+  auto X = random_markers(g_short, n, 49, 3.01 * g_short.h);
+  for (auto& x : X) x[0] = ux(rng);  // stencils inside, rows shorter than 8 faces
+  auto value = [](int d, int i, int j, int k) { return std::sin(0.7 * i + 1.3 * j + 0.4 * k + 2.1 * d); };
+  auto field = [&](const MacGrid& g) {
+    FaceField u;
+    u.resize(g);
+    for (int d = 0; d < 3; ++d) {
+      const auto m = g.face_dims(d);
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j)
+          for (int i = 0; i < m[0]; ++i) u.c[d][g.face_index(d, i, j, k)] = value(d, i, j, k);
+    }
+    return u;
+  };
+  std::vector<Vec> Us, Ul;
+  SpreadInterpolate ts(g_short, make_rules(g_short, -1)), tl(g_long, make_rules(g_long, -1));
+  ts.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+  tl.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
+  ts.interpolate(field(g_short), Us);
+  tl.interpolate(field(g_long), Ul);
+  size_t differ = 0;
+  for (size_t k = 0; k < n; ++k) differ += Us[k] != Ul[k];
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(Us[0].norm(), 0.0);
+}
+
 // The folding itself (not only its adjointness): fields that obey the ghost rules and are
 // linear along each axis are interpolated exactly right next to the walls and in corners.
 //   odd, normal component (boundary DOF):  u_ghost = 2 u_0 - u_mirror: any linear profile;
