@@ -252,10 +252,13 @@ TEST(Interpolate, WideRowsGiveTheSameValuesAsNarrowOnes) {
   g_long.n[0] += 3;
   const size_t n = 400;
   std::mt19937_64 rng(47);
-  std::uniform_real_distribution<double> ux(g_short.hi()[0] - 6.0 * g_short.h, g_short.hi()[0] - 3.0 * g_short.h);
+  std::uniform_real_distribution<double> ux(g_short.hi()[0] - 6.0 * g_short.h,
+                                            g_short.hi()[0] - 3.0 * g_short.h);
   auto X = random_markers(g_short, n, 49, 3.01 * g_short.h);
   for (auto& x : X) x[0] = ux(rng);  // stencils inside, rows shorter than 8 faces
-  auto value = [](int d, int i, int j, int k) { return std::sin(0.7 * i + 1.3 * j + 0.4 * k + 2.1 * d); };
+  auto value = [](int d, int i, int j, int k) {
+    return std::sin(0.7 * i + 1.3 * j + 0.4 * k + 2.1 * d);
+  };
   auto field = [&](const MacGrid& g) {
     FaceField u;
     u.resize(g);
