@@ -141,6 +141,8 @@ void BM_CoarseFullStep(benchmark::State& st) {
   const double cells = double(c.g.n_cells()), markers = double(c.ib->n_markers());
   const double pc = 1e9 / (cells * steps), pm = 1e9 / (markers * steps);
   st.counters["markers"] = markers;
+  st.counters["darcy_fraction"] =  // face DOFs in the Darcy region (fsirun/darcy_region.h)
+      double(c.ns->darcy_region().darcy_dofs) / double(c.ns->darcy_region().total_dofs);
   st.counters["ns_cell_fluid"] = (f.total() - f0.total()) * pc;
   st.counters["ns_cell_pressure"] = (f.pressure - f0.pressure) * pc;
   // (the convection runs inside the momentum pass: ns_cell_momentum holds both)
