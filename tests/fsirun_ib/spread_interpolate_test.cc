@@ -75,6 +75,20 @@ FaceField random_field(const MacGrid& g, unsigned seed) {
   return u;
 }
 
+// u_d at face (i, j, k) of component d = value(d, i, j, k).
+template <class Value>
+FaceField face_field(const MacGrid& g, Value value) {
+  FaceField u;
+  u.resize(g);
+  for (int d = 0; d < 3; ++d) {
+    const auto m = g.face_dims(d);
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        for (int i = 0; i < m[0]; ++i) u.c[d][g.face_index(d, i, j, k)] = value(d, i, j, k);
+  }
+  return u;
+}
+
 double dot(const FaceField& a, const FaceField& b) {
   double s = 0.0;
   for (int d = 0; d < 3; ++d)
@@ -194,16 +208,9 @@ TEST(Interpolate, ReproducesLinearFieldsAwayFromWalls) {
     const size_t n = 300;
     auto X = random_markers(g, n, 31, 3.01 * g.h);
     t.prepare(X, std::vector<Kernel>(n, kernel));
-    FaceField u;
-    u.resize(g);
     auto lin = [](int d, const Vec& x) { return 1.0 + d + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; };
-    for (int d = 0; d < 3; ++d) {
-      const auto m = g.face_dims(d);
-      for (int k = 0; k < m[2]; ++k)
-        for (int j = 0; j < m[1]; ++j)
-          for (int i = 0; i < m[0]; ++i)
-            u.c[d][g.face_index(d, i, j, k)] = lin(d, g.face_position(d, i, j, k));
-    }
+    const FaceField u = face_field(
+        g, [&](int d, int i, int j, int k) { return lin(d, g.face_position(d, i, j, k)); });
     std::vector<Vec> U;
     t.interpolate(u, U);
     double e = 0;
@@ -259,17 +266,7 @@ TEST(Interpolate, WideRowsGiveTheSameValuesAsNarrowOnes) {
   auto value = [](int d, int i, int j, int k) {
     return std::sin(0.7 * i + 1.3 * j + 0.4 * k + 2.1 * d);
   };
-  auto field = [&](const MacGrid& g) {
-    FaceField u;
-    u.resize(g);
-    for (int d = 0; d < 3; ++d) {
-      const auto m = g.face_dims(d);
-      for (int k = 0; k < m[2]; ++k)
-        for (int j = 0; j < m[1]; ++j)
-          for (int i = 0; i < m[0]; ++i) u.c[d][g.face_index(d, i, j, k)] = value(d, i, j, k);
-    }
-    return u;
-  };
+  auto field = [&](const MacGrid& g) { return face_field(g, value); };
   std::vector<Vec> Us, Ul;
   SpreadInterpolate ts(g_short, make_rules(g_short, -1)), tl(g_long, make_rules(g_long, -1));
   ts.prepare(X, std::vector<Kernel>(n, Kernel::kIB5));
@@ -303,15 +300,8 @@ TEST(Interpolate, GhostRulesAreExactForCompatibleFieldsAtWallsAndCorners) {
     auto field = [&](int d, const Vec& x) {
       return factor(d, 0, x[0]) * factor(d, 1, x[1]) * factor(d, 2, x[2]);
     };
-    FaceField u;
-    u.resize(g);
-    for (int d = 0; d < 3; ++d) {
-      const auto m = g.face_dims(d);
-      for (int k = 0; k < m[2]; ++k)
-        for (int j = 0; j < m[1]; ++j)
-          for (int i = 0; i < m[0]; ++i)
-            u.c[d][g.face_index(d, i, j, k)] = field(d, g.face_position(d, i, j, k));
-    }
+    const FaceField u = face_field(
+        g, [&](int d, int i, int j, int k) { return field(d, g.face_position(d, i, j, k)); });
     // markers within 2.9 h of the corner's three walls (far from the opposite walls)
     std::mt19937_64 rng(100 + corner);
     std::uniform_real_distribution<double> ud(0.0, 2.9 * g.h);
