@@ -7,8 +7,9 @@
 // 1 / (rho/dt + kappa): with kappa dt / rho >= 100 the dropped terms change u* there by
 // ~1e-8 cm/s per step, and every step damps the change again by the same factor. The pass
 // skips the convection (its most expensive part) and the history H there: 75% of the face
-// DOFs of the coarse case, 67% of the demo's. Measured effect on a whole demo cycle: the
-// metrics of fsi-spec.md §5 agree to 2.4e-8 relative (README, Speed).
+// DOFs of the coarse case, 67% of the demo's. Measured effect on a whole first cycle: the
+// metrics of fsi-spec.md §5 agree with the whole balance to 2.4e-8 (demo) and 7e-8 (coarse)
+// relative (README).
 //
 // A face DOF of component d is in the Darcy region when every DOF of component d within
 // `margin` cells (Chebyshev distance, all three axes) has kappa dt / rho >= kappa_dt_min: the
