@@ -1,7 +1,6 @@
 #include "fsirun/darcy_region.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -66,15 +65,15 @@ DarcyRegion darcy_region(const MacGrid& g, const DampingField& kappa, double dt,
       dr.first = 0, dr.last = m[0];
       while (dr.first < dr.last && !w[dr.first]) ++dr.first;
       while (dr.last > dr.first && !w[dr.last - 1]) --dr.last;
-      dr.kappa = std::numeric_limits<double>::quiet_NaN();
-      bool common = true;
-      for (int i = 0; i < m[0]; ++i) {
-        if (i == dr.first) i = dr.last;
-        if (i >= m[0]) break;
-        if (std::isnan(dr.kappa)) dr.kappa = kr[i];
-        common &= kr[i] == dr.kappa;
-      }
-      if (!common) dr.kappa = std::numeric_limits<double>::quiet_NaN();
+      // The common kappa of the region's DOFs [0, first) and [last, m_x), NaN if none.
+      const int i0 = dr.first > 0 ? 0 : dr.last;
+      dr.kappa = i0 < m[0] ? kr[i0] : std::numeric_limits<double>::quiet_NaN();
+      auto scan = [&](int a, int b) {
+        for (int i = a; i < b; ++i)
+          if (kr[i] != dr.kappa) dr.kappa = std::numeric_limits<double>::quiet_NaN();
+      };
+      scan(0, dr.first);
+      scan(dr.last, m[0]);
       r.darcy_dofs += m[0] - (dr.last - dr.first);
     }
   }

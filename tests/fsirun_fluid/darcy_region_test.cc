@@ -27,7 +27,7 @@ DampingField pipe_damping(const MacGrid& g, double yc, double zc, double r) {
   return k;
 }
 
-TEST(DarcyRegion, RowsHoldExactlyTheDofsOfTheDefinition) {
+TEST(DarcyRegion, RowRangesHoldEveryDofOutsideTheDefinedRegion) {
   using namespace test;
   const std::array<FaceCondition, 6> faces = {traction(0), traction(0), wall(),
                                               wall(),      wall(),      wall()};
@@ -36,6 +36,9 @@ TEST(DarcyRegion, RowsHoldExactlyTheDofsOfTheDefinition) {
   std::array<std::vector<size_t>, 3> variable;
   variable[1] = {g.face_index(1, 2, 1, 1)};  // a corner DOF, strongly damped, declared variable
   ASSERT_GE(k[1][variable[1][0]], 100.0 * kRho / kDt);
+  const size_t other = g.face_index(2, 1, 15, 12);  // strongly damped, another value
+  ASSERT_GE(k[2][other], 100.0 * kRho / kDt);
+  k[2][other] = 2000.0 * kRho / kDt;
   for (int margin : {2, 3}) {
     const DarcyRegion r = darcy_region(g, k, kDt, kRho, 100.0, margin, variable);
     long darcy = 0, total = 0;
@@ -68,6 +71,21 @@ TEST(DarcyRegion, RowsHoldExactlyTheDofsOfTheDefinition) {
             darcy += outside_range;
             ++total;
           }
+      // Each row's kappa: the one value of its DOFs outside the range, NaN if they have two
+      // or none.
+      for (size_t row = 0; row < r.rows[d].size(); ++row) {
+        const DarcyRow& dr = r.rows[d][row];
+        std::vector<double> vals;
+        for (int i = 0; i < m[0]; ++i)
+          if (i < dr.first || i >= dr.last) vals.push_back(k[d][row * size_t(m[0]) + size_t(i)]);
+        const bool one = !vals.empty() && std::all_of(vals.begin(), vals.end(),
+                                                      [&](double v) { return v == vals[0]; });
+        if (one) {
+          EXPECT_EQ(dr.kappa, vals[0]) << d << " row " << row;
+        } else {
+          EXPECT_TRUE(std::isnan(dr.kappa)) << d << " row " << row;
+        }
+      }
     }
     EXPECT_EQ(r.darcy_dofs, darcy);
     EXPECT_EQ(r.total_dofs, total);
