@@ -28,13 +28,13 @@ LatticeMask side_of_mesh_mask(const TriangleMesh& closed, const MacGrid& g, cons
   const CGAL::Side_of_triangle_mesh<Mesh, K> inside(mesh);
 
   LatticeMask m;
-  m.dx = g.h;
-  const auto hi = g.hi();
+  m.dx = 0.5 * g.h;
+  m.nearest = true;
   Eigen::Vector3d blo = closed.vertices[0], bhi = blo;
   for (const auto& v : closed.vertices) blo = blo.cwiseMin(v), bhi = bhi.cwiseMax(v);
   for (int d = 0; d < 3; ++d) {
     m.lo[d] = g.lo[d];
-    m.n[d] = int((hi[d] - g.lo[d]) / g.h + 1e-9) + 1;
+    m.n[d] = 2 * g.n[d] + 1;
   }
   m.outside.assign(size_t(m.n[0]) * m.n[1] * m.n[2], 1);
   // Side_of_triangle_mesh is const-callable; rows in parallel write disjoint entries

@@ -140,7 +140,8 @@ RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g, co
 bool LatticeMask::outside_at(const Vector3d& x) const {
   int idx[3];
   for (int d = 0; d < 3; ++d) {
-    idx[d] = int(std::floor((x[d] - lo[d]) / dx));
+    const double q = (x[d] - lo[d]) / dx;
+    idx[d] = int(nearest ? std::floor(q + 0.5) : std::floor(q));
     if (idx[d] < 0 || idx[d] >= n[d]) return true;
   }
   return outside[index(idx[0], idx[1], idx[2])] != 0;

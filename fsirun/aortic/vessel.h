@@ -91,9 +91,14 @@ struct LatticeMask {
   double dx = 1;
   std::vector<uint8_t> outside;   // 1 outside the vessel, 0 lumen or wall shell... see below
   std::vector<uint8_t> marked;    // the surface shell (outside == 0 there only if reached)
+  // How a position finds its node: false, the node floor((x - lo)/dx) (the reference's flood
+  // fill, whose 2x2x2 marking is built for that lookup); true, the nearest node
+  // round((x - lo)/dx) (the side-of-mesh mask, whose nodes include every face DOF and cell
+  // centre, so each position gets the side of the surface it lies on itself).
+  bool nearest = false;
   size_t index(int i, int j, int k) const { return size_t(i) + size_t(n[0]) * (size_t(j) + size_t(n[1]) * k); }
-  // 1 where the node floor((x - lo)/dx) is outside; positions off the lattice count as
-  // outside (the reference gives such DOFs mask 0 only beyond the linear index range).
+  // 1 where the position's node is outside; positions off the lattice count as outside (the
+  // reference gives such DOFs mask 0 only beyond the linear index range).
   bool outside_at(const Vector3d& x) const;
   long count_outside() const;
 };

@@ -139,14 +139,37 @@ TEST(Vessel, SideOfMeshMaskOfACappedPipe) {
   for (int k = 0; k < mask.n[2]; ++k)
     for (int j = 0; j < mask.n[1]; ++j)
       for (int i = 0; i < mask.n[0]; ++i) {
-        const double x = -1.6 + i * h, y = -1.6 + j * h;
+        const double x = -1.6 + i * mask.dx, y = -1.6 + j * mask.dx;
         const double r = std::hypot(x - 0.05, y);
         const bool out = mask.outside[mask.index(i, j, k)];
         inside += !out;
         if ((r < r_in - 1e-9 && out) || (r > R + 1e-9 && !out)) ++wrong;
       }
   EXPECT_EQ(wrong, 0);
-  std::printf("side_of_mesh on the 33x33x65 lattice: %.3f s, %ld inside nodes\n", secs, inside);
+  std::printf("side_of_mesh on the %dx%dx%d lattice: %.3f s, %ld inside nodes\n", mask.n[0],
+              mask.n[1], mask.n[2], secs, inside);
+  // Every face DOF and cell centre gets the side of the surface it lies on itself: a lookup
+  // that took a neighbouring node (the flood fill's floor) would shift the lumen by up to h
+  // and damp DOFs inside the pipe on its lower sides.
+  long dof_wrong = 0, dof_inside_pipe = 0;
+  auto check = [&](const Eigen::Vector3d& x) {
+    if (x.z() < 0.3 || x.z() > 6.1) return;  // away from the caps
+    const double r = std::hypot(x.x() - 0.05, x.y());
+    const bool out = mask.outside_at(x);
+    dof_inside_pipe += r < r_in - 1e-9;
+    if ((r < r_in - 1e-9 && out) || (r > R + 1e-9 && !out)) ++dof_wrong;
+  };
+  for (int d = 0; d < 3; ++d) {
+    const auto m3 = g.face_dims(d);
+    for (int k = 0; k < m3[2]; ++k)
+      for (int j = 0; j < m3[1]; ++j)
+        for (int i = 0; i < m3[0]; ++i) check(g.face_position(d, i, j, k));
+  }
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) check(g.cell_centre(i, j, k));
+  EXPECT_GT(dof_inside_pipe, 0);
+  EXPECT_EQ(dof_wrong, 0);
   EXPECT_THROW(side_of_mesh_mask(pipe(R, 0.05, 0.0, 0.0, 6.4, nt, 32), g, "open.stl"), InputError);
 }
 
