@@ -108,6 +108,39 @@ TEST(AortaGeometry, DiametersAtAnnulusStjAndInletFace) {
   EXPECT_NEAR(radius(two, p.stj_height_cm / 2, units::kPi), 1.25, 1e-12);
 }
 
+// A root wider at the STJ than at the annulus (ascending_diameter > annulus_diameter) is a
+// smooth truncated cone: D/2 at the annulus, D_asc/2 at and above the STJ, no step, widening
+// monotonically along a commissure (where the sinus lobes vanish); two lobes bulge behind the
+// two leaflets (theta = 90 and 270 degrees) and vanish at both commissures.
+TEST(AortaGeometry, RootWidensSmoothlyToTheStj) {
+  AortaParams p = coarse();
+  p.ascending_diameter_cm = 3.0;
+  p.stj_height_cm = 2.1;
+  p.sinus_lobes = 2;
+  p.sinus_bulge_cm = 0.4;
+  const double H = p.stj_height_cm;
+  EXPECT_NEAR(radius(p, 0.0, 0.0), 1.25, 1e-12);
+  EXPECT_NEAR(radius(p, 0.0, units::kPi / 2), 1.25, 1e-12);
+  EXPECT_NEAR(radius(p, H, 0.0), 1.5, 1e-12);
+  EXPECT_NEAR(radius(p, H + 1.0, units::kPi / 2), 1.5, 1e-12);
+  for (double th : {0.0, 0.3, units::kPi / 2, units::kPi})
+    EXPECT_NEAR(radius(p, H - 1e-7, th), radius(p, H + 1e-7, th), 1e-6) << th;
+  double prev = 0;
+  for (int i = 0; i <= 100; ++i) {
+    const double r = radius(p, H * i / 100, 0.0);
+    EXPECT_GE(r, prev - 1e-15);
+    prev = r;
+  }
+  // mid-height: the cone (x = 1/2: 1.25 + 0.25 / 2) plus the full bulge behind each leaflet
+  EXPECT_NEAR(radius(p, H / 2, units::kPi / 2), 1.375 + 0.4, 1e-12);
+  EXPECT_NEAR(radius(p, H / 2, 3 * units::kPi / 2), 1.375 + 0.4, 1e-12);
+  EXPECT_NEAR(radius(p, H / 2, units::kPi), 1.375, 1e-12);
+  const Aorta a = build_aorta(p);
+  auto [lo, hi] = row_radius(a, p, row_at(a, H));
+  EXPECT_NEAR(lo, 1.5, 1e-12);
+  EXPECT_NEAR(hi, 1.5, 1e-12);
+}
+
 // Placed as in the coarse box: inlet on the +x face (flow -x), outlet on the +z face.
 TEST(AortaGeometry, PlacementPutsRingsOnBoxFaces) {
   AortaParams p = coarse();

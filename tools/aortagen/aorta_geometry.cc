@@ -91,7 +91,14 @@ void centreline(const AortaParams& p, double s, Vector3d& c, Vector3d& T, Vector
 
 double radius(const AortaParams& p, double s, double theta) {
   const double s_in = -p.inlet_extender_cm;
-  double r = s < p.stj_height_cm ? 0.5 * p.annulus_diameter_cm : 0.5 * p.ascending_diameter_cm;
+  // The root widens from the annulus to the STJ as a truncated cone with a smooth start and
+  // end: r = r_a + (r_stj - r_a) x^2 (3 - 2 x), x = s / stj_height (no step at the STJ).
+  const double r_a = 0.5 * p.annulus_diameter_cm, r_stj = 0.5 * p.ascending_diameter_cm;
+  double r = s <= 0 ? r_a : r_stj;
+  if (s > 0 && s < p.stj_height_cm) {
+    const double x = s / p.stj_height_cm;
+    r = r_a + (r_stj - r_a) * x * x * (3 - 2 * x);
+  }
   if (p.inlet_taper_cm > 0 && s < s_in + p.inlet_taper_cm) {
     const double sigma = std::clamp((s_in + p.inlet_taper_cm - s) / p.inlet_taper_cm, 0.0, 1.0);
     r += p.inlet_widening_cm * 0.5 * (1 - std::cos(kPi * sigma));  // cosine taper (§3.3)

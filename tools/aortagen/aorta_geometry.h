@@ -9,13 +9,15 @@
 //   [s_b1, s_out] straight: distal ascending aorta, then the outlet extender.
 // Cross-section at s: c(s) + r(s, theta) (cos theta N(s) + sin theta e_y), N the in-plane
 // normal (e_x before the bend). The radius
-//   r = D/2 + w_in(s) + b(s) l(theta)
+//   r = r_root(s) + w_in(s) + b(s) l(theta)
+//   r_root = D/2 below the annulus, D_asc/2 from the STJ on, and between them the smooth
+//            truncated cone D/2 + (D_asc - D)/2 x^2 (3 - 2x), x = s / stj_height (an
+//            anatomical root widens from the basal ring to the STJ by 1.1-1.3x)
 //   w_in = W (1 - cos(pi sigma))/2, sigma = (s_in + L_taper - s)/L_taper in [0, 1]
 //          (inlet widening, fsi-spec.md §3.3: +W at the box face, 0 at L_taper above it)
 //   b    = bulge sin^2(pi s / stj_height) for 0 < s < stj_height (sinus of Valsalva)
 //   l    = (1 - cos(n_lobes theta))/2   (zero at the commissures theta = 2 pi k/n_lobes,
 //          so the commissure at theta = 0 lies along the valve's reference direction)
-// and D/2 again from the STJ on (ascending_diameter).
 #pragma once
 
 #include "fsirun/aortic/surface_mesh.h"
