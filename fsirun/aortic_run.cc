@@ -24,14 +24,15 @@
 #include "common/structure_io.h"
 #include "common/units.h"
 #include "common/vtk_xml.h"
-#include "fsirun/cell_velocity.h"
 #include "fsirun/aortic/aortic_case.h"
 #include "fsirun/aortic/checkpoint.h"
 #include "fsirun/aortic/series_csv.h"
+#include "fsirun/cell_velocity.h"
 #include "fsirun/navier_stokes.h"
 #include "fsirun/run_config.h"
 
 #if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
+#include "fsirun/ib/damped_contact.h"
 #include "fsirun/ib/ib_method.h"
 #include "fsirun/ib/ring_meter.h"
 #define HV_AORTIC_HAVE_IB 1
@@ -178,6 +179,36 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
     o += f.c[d].size();
   }
 }
+
+#ifdef HV_AORTIC_HAVE_IB
+// The valve's leaflets at their current positions against the damped outside of the vessel
+// (fsirun/ib/damped_contact.h): one line per leaflet, and a warning where the upper halves of
+// the leaflets put more than 1 % of their kernel weight on damped DOFs.
+void log_valve_damped_contact(const ib::IBMethod& ib, const std::string& valve,
+                              const ValveManifest& vm, const DampingField& kappa, double rho,
+                              double dt) {
+  for (const auto& r : ib.structures()) {
+    if (r.name != valve) continue;
+    const std::vector<Eigen::Vector3d> X(ib.positions().begin() + long(r.begin),
+                                         ib.positions().begin() + long(r.end));
+    const std::vector<ib::Kernel> K(X.size(), r.kernel);
+    const auto w = ib::damped_kernel_weight(ib.grid(), ib.ghost_rules(), X, K, kappa, rho, dt);
+    const auto lc = ib::leaflet_damped_contact(w, 0, vm);
+    for (size_t c = 0; c < lc.size(); ++c) {
+      spdlog::info(
+          "valve leaflet {} (rows k >= k_max/2): kernel weight on damped DOFs (kappa dt/rho >= 1): "
+          "mean {:.2f} %, max {:.1f} %, {} of {} markers above 1 %",
+          c, 100 * lc[c].mean, 100 * lc[c].max, lc[c].held, lc[c].markers);
+      if (lc[c].mean > 0.01)
+        spdlog::warn(
+            "valve leaflet {} lies within the kernel reach of the damped outside of the vessel "
+            "({:.1f} % of its upper half's kernel weight): the damping will hold it there. Give "
+            "the root more room behind the open leaflets (sinuses, STJ) or use a finer grid.",
+            c, 100 * lc[c].mean);
+    }
+  }
+}
+#endif
 
 std::string step_name(long step) {
   char b[32];
@@ -339,6 +370,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         for (const auto& nd : nodes) ring_loop.push_back(nd.second);
       }
     if (ring_loop.size() >= 3) ring_meter.emplace(cfg.grid, ib::ghost_rules_of(ns), 0.5 * cfg.grid.h);
+    log_valve_damped_contact(*ib, valve_name, read_manifest(acfg.valve->manifest), kappa,
+                             cfg.fluid.rho, cfg.dt);
   }
 #endif
   if (!ring_loop.empty()) extra.push_back("Q_annulus_plane_ml_per_s");

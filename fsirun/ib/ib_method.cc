@@ -32,7 +32,8 @@ std::string join_path(const std::string& base, const std::string& rel) {
 
 }  // namespace
 
-IBMethod::IBMethod(const MacGrid& grid, const GhostRules& rules) : grid_(grid), transfer_(grid, rules) {
+IBMethod::IBMethod(const MacGrid& grid, const GhostRules& rules)
+    : grid_(grid), rules_(rules), transfer_(grid, rules) {
   f_.resize(grid_);
 }
 

@@ -116,6 +116,7 @@ class IBMethod {
   // State and diagnostics.
   size_t n_markers() const { return X_.size(); }
   const MacGrid& grid() const { return grid_; }
+  const GhostRules& ghost_rules() const { return rules_; }
   const std::vector<Vec3>& positions() const { return X_; }      // X^n
   // Writable for setting an initial state; call initialize() afterwards (U^n is derived from X^n).
   std::vector<Vec3>& positions() { return X_; }
@@ -143,6 +144,7 @@ class IBMethod {
   void prepare_stencils(const std::vector<Vec3>& X);
 
   MacGrid grid_;
+  GhostRules rules_;
   SpreadInterpolate transfer_;
   LagrangianForces forces_;
   std::vector<StructureRange> structures_;
