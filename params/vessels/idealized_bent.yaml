@@ -7,10 +7,21 @@
 # Every key is optional (defaults in tools/aortagen/aorta_geometry.h); lengths in cm.
 aorta:
   annulus_diameter_cm: 2.5      # virtual basal ring = the valve's annulus diameter
-  stj_height_cm: 1.9            # sinotubular junction above the annulus (z = 0)
-  ascending_diameter_cm: 2.5    # from the STJ on
-  sinus_lobes: 3                # 0 (none), 2 or 3 sinus bulges; --sinus-lobes overrides
-  sinus_bulge_cm: 0.3           # radial bulge at the middle of each sinus
+  # The root is drawn for the bicuspid valve (two leaflets, commissures 180 degrees apart,
+  # along the valve's reference direction): two sinuses, one behind each leaflet, with the
+  # proportions of a normal adult root. CT of 150 roots (Monaldi Arch Chest Dis 2019;89:1022):
+  # sinus height (annulus to STJ) 1.69 +- 0.18 x the annular radius (2.1 cm for r = 1.25);
+  # the STJ 1.1-1.3 x the annulus diameter (the root is a truncated cone; 3.0 cm = 1.2 x);
+  # the sinus of Valsalva about 1.3-1.5 x the annulus (2 x (1.25 + 0.125 + 0.4) = 3.55 cm
+  # across the sinus centres at mid-height = 1.42 x). With it the open leaflets of the
+  # longest valve (1.8d: free edge 2.6 cm above the annulus) lie 0.25 cm or more from the wall
+  # on the coarse grid (at most 1 % of their kernel weight on the damped outside); with the
+  # earlier root (three 0.3 cm lobes, STJ 1.9 cm, 2.5 cm tube) they lay against it (10-20 %)
+  # and the damping held them open.
+  stj_height_cm: 2.1            # sinotubular junction above the annulus (z = 0)
+  ascending_diameter_cm: 3.0    # STJ and ascending aorta; the root widens to it smoothly
+  sinus_lobes: 2                # 0 (none), 2 or 3 sinus bulges; --sinus-lobes overrides
+  sinus_bulge_cm: 0.4           # radial bulge at the middle of each sinus
   ascending_length_cm: 0.5      # straight from the STJ to the bend
   bend_angle_deg: 90            # 0 for a straight vessel (--straight)
   bend_radius_cm: 2.0           # centreline radius of the bend (> ascending radius)
