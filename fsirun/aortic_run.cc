@@ -30,6 +30,7 @@
 #include "fsirun/cell_velocity.h"
 #include "fsirun/navier_stokes.h"
 #include "fsirun/run_config.h"
+#include "fsirun/run_folder.h"
 
 #if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
 #include "fsirun/ib/damped_contact.h"
@@ -312,6 +313,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     return kExitOk;
   }
   if (opt.out_dir.empty()) throw InputError("fsirun: -o DIR is required");
+  const RunFolder folder = RunFolder::claim(opt.out_dir, resume, opt.overwrite);
   const std::string ckdir = opt.out_dir + "/checkpoints";
   std::optional<aortic::Checkpoint> ck;
   if (resume) {

@@ -23,6 +23,7 @@
 #include "fsirun/damping.h"
 #include "fsirun/navier_stokes.h"
 #include "fsirun/run_config.h"
+#include "fsirun/run_folder.h"
 
 #if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
 #include "fsirun/ib/ib_method.h"
@@ -168,6 +169,7 @@ int run_fsirun(const DriverOptions& opt) {
     return kExitOk;
   }
   if (opt.out_dir.empty()) throw InputError("fsirun: -o DIR is required");
+  const RunFolder folder = RunFolder::claim(opt.out_dir, false, opt.overwrite);
 
   // 2. Echo and create the output.
   make_directories(opt.out_dir + "/fields");

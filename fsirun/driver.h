@@ -16,6 +16,8 @@ struct DriverOptions {
   bool print_config = false;  // print the resolved configuration and exit, writing nothing
   int threads = 0;            // 0: OpenMP default
   bool verbose = false;       // debug-level log (one solver report per step)
+  bool resume = false;        // continue the run in out_dir from its last checkpoint
+  bool overwrite = false;     // replace an earlier run's outputs in out_dir
 };
 
 // Returns the process exit code; throws hv::InputError / GuardError / ConvergenceError

@@ -1,6 +1,6 @@
 // fsirun - incompressible Navier-Stokes (+ immersed boundary) on a uniform MAC grid in a box.
 //
-//   fsirun RUN.yaml -o DIR [--resume] [--print-config] [--threads n] [-v]
+//   fsirun RUN.yaml -o DIR [--resume | --overwrite] [--print-config] [--threads n] [-v]
 //
 // RUN.yaml is described in fsirun/run_config.h (box, faces with openings, fluid, initial
 // condition, body force, damping, time, pressure solver, optional structures). The whole input
@@ -25,11 +25,15 @@ int main(int argc, char** argv) {
     hv::fsi::DriverOptions opt;
     CLI::App app{"fsirun: Navier-Stokes + immersed boundary in a box"};
     app.add_option("config", opt.config_path, "run description (YAML)")->required();
-    app.add_option("-o,--out", opt.out_dir, "output folder");
+    app.add_option("-o,--output,--out", opt.out_dir,
+                   "output folder (one fsirun at a time; a folder with an earlier run needs "
+                   "--resume or --overwrite)");
     app.add_flag("--print-config", opt.print_config, "print the resolved configuration and exit");
     app.add_option("--threads", opt.threads, "OpenMP threads (default: OMP_NUM_THREADS)")->check(CLI::PositiveNumber);
-    bool resume = false;
-    app.add_flag("--resume", resume, "aortic case: continue from the last checkpoint in DIR/checkpoints");
+    auto* res = app.add_flag("--resume", opt.resume,
+                             "aortic case: continue from the last checkpoint in DIR/checkpoints");
+    app.add_flag("--overwrite", opt.overwrite, "replace the outputs of an earlier run in DIR")
+        ->excludes(res);
     app.add_flag("-v,--verbose", opt.verbose, "debug log: one solver report per step");
     app.add_flag_callback("--version", [] {
       std::cout << hv::version_string() << "\n";
@@ -45,7 +49,7 @@ int main(int argc, char** argv) {
       throw hv::InputError(std::string("command line: ") + e.what());
     }
     if (!opt.print_config && opt.out_dir.empty()) throw hv::InputError("command line: -o DIR is required");
-    if (resume) return hv::fsi::run_aortic_resume(opt);
+    if (opt.resume) return hv::fsi::run_aortic_resume(opt);
     return hv::fsi::run_fsirun(opt);
   });
 }
