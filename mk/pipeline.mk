@@ -5,7 +5,12 @@
 #   make fsi CASE=<case> RES=demo|coarse|paper
 #   make metrics [RES=...]            metrics.yaml of every case whose FSI run is done
 #   make report [RES=...]             out/report/report.md (+ .csv, PNGs) from those metrics
-#   make sweep RES=...                every case through every stage, then the report
+#   make sweep RES=...                every paper case through every stage, then the report;
+#                                     `make -j2 sweep` runs two cases side by side, FSI_THREADS
+#                                     (default 1) threads each; run it again after an interruption
+#                                     and every run continues from its last checkpoint
+#   make sweep-status RES=...         one line per case: done / running at t = ... / stopped /
+#                                     failed / waiting, and the time left for the whole sweep
 #   make pipeline-demo                one small case end to end (hooked into `make demo`)
 #   make pipeline-help                the targets and variables
 #
@@ -24,7 +29,12 @@
 
 PY ?= /usr/bin/python3
 RES ?= coarse
-CASES ?= $(sort $(basename $(notdir $(wildcard params/valves/*.yaml))))
+# The paper's eleven valves (the sweep) and the inverse-design targets (params/valves/target_*:
+# `make valves CASES="$(TARGET_CASES)"`) are separate lists.
+PAPER_CASES := bicuspid_1.1d bicuspid_1.2d bicuspid_1.3d bicuspid_1.4d bicuspid_1.5d bicuspid_1.57d \
+               bicuspid_1.7d bicuspid_1.8d bicuspid_less_bowl bicuspid_less_height bicuspid_less_bowl_height
+TARGET_CASES := $(sort $(basename $(notdir $(wildcard params/valves/target_*.yaml))))
+CASES ?= $(PAPER_CASES)
 REPORT_DIR ?= out/report
 
 VALVEGEN ?= $(BUILD)/valvegen/valvegen
@@ -53,7 +63,9 @@ FSI_TEMPLATE_CASE ?= bicuspid_1.57d
 VALVEGEN_FLAGS ?= --overwrite
 FSIRUN_FLAGS ?=
 VALVEMETRICS_FLAGS ?=
-RESUME ?=
+# OpenMP threads of each FSI job: with make -jN, N jobs of FSI_THREADS threads each.
+FSI_THREADS ?= 1
+SWEEP_JOBS ?= 2
 
 # The demo: adjust here (or on the command line) when the stages' CLIs settle.
 DEMO_CASE ?= bicuspid_1.57d
@@ -64,7 +76,7 @@ ALL_RES := demo coarse paper
 valve_dir = out/valves/$(1)_N$(VALVE_N_$(2))
 run_dir = out/runs/$(1)-$(2)
 
-.PHONY: valves fsi metrics report sweep pipeline-demo pipeline-help
+.PHONY: valves fsi metrics report sweep sweep-status pipeline-demo pipeline-help
 
 # --- executables (order-only: built when missing) ------------------------------------------
 $(VALVEGEN):
@@ -90,7 +102,7 @@ out/valves/$(1)_N$(2)/valve.yaml: params/valves/$(1).yaml | $(VALVEGEN)
 	@mkdir -p out/valves
 	$(VALVEGEN) params/valves/$(1).yaml -o out/valves/$(1)_N$(2) --N $(2) $(VALVEGEN_FLAGS)
 endef
-$(foreach c,$(CASES),$(foreach n,$(sort $(foreach r,$(ALL_RES),$(VALVE_N_$(r)))),$(eval $(call valve_rule,$(c),$(n)))))
+$(foreach c,$(sort $(CASES) $(PAPER_CASES) $(TARGET_CASES)),$(foreach n,$(sort $(foreach r,$(ALL_RES),$(VALVE_N_$(r)))),$(eval $(call valve_rule,$(c),$(n)))))
 
 # --- FSI runs: run file, run, metrics, per case and resolution --------------------------------
 define run_rules
@@ -103,14 +115,14 @@ $(call run_dir,$(1),$(2))/fsirun.done: out/runs/$(1)-$(2).run.yaml $(call valve_
     out/vessels/$(VESSEL_$(2))/vessel.yaml | $(FSIRUN)
 	@mkdir -p $(call run_dir,$(1),$(2))
 	@rm -f $$@
-	$(FSIRUN) out/runs/$(1)-$(2).run.yaml -o $(call run_dir,$(1),$(2)) $(if $(RESUME),--resume) $(FSIRUN_FLAGS)
+	bash tools/sweep/fsi_leg.sh $(FSIRUN) out/runs/$(1)-$(2).run.yaml $(call run_dir,$(1),$(2)) $(FSI_THREADS) $(FSIRUN_FLAGS)
 	@test -s $(call run_dir,$(1),$(2))/series.csv || { echo "fsirun wrote no series.csv in $(call run_dir,$(1),$(2))"; exit 1; }
 	@date -u +%FT%TZ > $$@
 
 $(call run_dir,$(1),$(2))/metrics.yaml: $(call run_dir,$(1),$(2))/fsirun.done $(METRICS_CONFIG_$(2)) | $(VALVEMETRICS)
 	$(VALVEMETRICS) $(call run_dir,$(1),$(2)) --config $(METRICS_CONFIG_$(2)) -o $$@ $(VALVEMETRICS_FLAGS)
 endef
-$(foreach c,$(CASES),$(foreach r,$(ALL_RES),$(eval $(call run_rules,$(c),$(r)))))
+$(foreach c,$(sort $(CASES) $(PAPER_CASES)),$(foreach r,$(ALL_RES),$(eval $(call run_rules,$(c),$(r)))))
 
 # --- the phony entry points --------------------------------------------------------------------
 valves: $(foreach c,$(CASES),$(call valve_dir,$(c),$(RES))/valve.yaml)
@@ -138,6 +150,9 @@ sweep: $(foreach c,$(CASES),$(call run_dir,$(c),$(RES))/metrics.yaml)
 	@$(MAKE) --no-print-directory $(REPORT_DIR)/report.md \
 	  REPORT_INPUTS="$(foreach c,$(CASES),$(call run_dir,$(c),$(RES)))"
 
+sweep-status:
+	@$(PY) tools/sweep/sweep_status.py --runs out/runs --res $(RES) --jobs $(SWEEP_JOBS) $(CASES)
+
 # One small case end to end: valve at N=$(VALVE_N_demo), the demo FSI run, metrics, report.
 pipeline-demo: $(call run_dir,$(DEMO_CASE),$(DEMO_RES))/metrics.yaml
 	@$(MAKE) --no-print-directory $(DEMO_REPORT_DIR)/report.md RES=$(DEMO_RES) REPORT_DIR=$(DEMO_REPORT_DIR) \
@@ -148,4 +163,6 @@ pipeline-help:
 	@echo "cases: $(CASES)"
 	@echo "make valves|metrics|report|sweep RES=demo|coarse|paper (now RES=$(RES)); make fsi CASE=<case> RES=..."
 	@echo "make pipeline-demo: $(DEMO_CASE) at RES=$(DEMO_RES), report in $(DEMO_REPORT_DIR)"
-	@echo "variables: VALVE_N_<res>, VESSEL_<res>, METRICS_CONFIG_<res>, FSIRUN_FLAGS, RESUME=1, REPORT_DIR"
+	@echo "make sweep-status RES=...: one line per case and the time left (SWEEP_JOBS=$(SWEEP_JOBS) side by side)"
+	@echo "target cases (make valves CASES=...): $(TARGET_CASES)"
+	@echo "variables: VALVE_N_<res>, VESSEL_<res>, METRICS_CONFIG_<res>, FSI_THREADS=$(FSI_THREADS), FSIRUN_FLAGS, REPORT_DIR"

@@ -11,7 +11,7 @@ mkdir -p "$work/mk" "$work/params" "$work/tools" "$work/stub"
 cp "$src/Makefile" "$work/"
 cp "$src/mk/pipeline.mk" "$work/mk/"
 cp -r "$src/params/valves" "$src/params/fsi" "$src/params/metrics" "$src/params/vessels" "$work/params/"
-cp -r "$src/tools/report" "$work/tools/"
+cp -r "$src/tools/report" "$src/tools/sweep" "$work/tools/"
 log="$work/calls.log"
 : > "$log"
 cat > "$work/stub/valvegen" <<S
@@ -25,6 +25,7 @@ mkdir -p "\$out"; echo "vessel" > "\$out/vessel.yaml"
 S
 cat > "$work/stub/fsirun" <<S
 #!/usr/bin/env bash
+if [ "\$2" = "--print-config" ]; then cat "\$1"; exit 0; fi
 echo "fsirun \$*" >> "$log"; out=\$3; mkdir -p "\$out"; sleep 1
 printf 't_s,P_LV_mmHg,P_Ao_mmHg,P_Wk_mmHg,Q_inlet_ml_per_s,Q_outlet_ml_per_s,Q_valve_ml_per_s\n0.1,1,2,3,4,5,6\n0.2,1,2,3,4,5,6\n' > "\$out/series.csv"
 S
