@@ -9,6 +9,9 @@ flow:                      # §5.1: stroke volume from the OUTLET flux
   systole_start_s: 1.25    # i0 = first sample with t > 1.25 s
   systole_search_from_s: 1.5   # end = last Q>0 -> Q<0 crossing after 1.5 s
   no_crossing: error           # error (reference) | window_end: integrate to the cycle window end
+  closure_lookback_s: 0.1     # closing/leakage split (ISO 5840): the diastole searched from
+                              # this long before cycle_start to systole_start
+  closed_below_ml_per_s: 5    # the valve is closed once the backflow is under this
 gradient:                  # §5.2: LVOT minus STJ lumen-slice mean pressure
   mean_window_s: [1.42, 1.52]  # first frame after 1.42 to first frame after 1.52, inclusive
   peak_window_s: [0.8, 1.6]

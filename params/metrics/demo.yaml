@@ -10,15 +10,14 @@ flow:
   systole_start_s: 0.45        # reference 1.25 - 0.8
   systole_search_from_s: 0.7   # reference 1.5 - 0.8
   no_crossing: window_end      # the run ends at 0.8 s, possibly before the valve closes
+  closure_lookback_s: 0.1     # closing/leakage split (ISO 5840): the diastole searched from
+                              # this long before cycle_start to systole_start
+  closed_below_ml_per_s: 5    # the valve is closed once the backflow is under this
 gradient:
   mean_window_s: [0.62, 0.72]  # reference (1.42, 1.52] - 0.8
   peak_window_s: [0.0, 0.8]
-  # The idealized vessels put the STJ 1.9 cm above the annulus, but the open leaflets of the
-  # generated valves reach 2.3-2.5 cm, so the STJ slice cuts the leaflets' tips. Measured on the
-  # demo run (side_of_mesh mask): mean 7.33 mmHg on the STJ plane (the reference's definition,
-  # kept here), 12.46 mmHg with the plane 1 cm downstream (stj_offset_cm: 1.0). With the
-  # flood-fill mask, whose shrunk lumen held a leaflet against the wall, the STJ plane gave
-  # -2.30 mmHg (sinus pressure spikes) and +1 cm gave 47.3.
+  # The STJ plane is the vessel's (2.1 cm above the annulus in params/vessels/); the open
+  # leaflets of the longest valves reach 2.6 cm, so on their runs it cuts the leaflets' tips.
   stj_offset_cm: 0
 frames:
   systole_s: 0.684166          # reference 1.484166 - 0.8

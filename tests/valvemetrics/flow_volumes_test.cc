@@ -138,3 +138,57 @@ TEST(FlowVolumes, WindowEndWithoutCrossingWhenAsked) {
 
 }  // namespace
 }  // namespace hv::metrics
+
+namespace hv::metrics {
+namespace {
+
+// The diastole before the metric systole: the previous ejection ends at 0.78 s, the closing
+// backflow dips to -200 ml/s at 0.80 s and is back above -5 ml/s at 0.8195 s (between samples:
+// the closed sample is 0.820 s), then a steady 1 ml/s leak until systole starts (1.25 s). Kinks
+// on sample times: the trapezoid integrals are exact.
+Knots diastole() {
+  return {{0.70, 100.0}, {0.78, 0.0},   {0.80, -200.0}, {0.82, 0.0}, {0.821, -1.0}, {1.25, -1.0},
+          {1.30, 0.0},   {1.35, 400.0}, {1.5, 400.0},   {1.58, 0.0}, {1.6, -100.0}};
+}
+
+TEST(FlowVolumes, ClosingAndLeakageVolumesOfOneDiastole) {
+  const Knots k = diastole();
+  std::vector<double> t, q;
+  sample(k, 1e-3, 1.6, t, q);
+  const Regurgitation r = regurgitation(t, q, FlowWindows{});
+  EXPECT_TRUE(r.closed);
+  EXPECT_DOUBLE_EQ(r.peak_backflow_ml_per_s, -200.0);
+  // closing: from the last sample at or above -5 ml/s before the dip (0.780 s, Q = 0 at the
+  // crossing's start) to the first after it (0.820 s, Q = 0)
+  EXPECT_NEAR(r.closing_start_time_s, 0.780, 1e-12);
+  EXPECT_NEAR(r.closed_time_s, 0.820, 1e-12);
+  EXPECT_NEAR(r.closing_volume_ml, -integral(k, 0.780, 0.820), 1e-9);
+  EXPECT_NEAR(r.closing_volume_ml, 4.0, 1e-9);  // a triangle of 0.04 s x 200 ml/s / 2
+  // leakage: 0.820 .. 1.250 s (the last sample of the window), 1 ml/s after 0.821 s
+  EXPECT_NEAR(r.leakage_end_time_s, 1.250, 1e-12);
+  EXPECT_NEAR(r.leakage_volume_ml, -integral(k, 0.820, 1.250), 1e-9);
+  EXPECT_NEAR(r.leakage_volume_ml, 0.4295, 1e-9);
+}
+
+TEST(FlowVolumes, AValveThatNeverClosesIsAllClosingVolume) {
+  const Knots k = {{0.70, 100.0}, {0.78, 0.0}, {0.80, -200.0}, {0.82, -50.0}, {1.6, -50.0}};
+  std::vector<double> t, q;
+  sample(k, 1e-3, 1.6, t, q);
+  const Regurgitation r = regurgitation(t, q, FlowWindows{});
+  EXPECT_FALSE(r.closed);
+  EXPECT_NEAR(r.closed_time_s, 1.250, 1e-12);
+  EXPECT_NEAR(r.leakage_volume_ml, 0.0, 1e-12);
+  EXPECT_NEAR(r.closing_volume_ml, -integral(k, 0.780, 1.250), 1e-9);
+}
+
+TEST(FlowVolumes, NoBackflowMeansNoClosingPhase) {
+  std::vector<double> t, q;
+  sample({{0.0, 0.0}, {1.3, 0.0}, {1.35, 300.0}, {1.58, 0.0}}, 1e-3, 1.6, t, q);
+  const Regurgitation r = regurgitation(t, q, FlowWindows{});
+  EXPECT_TRUE(r.closed);
+  EXPECT_DOUBLE_EQ(r.closing_volume_ml, 0.0);
+  EXPECT_DOUBLE_EQ(r.leakage_volume_ml, 0.0);
+}
+
+}  // namespace
+}  // namespace hv::metrics

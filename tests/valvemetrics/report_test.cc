@@ -1,7 +1,7 @@
 // tools/report/make_report.py on a synthetic metrics set: three cases whose metrics.yaml is
 // written by valvemetrics' own writer (so the format the script parses is the real one) plus a
-// series.csv each. The report must hold both tables with one row per case and the values, the
-// CSV files, and the PNG plots.
+// series.csv each. The report must hold the tables with one row per case and the values, the
+// CSV files, and the PNG plots (the trends against F/d and the systolic waveforms of all cases).
 #include "tools/valvemetrics/metrics_config.h"
 #include "tools/valvemetrics/metrics_yaml.h"
 
@@ -42,6 +42,9 @@ RunMetrics synthetic(int i) {
   r.peak_gradient_mmHg = 40.0 - 5.0 * i;
   r.flow.stroke_volume_ml = 70.0 + i;
   r.flow.regurgitant_volume_ml = 2.0 + 0.5 * i;
+  r.regurgitation.closing_volume_ml = 3.0 + 0.5 * i;
+  r.regurgitation.leakage_volume_ml = 0.3 + 0.1 * i;
+  r.regurgitation.peak_backflow_ml_per_s = -150.0 - i;
   r.flow.systole_start_time_s = 1.251;
   r.flow.systole_end_time_s = 1.58;
   r.systole_frame_time_s = 1.484166;
@@ -111,7 +114,13 @@ TEST(Report, WritesBothTablesCsvAndPlots) {
   EXPECT_NE(csv.find("leaflet1_f_over_d"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "systole.csv"));
   EXPECT_TRUE(fs::exists(out / "diastole.csv"));
-  for (std::string png : {"gradient_area_vs_Fd.png", "billow_Eh_vs_Fd.png", "waveforms_case_1.1d-coarse.png"}) {
+  // The regurgitation table (case 1.3d: closing 3.50 ml = 4.9 % of 71 ml, leakage 0.40 ml).
+  EXPECT_NE(md.find("## Regurgitation"), std::string::npos);
+  EXPECT_NE(md.find("| case_1.3d-coarse | 3.50 | 4.9 | 0.40 | 0.6 | -151.0 |"), std::string::npos)
+      << md;
+  EXPECT_NE(csv.find("closing_volume_ml"), std::string::npos);
+  for (std::string png :
+       {"trends_vs_Fd.png", "systolic_waveforms.png", "waveforms_case_1.1d-coarse.png"}) {
     std::string b = slurp((out / png).string());
     ASSERT_GT(b.size(), 1000u) << png;
     EXPECT_EQ(b.substr(1, 3), "PNG") << png;

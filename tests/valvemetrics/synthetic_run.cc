@@ -132,6 +132,9 @@ void SyntheticRun::write(const std::string& root_dir, double t_end) {
     vtk::DataArray p{"p", 1, std::vector<double>(nc), true}, lu{"lumen", 1, lumen, true};
     vtk::DataArray u{"u", 3, std::vector<double>(3 * nc, 0.0), true};
     for (long c = 0; c < nc; ++c) p.values[c] = kP0 + (kSlope0 + kSlope1 * t) * s_axis[c];
+    if (t >= 1.4)  // systole: a 100 cm/s plug flow along the axis in the lumen (for the report)
+      for (long c = 0; c < nc; ++c)
+        for (int e = 0; e < 3; ++e) u.values[3 * c + e] = 100.0 * lumen[c] * n[e];
     fr.cell_data = {p, u, lu};
     std::string fname = "fields/" + frame_name("fields", f, "vti");
     vtk::write_vti(run_dir + "/" + fname, fr);

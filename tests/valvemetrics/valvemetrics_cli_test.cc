@@ -109,7 +109,8 @@ TEST_F(ValvemetricsCli, StjOffsetMovesTheStjPlaneAlongItsNormal) {
 
 TEST_F(ValvemetricsCli, ReportDrawsTheValveAtTheMetricFrames) {
   // metrics.yaml in the run folder, then the report: valve_<case>.png from the systole and
-  // diastole frames and run_info.yaml's annulus frame.
+  // diastole frames and run_info.yaml's annulus frame, flow_<case>.png from the fields frame
+  // nearest to the systole frame.
   const char* py = std::getenv("HV_PYTHON");
   const char* src = std::getenv("HV_SOURCE_ROOT");
   ASSERT_NE(py, nullptr);
@@ -129,6 +130,12 @@ TEST_F(ValvemetricsCli, ReportDrawsTheValveAtTheMetricFrames) {
   std::stringstream ss;
   ss << md.rdbuf();
   EXPECT_NE(ss.str().find("valve_synth.png"), std::string::npos);
+  // The mid-systole flow slices and the closed valve from above (flow_<case>.png).
+  std::ifstream flow(out + "/flow_synth.png", std::ios::binary);
+  std::string fh(4, '\0');
+  flow.read(fh.data(), 4);
+  EXPECT_EQ(fh.substr(1, 3), "PNG");
+  EXPECT_NE(ss.str().find("flow_synth.png"), std::string::npos);
   fs::remove(run_->run_dir + "/metrics.yaml");
 }
 

@@ -15,18 +15,26 @@ output folder:
     valve_<case>.png            the leaflets at the systole and diastole frames, seen along the
                                 annulus axis and from the side (needs python3-vtk9 and
                                 run_info.yaml; left out with a note when either is missing)
-    gradient_area_vs_Fd.png     mean gradient and orifice area against F/d
-    billow_Eh_vs_Fd.png         billow and E_h against F/d
-Only numpy and matplotlib (Debian's /usr/bin/python3); metrics.yaml is read by the small
-parser below (block mappings, scalars, flow sequences: what valvemetrics writes).
+    trends_vs_Fd.png            mean gradient, orifice area, stroke volume, regurgitant volume
+                                (closing + leakage), billow, E_h and E_h,min against F/d, one
+                                panel each (the design question: how long a free edge?)
+    systolic_waveforms.png      P_LV - P_Ao and Q_valve over the metric cycle, every case on
+                                shared axes
+    flow_<case>.png             mid-systole |u| on the two slices through the valve axis (the
+                                plane of the commissures and its normal) with the leaflets
+                                drawn in, one colour scale for all cases; the closed valve in
+                                diastole seen from above (needs python3-vtk9)
+metrics.yaml is read with python3-yaml.
 """
 import argparse
 import csv
 import io
 import os
+import re
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -37,44 +45,26 @@ class ReportError(Exception):
     pass
 
 
-def _scalar(text):
-    text = text.strip()
-    if text.startswith('"') and text.endswith('"') and len(text) >= 2:
-        return text[1:-1].replace('\\"', '"').replace("\\\\", "\\")
-    if text.startswith("[") and text.endswith("]"):
-        inner = text[1:-1].strip()
-        return [_scalar(x) for x in inner.split(",")] if inner else []
-    for conv in (int, float):
-        try:
-            return conv(text)
-        except ValueError:
-            pass
-    return text
+class _Loader(yaml.SafeLoader):
+    """YAML 1.2 numbers: yaml-cpp writes 5e-05, which YAML 1.1 reads as a string."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$|^[-+]?\.(?:inf|Inf|INF)$|^\.(?:nan|NaN|NAN)$"),
+    list("-+0123456789."))
 
 
 def read_metrics_yaml(path):
-    """Nested dict from the block-mapping YAML subset valvemetrics writes."""
-    root = {}
-    stack = [(-1, root)]
-    with open(path, encoding="utf-8") as f:
-        for lineno, raw in enumerate(f, 1):
-            line = raw.rstrip("\n")
-            if not line.strip() or line.lstrip().startswith("#"):
-                continue
-            indent = len(line) - len(line.lstrip(" "))
-            key, sep, rest = line.strip().partition(":")
-            if not sep:
-                raise ReportError(f"{path}:{lineno}: expected 'key: value'")
-            while stack and indent <= stack[-1][0]:
-                stack.pop()
-            parent = stack[-1][1]
-            if rest.strip() == "":
-                child = {}
-                parent[key] = child
-                stack.append((indent, child))
-            else:
-                parent[key] = _scalar(rest)
-    return root
+    """metrics.yaml (or run_info.yaml) as nested dicts."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            d = yaml.load(f, Loader=_Loader)
+    except yaml.YAMLError as e:
+        raise ReportError(f"{path}: {e}".replace("\n", " "))
+    if not isinstance(d, dict):
+        raise ReportError(f"{path}: not a mapping")
+    return d
 
 
 def read_series(path):
@@ -101,6 +91,13 @@ SYSTOLE = [  # (column, header, path in metrics.yaml, format)
     ("peak_gradient_mmHg", "Peak gradient (mmHg)", ("systole", "peak_gradient_mmHg"), "%.2f"),
     ("stroke_volume_ml", "Stroke volume (ml)", ("systole", "stroke_volume_ml"), "%.2f"),
     ("regurgitant_volume_ml", "Regurgitant volume (ml)", ("systole", "regurgitant_volume_ml"), "%.2f"),
+]
+REGURGITATION = [  # under regurgitation (valvemetrics: the diastole before the metric systole)
+    ("closing_volume_ml", "Closing volume (ml)", "%.2f"),
+    ("closing_volume_percent_of_forward", "Closing (% of forward)", "%.1f"),
+    ("leakage_volume_ml", "Leakage volume (ml)", "%.2f"),
+    ("leakage_volume_percent_of_forward", "Leakage (% of forward)", "%.1f"),
+    ("peak_backflow_ml_per_s", "Peak backflow (ml/s)", "%.1f"),
 ]
 DIASTOLE = [  # per leaflet, under diastole.leaflet_<c>
     ("geometric_height_cm", "G_h (cm)", "%.2f"),
@@ -226,24 +223,223 @@ def plot_waveforms(case, path):
     save_fig(fig, path)
 
 
-def plot_vs_fd(cases, specs, title, path):
+TRENDS = [  # (path in metrics.yaml, axis label, paper threshold lines)
+    (("systole", "mean_gradient_mmHg"), "mean gradient (mmHg)", [(12.0, "stenosis above 12"), (8.0, "8")]),
+    (("systole", "orifice_area_cm2"), r"orifice area (cm$^2$)", []),
+    (("systole", "stroke_volume_ml"), "stroke volume (ml)", []),
+    (("systole", "regurgitant_volume_ml"), "regurgitant volume (ml)", []),
+    (("diastole", "leaflet_1", "billow_cm"), "billow (cm, leaflet 1)", []),
+    (("diastole", "leaflet_1", "effective_height_cm"), "E_h (cm, leaflet 1)", []),
+    (("diastole", "leaflet_1", "effective_height_min_cm"), "E_h,min (cm, leaflet 1)", []),
+]
+
+
+def plot_trends(cases, path):
+    """The design question at a glance: every metric against F/d, one panel each."""
     fd = np.array([get(c["metrics"], "diastole", "leaflet_1", "f_over_d") for c in cases], float)
-    order = np.argsort(fd)
-    fig, axes = plt.subplots(1, len(specs), figsize=(5.2 * len(specs), 4))
-    for ax, (keys, ylabel, label) in zip(np.atleast_1d(axes), specs):
+    order = [i for i in np.argsort(fd) if np.isfinite(fd[i])]
+    fig, axes = plt.subplots(2, 4, figsize=(17, 7.6))
+    axes = axes.ravel()
+    for ax, (keys, label, lines) in zip(axes, TRENDS):
         y = np.array([get(c["metrics"], *keys) for c in cases], float)
-        ax.plot(fd[order], y[order], "o-", label=label)
+        ax.plot(fd[order], y[order], "o-", color="tab:blue", ms=4)
+        if keys[-1] == "regurgitant_volume_ml":
+            for k, lab, col in (("closing_volume_ml", "closing", "tab:orange"),
+                                ("leakage_volume_ml", "leakage", "tab:green")):
+                z = np.array([get(c["metrics"], "regurgitation", k) for c in cases], float)
+                ax.plot(fd[order], z[order], "s--", color=col, ms=3, lw=0.8, label=lab)
+            ax.legend(fontsize=7)
+        for v, lab in lines:
+            ax.axhline(v, color="0.5", lw=0.7, ls=":")
+            ax.annotate(lab, (ax.get_xlim()[0], v), fontsize=7, color="0.4", xytext=(2, 2),
+                        textcoords="offset points")
         for i in order:
-            if np.isfinite(fd[i]) and np.isfinite(y[i]):
-                ax.annotate(cases[i]["name"], (fd[i], y[i]), fontsize=7, xytext=(3, 3),
-                            textcoords="offset points")
-        ax.set_xlabel("free-edge length / annulus diameter F/d (leaflet 1, diastole)")
-        ax.set_ylabel(ylabel)
-        ax.margins(x=0.15, y=0.12)
+            if np.isfinite(y[i]):
+                ax.annotate(cases[i]["name"].split("-")[0].replace("bicuspid_", ""), (fd[i], y[i]),
+                            fontsize=6, xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel("F/d (leaflet 1, diastole)")
+        ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle(title)
+    axes[-1].axis("off")
+    fig.suptitle("Metrics against the free-edge length (F/d)")
+    fig.tight_layout()
     save_fig(fig, path)
+
+
+def plot_systolic_waveforms(cases, path):
+    """P_LV - P_Ao and Q_valve of every case over the metric cycle, on shared axes."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    cmap = plt.get_cmap("viridis")
+    fd = [get(c["metrics"], "diastole", "leaflet_1", "f_over_d") for c in cases]
+    finite = [v for v in fd if np.isfinite(v)]
+    lo, hi = (min(finite), max(finite)) if finite else (0.0, 1.0)
+    for c, f in zip(cases, fd):
+        s = c["series"]
+        if s is None:
+            continue
+        w = get(c["metrics"], "systole", "cycle_window_s", default=None)
+        t = s["t_s"]
+        m = np.ones_like(t, bool) if not (isinstance(w, list) and len(w) == 2) else (t >= w[0]) & (t <= w[1])
+        col = cmap(0.5 if hi == lo or not np.isfinite(f) else (f - lo) / (hi - lo))
+        lab = c["name"].split("-")[0].replace("bicuspid_", "") + (f" (F/d {f:.2f})" if np.isfinite(f) else "")
+        a1.plot(t[m], s["P_LV_mmHg"][m] - s["P_Ao_mmHg"][m], color=col, lw=0.9, label=lab)
+        q = s.get("Q_valve_ml_per_s", s.get("Q_outlet_ml_per_s"))
+        a2.plot(t[m], q[m], color=col, lw=0.9)
+    a1.axhline(0.0, color="0.5", lw=0.6)
+    a2.axhline(0.0, color="0.5", lw=0.6)
+    a1.set_ylabel("P_LV - P_Ao (mmHg)")
+    a2.set_ylabel("Q_valve (ml/s)")
+    a2.set_xlabel("t (s)")
+    a1.set_title("Transvalvular pressure difference and valve flow over the metric cycle")
+    a1.legend(fontsize=7, ncol=3, loc="upper left")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+    save_fig(fig, path)
+
+
+def read_vti(path):
+    """Origin, spacing, cell counts and the cell arrays of a .vti (python3-vtk9)."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLImageDataReader()
+    r.SetFileName(path)
+    r.Update()
+    im = r.GetOutput()
+    n = [d - 1 for d in im.GetDimensions()]
+    arrays = {}
+    cd = im.GetCellData()
+    for i in range(cd.GetNumberOfArrays()):
+        a = cd.GetArray(i)
+        v = vtk_to_numpy(a).astype(float)
+        shape = (n[2], n[1], n[0]) + ((a.GetNumberOfComponents(),) if a.GetNumberOfComponents() > 1 else ())
+        arrays[a.GetName()] = v.reshape(shape)  # index [k, j, i(, component)]
+    return np.array(im.GetOrigin(), float), float(im.GetSpacing()[0]), n, arrays
+
+
+def sample_cells(values, origin, h, pts):
+    """Trilinear interpolation of cell-centred values[k, j, i] at points (N x 3); NaN outside."""
+    n = np.array(values.shape[:3][::-1])
+    q = (pts - origin) / h - 0.5
+    i0 = np.floor(q).astype(int)
+    f = q - i0
+    out = np.zeros((len(pts),) + values.shape[3:])
+    ok = np.all((i0 >= 0) & (i0 + 1 < n), axis=1)
+    for dx in (0, 1):
+        for dy in (0, 1):
+            for dz in (0, 1):
+                ii = np.clip(i0 + np.array([dx, dy, dz]), 0, n - 1)
+                w = ((f[:, 0] if dx else 1 - f[:, 0]) * (f[:, 1] if dy else 1 - f[:, 1]) *
+                     (f[:, 2] if dz else 1 - f[:, 2]))
+                v = values[ii[:, 2], ii[:, 1], ii[:, 0]]
+                out += (w[:, None] if v.ndim > 1 else w) * v
+    out[~ok] = np.nan
+    return out
+
+
+def nearest_frame(pvd_path, t, prefix=None):
+    """File (absolute) of the .pvd frame nearest to t (and whose name starts with prefix)."""
+    import xml.etree.ElementTree as ET
+    base = os.path.dirname(pvd_path)
+    best = None
+    for ds in ET.parse(pvd_path).getroot().iter("DataSet"):
+        f = ds.get("file")
+        if prefix and not os.path.basename(f).startswith(prefix):
+            continue
+        dt = abs(float(ds.get("timestep")) - t)
+        if best is None or dt < best[0]:
+            best = (dt, os.path.join(base, f), float(ds.get("timestep")))
+    return best
+
+
+def annulus_frame(run_dir):
+    frame = get(read_metrics_yaml(os.path.join(run_dir, "run_info.yaml")), "valve", "frame", default={})
+    c = np.array(frame["centre"], float)
+    n = np.array(frame["normal"], float)
+    e1 = np.array(frame["reference"], float)
+    n /= np.linalg.norm(n)
+    e1 -= e1.dot(n) * n
+    e1 /= np.linalg.norm(e1)
+    return c, n, e1, np.cross(n, e1)
+
+
+SLICE_HALF_WIDTH_CM, SLICE_BELOW_CM, SLICE_ABOVE_CM, SLICE_STEP_CM = 2.2, 2.0, 4.0, 0.025
+
+
+def flow_slices(case, run_dir):
+    """The mid-systole |u| on the plane of the commissures (axis, reference) and on its normal
+    plane (axis, axis x reference), the leaflet points near each plane, and the diastole frame;
+    None when a file or VTK is missing."""
+    try:
+        import vtk  # noqa: F401
+        c, n, e1, e2 = annulus_frame(run_dir)
+    except (ImportError, OSError, KeyError, TypeError, ValueError, ReportError):
+        return None
+    t_sys = get(case["metrics"], "systole", "frame_time_s")
+    pvd = os.path.join(run_dir, "fields.pvd")
+    valve_sys = get(case["metrics"], "systole", "frame_file", default="")
+    valve_dia = get(case["metrics"], "diastole", "frame_file", default="")
+    if not (os.path.isfile(pvd) and np.isfinite(t_sys) and os.path.isfile(str(valve_sys))
+            and os.path.isfile(str(valve_dia))):
+        return None
+    fr = nearest_frame(pvd, t_sys)
+    if fr is None or not os.path.isfile(fr[1]):
+        return None
+    origin, h, _, arrays = read_vti(fr[1])
+    if "u" not in arrays:
+        return None
+    a = np.arange(-SLICE_HALF_WIDTH_CM, SLICE_HALF_WIDTH_CM + 1e-9, SLICE_STEP_CM)
+    z = np.arange(-SLICE_BELOW_CM, SLICE_ABOVE_CM + 1e-9, SLICE_STEP_CM)
+    A, Z = np.meshgrid(a, z)
+    Xs = read_vtp_points(valve_sys) - c
+    out = {"time": fr[2], "extent": [a[0], a[-1], z[0], z[-1]], "planes": []}
+    for e, name in ((e1, "plane of the commissures"), (e2, "normal plane")):
+        pts = c + A.reshape(-1, 1) * e + Z.reshape(-1, 1) * n
+        u = sample_cells(arrays["u"], origin, h, pts)
+        speed = np.linalg.norm(u, axis=1).reshape(A.shape)
+        if "lumen" in arrays:
+            lum = sample_cells(arrays["lumen"], origin, h, pts).reshape(A.shape)
+            speed[~(lum > 0.5)] = np.nan
+        off = Xs @ np.cross(n, e)  # distance of each leaflet point from the plane
+        near = np.abs(off) < 0.5 * h
+        out["planes"].append((name, speed, Xs[near] @ e, Xs[near] @ n))
+    Xd = read_vtp_points(valve_dia) - c
+    out["diastole"] = (get(case["metrics"], "diastole", "frame_time_s"), Xd @ e1, Xd @ e2, Xd @ n)
+    return out
+
+
+def plot_flow_slices(cases, run_dirs, out):
+    """flow_<case>.png for every case with fields and frames; one |u| scale over all cases."""
+    data = [(c, flow_slices(c, d)) for c, d in zip(cases, run_dirs)]
+    speeds = [np.nanmax(p[1]) for _, s in data if s for p in s["planes"] if np.isfinite(p[1]).any()]
+    if not speeds:
+        return []
+    vmax = max(speeds)
+    pngs = []
+    for c, s in data:
+        if not s:
+            continue
+        fig, ax = plt.subplots(1, 3, figsize=(15, 5.6), gridspec_kw={"width_ratios": [1, 1, 1.05]})
+        for a_, (name, speed, pa, pz) in zip(ax[:2], s["planes"]):
+            im = a_.imshow(speed, origin="lower", extent=s["extent"], cmap="inferno", vmin=0, vmax=vmax,
+                           aspect="equal")
+            a_.plot(pa, pz, ".", color="cyan", ms=1.0)
+            a_.axhline(0.0, color="0.7", lw=0.5, ls=":")
+            a_.set_title(f"{name}, t = {s['time']:.3f} s", fontsize=10)
+            a_.set_xlabel("across the axis (cm)")
+            a_.set_ylabel("along the axis, from the annulus (cm)")
+        fig.colorbar(im, ax=ax[:2].tolist(), shrink=0.8, label="|u| (cm/s), same scale for every case")
+        t, x, y, zz = s["diastole"]
+        sc = ax[2].scatter(x, y, c=zz, s=0.5, cmap="viridis", rasterized=True)
+        ax[2].set_aspect("equal")
+        ax[2].set_title(f"closed valve from above, t = {t:.3f} s", fontsize=10)
+        ax[2].set_xlabel("toward the commissure (cm)")
+        ax[2].set_ylabel("axis x reference (cm)")
+        fig.colorbar(sc, ax=ax[2], shrink=0.8, label="height above the annulus (cm)")
+        fig.suptitle(f"{c['name']}: mid-systole flow and the closed valve")
+        p = f"flow_{c['name']}.png"
+        save_fig(fig, os.path.join(out, p))
+        pngs.append(p)
+    return pngs
 
 
 def read_vtp_points(path):
@@ -345,6 +541,14 @@ def make_report(run_dirs, out, labels=None):
     for leaf in range(1, nleaf + 1):
         md += [f"## Diastole, leaflet {leaf}" + (" (cf. Supplementary Table 1)" if leaf == 1 else ""), "",
                md_table(dia_headers, dia_rows[leaf]), ""]
+    reg_headers = ["Case"] + [h for _, h, _ in REGURGITATION]
+    reg_rows = [[c["name"]] + [fmt(get(c["metrics"], "regurgitation", k), f) for k, _, f in REGURGITATION]
+                for c in cases]
+    md += ["## Regurgitation", "",
+           "The backflow of the diastole before the metric systole, split as in valve testing: the "
+           "closing volume flows back while the valve closes, the leakage volume through the closed "
+           "valve (valvemetrics `flow.closed_below_ml_per_s`).", "",
+           md_table(reg_headers, reg_rows), ""]
     md += ["## Run settings", "", md_table(set_headers, set_rows), "", "## Plots", ""]
 
     pngs = []
@@ -356,13 +560,12 @@ def make_report(run_dirs, out, labels=None):
         p = f"valve_{c['name']}.png"
         if plot_valve(c, d, os.path.join(out, p)):
             pngs.append(p)
-    plot_vs_fd(cases, [(("systole", "mean_gradient_mmHg"), "mean gradient (mmHg)", "mean gradient"),
-                       (("systole", "orifice_area_cm2"), r"orifice area (cm$^2$)", "orifice area")],
-               "Systole against free-edge length", os.path.join(out, "gradient_area_vs_Fd.png"))
-    plot_vs_fd(cases, [(("diastole", "leaflet_1", "billow_cm"), "billow (cm)", "billow (leaflet 1)"),
-                       (("diastole", "leaflet_1", "effective_height_cm"), "E_h (cm)", "E_h (leaflet 1)")],
-               "Diastole against free-edge length", os.path.join(out, "billow_Eh_vs_Fd.png"))
-    pngs += ["gradient_area_vs_Fd.png", "billow_Eh_vs_Fd.png"]
+    plot_trends(cases, os.path.join(out, "trends_vs_Fd.png"))
+    pngs.insert(0, "trends_vs_Fd.png")
+    if any(c["series"] is not None for c in cases):
+        plot_systolic_waveforms(cases, os.path.join(out, "systolic_waveforms.png"))
+        pngs.insert(1, "systolic_waveforms.png")
+    pngs += plot_flow_slices(cases, run_dirs, out)
     md += [f"![{p}]({p})" for p in pngs] + [""]
     atomic_write(os.path.join(out, "report.md"), "\n".join(md))
 
@@ -373,8 +576,10 @@ def make_report(run_dirs, out, labels=None):
                  for k, _, _ in DIASTOLE] for c in cases]
     write_csv(os.path.join(out, "diastole.csv"), ["case"] + dia_cols,
               [[c["name"]] + v for c, v in zip(cases, dia_vals)])
-    all_headers = (["case"] + [k for k, _, _, _ in SYSTOLE] + dia_cols + [k for k, _ in SETTINGS])
-    all_rows = [[c["name"]] + [get(c["metrics"], *p) for _, _, p, _ in SYSTOLE] + v +
+    all_headers = (["case"] + [k for k, _, _, _ in SYSTOLE] + [k for k, _, _ in REGURGITATION] + dia_cols +
+                   [k for k, _ in SETTINGS])
+    all_rows = [[c["name"]] + [get(c["metrics"], *p) for _, _, p, _ in SYSTOLE] +
+                [get(c["metrics"], "regurgitation", k) for k, _, _ in REGURGITATION] + v +
                 [setting_text(k, get(c["metrics"], "run", k)) for k, _ in SETTINGS]
                 for c, v in zip(cases, dia_vals)]
     write_csv(os.path.join(out, "report.csv"), all_headers, all_rows)

@@ -77,4 +77,36 @@ FlowVolumes flow_volumes(const std::vector<double>& t, const std::vector<double>
   return r;
 }
 
+Regurgitation regurgitation(const std::vector<double>& t, const std::vector<double>& q,
+                            const FlowWindows& w) {
+  Regurgitation r;
+  if (t.size() < 2 || t.size() != q.size()) return r;
+  // [a, b]: the samples of the search window
+  size_t a = size_t(std::lower_bound(t.begin(), t.end(), w.cycle_start_s - w.closure_lookback_s) -
+                    t.begin());
+  size_t b = first_after(t, w.systole_start_s);
+  b = std::min(b == 0 ? 0 : b - 1, t.size() - 1);
+  if (a >= b) return r;
+  size_t m = a;
+  for (size_t i = a; i <= b; ++i)
+    if (q[i] < q[m]) m = i;
+  r.peak_backflow_ml_per_s = std::min(0.0, q[m]);
+  const double thr = -w.closed_below_ml_per_s;
+  size_t e = a, c = a;
+  if (q[m] < thr) {
+    e = m;
+    while (e > a && q[e - 1] < thr) --e;
+    if (e > a) --e;  // from the last sample at or above the threshold (the crossing's start)
+    c = m;
+    while (c < b && q[c] < thr) ++c;
+    r.closed = q[c] >= thr;
+  }
+  r.closing_start_time_s = t[e];
+  r.closed_time_s = t[c];
+  r.leakage_end_time_s = t[b];
+  r.closing_volume_ml = -trapezoid(t, q, e, c);
+  r.leakage_volume_ml = -trapezoid(t, q, c, b);
+  return r;
+}
+
 }  // namespace hv::metrics

@@ -39,6 +39,10 @@ MetricsConfig from_map(ParamMap root) {
         f->number("systole_search_from_s", c.flow.systole_search_from_s, Range::non_negative());
     c.flow.window_end_without_crossing =
         f->choice("no_crossing", "error", {"error", "window_end"}) == "window_end";
+    c.flow.closure_lookback_s =
+        f->number("closure_lookback_s", c.flow.closure_lookback_s, Range::closed(0.0, 10.0));
+    c.flow.closed_below_ml_per_s =
+        f->number("closed_below_ml_per_s", c.flow.closed_below_ml_per_s, Range::positive());
     if (!(c.flow.cycle_end_s > c.flow.cycle_start_s)) f->fail("cycle_end_s", "must exceed cycle_start_s");
     f->done();
   }
@@ -88,6 +92,8 @@ std::string describe(const MetricsConfig& c) {
   e << YAML::Key << "systole_start_s" << YAML::Value << c.flow.systole_start_s;
   e << YAML::Key << "systole_search_from_s" << YAML::Value << c.flow.systole_search_from_s;
   e << YAML::Key << "no_crossing" << YAML::Value << (c.flow.window_end_without_crossing ? "window_end" : "error");
+  e << YAML::Key << "closure_lookback_s" << YAML::Value << c.flow.closure_lookback_s;
+  e << YAML::Key << "closed_below_ml_per_s" << YAML::Value << c.flow.closed_below_ml_per_s;
   e << YAML::EndMap;
   e << YAML::Key << "gradient" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "mean_window_s" << YAML::Value << YAML::Flow
@@ -116,6 +122,7 @@ void MetricsConfig::scale_times(double s) {
   flow.cycle_end_s *= s;
   flow.systole_start_s *= s;
   flow.systole_search_from_s *= s;
+  flow.closure_lookback_s *= s;
   mean_gradient_start_s *= s;
   mean_gradient_end_s *= s;
   peak_gradient_start_s *= s;

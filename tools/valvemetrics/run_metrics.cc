@@ -132,6 +132,7 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
   require_file(valve.file[i_sys], "valve frame listed in " + lag_pvd);
   require_file(valve.file[i_dia], "valve frame listed in " + lag_pvd);
   r.flow = flow_volumes(t_series, q, cfg.flow, series_path);
+  r.regurgitation = regurgitation(t_series, q, cfg.flow);
 
   // 2. Orifice area at mid-systole.
   const AnnulusLocalFrame frame(r.info.frame_centre, r.info.frame_normal, r.info.frame_reference);

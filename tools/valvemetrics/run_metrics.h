@@ -35,6 +35,7 @@ struct RunMetrics {
   Plane lvot_plane_used, stj_plane_used;  // after overrides and stj_offset_cm
   std::vector<double> gradient_times_s, gradient_mmHg;  // every field frame read
   FlowVolumes flow;
+  Regurgitation regurgitation;  // closing and leakage volume of the diastole before systole
 
   // diastole
   double diastole_frame_time_s = 0;
