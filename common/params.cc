@@ -1,6 +1,7 @@
 #include "common/params.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -30,6 +31,26 @@ const char* type_name(const YAML::Node& n) {
     case YAML::NodeType::Sequence: return "a sequence";
     case YAML::NodeType::Map: return "a mapping";
     default: return "undefined";
+  }
+}
+
+// A mapping with the same key twice is an error naming both lines (yaml-cpp keeps the first
+// silently); checked through the whole document.
+void check_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
+  if (n.IsMap()) {
+    std::vector<std::pair<std::string, YAML::Mark>> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string();
+      const std::string kp = path.empty() ? k : path + "." + k;
+      for (const auto& [prev, mark] : seen)
+        if (!k.empty() && prev == k)
+          throw InputError(location(file, it->first.Mark()) + ": " + kp + ": duplicate key (first at line " +
+                           std::to_string(mark.line + 1) + "; a key may appear once)");
+      seen.emplace_back(k, it->first.Mark());
+      check_duplicate_keys(it->second, file, kp);
+    }
+  } else if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i) check_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
   }
 }
 
@@ -67,6 +88,7 @@ ParamMap ParamMap::load_string(const std::string& text, const std::string& file_
   } catch (const YAML::Exception& e) {
     throw InputError(location(file_label, e.mark) + ": malformed YAML: " + e.msg);
   }
+  check_duplicate_keys(root, file_label, "");
   if (!root.IsMap()) {
     if (root.IsNull()) throw InputError(file_label + ":1:1: (top level): empty file (expected a mapping)");
     throw InputError(location(file_label, root.Mark()) + ": (top level): is " + type_name(root) +
@@ -76,6 +98,9 @@ ParamMap ParamMap::load_string(const std::string& text, const std::string& file_
 }
 
 ParamMap ParamMap::load_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory (expected a readable YAML file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file (expected a readable YAML file)");
   std::stringstream ss;
@@ -112,12 +137,21 @@ YAML::Node ParamMap::lookup(const std::string& key) const {
   used_->insert(key);
   const YAML::Node& cn = node_;
   YAML::Node n = cn[key];
+  // An explicit null (`key: ~`, `key: null`, `key:` with nothing after it) is not "use the
+  // default": the default is had by leaving the key out.
+  if (n && n.IsNull()) {
+    // An empty value has no position of its own: point at the key.
+    YAML::Node where = n;
+    for (auto it = cn.begin(); it != cn.end(); ++it)
+      if (it->first.IsScalar() && it->first.Scalar() == key) where = it->first;
+    fail_at(where, key, "is null", "a value; leave the key out to take its default");
+  }
   return n;
 }
 
 bool ParamMap::has(const std::string& key) const {
   const YAML::Node& cn = node_;
-  return bool(cn[key]) && !cn[key].IsNull();
+  return bool(cn[key]);
 }
 
 double ParamMap::to_number(const YAML::Node& n, const std::string& key, Range r) const {

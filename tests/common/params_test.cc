@@ -120,6 +120,41 @@ TEST(Params, MalformedYamlAndMissingFile) {
   EXPECT_NE(error_of([] { ParamMap::load_string("", "e.yaml"); }).find("empty file"), std::string::npos);
 }
 
+// A key given twice is an error naming both lines, at any depth (yaml-cpp alone keeps the
+// first silently).
+TEST(Params, DuplicateKeysNameBothLines) {
+  EXPECT_EQ(error_of([] { ParamMap::load_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml:3:1: a: duplicate key (first at line 1; a key may appear once)");
+  EXPECT_EQ(error_of([] { ParamMap::load_string("s:\n  x: 1\n  y: 2\n  x: 1\n", "d.yaml"); }),
+            "d.yaml:4:3: s.x: duplicate key (first at line 2; a key may appear once)");
+  EXPECT_EQ(error_of([] { ParamMap::load_string("l:\n  - {k: 1, k: 2}\n", "d.yaml"); }),
+            "d.yaml:2:12: l[0].k: duplicate key (first at line 2; a key may appear once)");
+  EXPECT_EQ(error_of([] { ParamMap::load_string("a: 1\nb: {a: 1}\n", "d.yaml"); }), "");  // other maps
+}
+
+// An explicit null is not the default: an error wherever the key is read.
+TEST(Params, ExplicitNullIsAnError) {
+  for (const char* v : {"~", "null", ""}) {
+    auto root = ParamMap::load_string(std::string("pressure_mmHg: ") + v + "\n", "n.yaml");
+    const std::string m = error_of([&] { root.number("pressure_mmHg", 60.0, Range::positive()); });
+    EXPECT_EQ(m.rfind("n.yaml:1:", 0), 0u) << v << ": " << m;
+    EXPECT_NE(m.find("pressure_mmHg: is null (expected a value; leave the key out to take its default)"),
+              std::string::npos)
+        << m;
+  }
+  auto root = ParamMap::load_string("flag: null\nname: ~\nsec:\nlist: ~\n", "n.yaml");
+  EXPECT_NE(error_of([&] { root.boolean("flag", true); }).find("flag: is null"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.string("name", "x"); }).find("name: is null"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.optional_map("sec"); }).find("sec: is null"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.optional_list("list"); }).find("list: is null"), std::string::npos);
+  auto absent = ParamMap::load_string("other: 1\n", "n.yaml");
+  EXPECT_EQ(absent.number("pressure_mmHg", 60.0), 60.0);  // leaving the key out is the default
+}
+
+TEST(Params, ADirectoryIsNotAYamlFile) {
+  EXPECT_EQ(error_of([] { ParamMap::load_file("/tmp"); }), "/tmp: is a directory (expected a readable YAML file)");
+}
+
 TEST(Params, ListsOfMappingsCarryIndexInPath) {
   auto root = ParamMap::load_string("structures:\n  - name: valve\n  - name: aorta\n    kernel: IB_7\n", "r.yaml");
   auto l = root.list("structures");
