@@ -9,6 +9,7 @@
 #                                     `make -j2 sweep` runs two cases side by side, FSI_THREADS
 #                                     (default 1) threads each; run it again after an interruption
 #                                     and every run continues from its last checkpoint
+#   make results RES=...              copy metrics, report, PNGs and provenance to results/<res>/
 #   make sweep-status RES=...         one line per case: done / running at t = ... / stopped /
 #                                     failed / waiting, and the time left for the whole sweep
 #   make pipeline-demo                one small case end to end (hooked into `make demo`)
@@ -76,7 +77,7 @@ ALL_RES := demo coarse paper
 valve_dir = out/valves/$(1)_N$(VALVE_N_$(2))
 run_dir = out/runs/$(1)-$(2)
 
-.PHONY: valves fsi metrics report sweep sweep-status pipeline-demo pipeline-help
+.PHONY: valves fsi metrics report sweep sweep-status results pipeline-demo pipeline-help
 
 # --- executables (order-only: built when missing) ------------------------------------------
 $(VALVEGEN):
@@ -149,6 +150,10 @@ $(REPORT_DIR)/report.md: $(addsuffix /metrics.yaml,$(REPORT_INPUTS)) tools/repor
 sweep: $(foreach c,$(CASES),$(call run_dir,$(c),$(RES))/metrics.yaml)
 	@$(MAKE) --no-print-directory $(REPORT_DIR)/report.md \
 	  REPORT_INPUTS="$(foreach c,$(CASES),$(call run_dir,$(c),$(RES)))"
+
+# The outcome worth keeping, into the repository: metrics, the report, PNGs, provenance.
+results:
+	@$(PY) tools/sweep/collect_results.py --res $(RES) --runs out/runs --report $(REPORT_DIR) -o results/$(RES) $(CASES)
 
 sweep-status:
 	@$(PY) tools/sweep/sweep_status.py --runs out/runs --res $(RES) --jobs $(SWEEP_JOBS) $(CASES)

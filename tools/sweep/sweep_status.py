@@ -13,8 +13,8 @@ Makefile write; nothing is asked of a running process):
   stopped   it stopped without one (killed, or the sitting ended): the next `make sweep`
             continues it from its last checkpoint
   waiting   no run yet
-The time left of a case is (end time - t) / (dt x steps/s), with its own rate from the last
-progress line of run.log, or the mean rate of the cases that have one; the sweep's is the sum
+The time left of a case is (end time - t) / (dt x steps/s), with its own rate over the last
+five minutes of progress lines in run.log, or the mean rate of the cases that have one; the sweep's is the sum
 over the cases left divided by the jobs that run side by side.
 """
 import argparse
@@ -74,6 +74,28 @@ def log_tail(path, nbytes=65536):
 
 
 RATE = re.compile(r"([0-9.]+) steps/s")
+PROGRESS = re.compile(r"^\[(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d(?:\.\d+)?)\].*\((\d+)/\d+ steps\)")
+
+
+def recent_rate(tail, window_s=300.0):
+    """steps/s between the last progress line and the last one at least window_s before it
+    (the leg's average rate lags when the host's load changes); None without two lines."""
+    from datetime import datetime
+    pts = []
+    for line in tail:
+        m = PROGRESS.match(line)
+        if m:
+            try:
+                pts.append((datetime.fromisoformat(m.group(1)).timestamp(), int(m.group(2))))
+            except ValueError:
+                pass
+    if len(pts) < 2:
+        return None
+    t1, s1 = pts[-1]
+    for t0, s0 in reversed(pts[:-1]):
+        if t1 - t0 >= window_s or (t0, s0) == pts[0]:
+            return (s1 - s0) / (t1 - t0) if t1 > t0 and s1 > s0 else None
+    return None
 
 
 def live_holder(run_dir):
@@ -106,6 +128,7 @@ def case_state(runs, res, case):
         if m:
             st["rate"] = float(m.group(1))
             break
+    st["rate"] = recent_rate(tail) or st["rate"]
     t = last_series_time(os.path.join(run_dir, "series.csv"))
     if t is not None:
         st["t"] = t
