@@ -12,6 +12,7 @@
 #   make results RES=...              copy metrics, report, PNGs and provenance to results/<res>/
 #   make sweep-status RES=...         one line per case: done / running at t = ... / stopped /
 #                                     failed / waiting, and the time left for the whole sweep
+#   make sweep|fsi|sweep-status ... SCHEDULER=slurm   the same on a Slurm cluster (mk/slurm.mk)
 #   make pipeline-demo                one small case end to end (hooked into `make demo`)
 #   make pipeline-help                the targets and variables
 #
@@ -128,9 +129,12 @@ $(foreach c,$(sort $(CASES) $(PAPER_CASES)),$(foreach r,$(ALL_RES),$(eval $(call
 # --- the phony entry points --------------------------------------------------------------------
 valves: $(foreach c,$(CASES),$(call valve_dir,$(c),$(RES))/valve.yaml)
 
+# With SCHEDULER=slurm, fsi, sweep and sweep-status submit to and ask Slurm (mk/slurm.mk).
+ifneq ($(SCHEDULER),slurm)
 fsi:
 	@test -n "$(CASE)" || { echo "make fsi: set CASE=<one of: $(CASES)> and RES=demo|coarse|paper"; exit 2; }
 	$(MAKE) --no-print-directory $(call run_dir,$(CASE),$(RES))/fsirun.done
+endif
 
 # Metrics of every case whose run is done (runs nothing new).
 DONE_RUNS = $(patsubst %/fsirun.done,%,$(wildcard $(foreach c,$(CASES),$(call run_dir,$(c),$(RES))/fsirun.done)))
@@ -147,6 +151,7 @@ $(REPORT_DIR)/report.md: $(addsuffix /metrics.yaml,$(REPORT_INPUTS)) tools/repor
 	@test -n "$(REPORT_INPUTS)" || { echo "report: no metrics.yaml for RES=$(RES)"; exit 2; }
 	$(PY) tools/report/make_report.py $(REPORT_INPUTS) -o $(REPORT_DIR)
 
+ifneq ($(SCHEDULER),slurm)
 sweep: $(foreach c,$(CASES),$(call run_dir,$(c),$(RES))/metrics.yaml)
 	@$(MAKE) --no-print-directory $(REPORT_DIR)/report.md \
 	  REPORT_INPUTS="$(foreach c,$(CASES),$(call run_dir,$(c),$(RES)))"
@@ -157,6 +162,7 @@ results:
 
 sweep-status:
 	@$(PY) tools/sweep/sweep_status.py --runs out/runs --res $(RES) --jobs $(SWEEP_JOBS) $(CASES)
+endif
 
 # One small case end to end: valve at N=$(VALVE_N_demo), the demo FSI run, metrics, report.
 pipeline-demo: $(call run_dir,$(DEMO_CASE),$(DEMO_RES))/metrics.yaml
@@ -171,3 +177,4 @@ pipeline-help:
 	@echo "make sweep-status RES=...: one line per case and the time left (SWEEP_JOBS=$(SWEEP_JOBS) side by side)"
 	@echo "target cases (make valves CASES=...): $(TARGET_CASES)"
 	@echo "variables: VALVE_N_<res>, VESSEL_<res>, METRICS_CONFIG_<res>, FSI_THREADS=$(FSI_THREADS), FSIRUN_FLAGS, REPORT_DIR"
+	@echo "on Slurm: make sweep|fsi|sweep-status ... SCHEDULER=slurm [DRY_RUN=1] (mk/slurm.mk, $(SLURM_CONFIG))"

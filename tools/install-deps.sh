@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Install, with apt, only the Debian packages this project needs that are missing.
 # Idempotent: a second run installs nothing and exits 0.
+# slurm-wlm (slurmctld, slurmd, the client commands) and munge: the cluster test starts its own
+# single-node Slurm from them (tests/cluster/local_slurm.sh); `make sweep SCHEDULER=slurm` needs
+# only the client commands of the cluster it submits to.
 set -euo pipefail
 
 PACKAGES=(
@@ -9,6 +12,7 @@ PACKAGES=(
   libyaml-cpp-dev libfftw3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libssl-dev
   python3-vtk9 python3-numpy python3-matplotlib python3-yaml
+  slurm-wlm munge
 )
 
 missing=()
