@@ -105,8 +105,11 @@ if [ "$warned" = 1 ] && [ "$termed" = 0 ]; then
     event failed "leg $leg of at most $max_legs (slurm.yaml max_legs) stopped at the time limit; not requeued"
     exit 1
   fi
+  # The requeue ends this job with SIGTERM to its processes: recorded first, and ignored, since
+  # a trap that runs while bash parses a command substitution garbles the script.
+  event requeued "$note; leg $((leg + 1)) continues from it"
+  trap '' TERM USR1
   if out=$(scontrol requeue "$job" 2>&1); then
-    event requeued "$note; leg $((leg + 1)) continues from it"
     exit 0
   fi
   event failed "scontrol requeue refused: $out"
