@@ -1,6 +1,7 @@
 // fsirun - incompressible Navier-Stokes (+ immersed boundary) on a uniform MAC grid in a box.
 //
 //   fsirun RUN.yaml -o DIR [--resume | --overwrite] [--print-config] [--threads n] [-v]
+//   fsirun RUN.yaml --export-ibamr DIR [--overwrite]   (the case as an IBAMR input deck)
 //
 // RUN.yaml is described in fsirun/run_config.h (box, faces with openings, fluid, initial
 // condition, body force, damping, time, pressure solver, optional structures). The whole input
@@ -19,6 +20,7 @@
 #include "common/errors.h"
 #include "fsirun/aortic_run.h"
 #include "fsirun/driver.h"
+#include "fsirun/ibamr_export.h"
 
 int main(int argc, char** argv) {
   return hv::run_guarded("fsirun", [&]() {
@@ -34,6 +36,11 @@ int main(int argc, char** argv) {
                              "aortic case: continue from the last checkpoint in DIR/checkpoints");
     app.add_flag("--overwrite", opt.overwrite, "replace the outputs of an earlier run in DIR")
         ->excludes(res);
+    std::string ibamr_dir;
+    app.add_option("--export-ibamr", ibamr_dir,
+                   "aortic case: write it as an IBAMR input deck with its structure files into "
+                   "this folder, run nothing (fsirun/ibamr_export.h)")
+        ->excludes(res);
     app.add_flag("-v,--verbose", opt.verbose, "debug log: one solver report per step");
     app.add_flag_callback("--version", [] {
       std::cout << hv::version_string() << "\n";
@@ -48,6 +55,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
       throw hv::InputError(std::string("command line: ") + e.what());
     }
+    if (!ibamr_dir.empty())
+      return hv::fsi::run_export_ibamr(opt.config_path, ibamr_dir, opt.overwrite);
     if (!opt.print_config && opt.out_dir.empty()) throw hv::InputError("command line: -o DIR is required");
     if (opt.resume) return hv::fsi::run_aortic_resume(opt);
     return hv::fsi::run_fsirun(opt);

@@ -15,3 +15,8 @@ if(TARGET fsirun AND TARGET aortagen AND TARGET valvegen)
   hv_add_gtest(fsirun_case_valve_regression_test SOURCES valve_regression_test.cc LIBS hv_fsirun LABELS slow fsirun_case TIMEOUT 1800)
   add_dependencies(fsirun_case_valve_regression_test fsirun aortagen valvegen valvemetrics)
 endif()
+# fsirun --export-ibamr (fsirun/ibamr_export.h): the deck read back key by key.
+if(TARGET fsirun AND TARGET aortagen)
+  hv_add_gtest(fsirun_case_ibamr_export_test SOURCES ibamr_export_test.cc LIBS hv_fsirun LABELS unit fsirun_case TIMEOUT 300)
+  add_dependencies(fsirun_case_ibamr_export_test fsirun aortagen)
+endif()
