@@ -90,6 +90,11 @@ grep -q "tools/sweep/slurm_leg.sh .*out/runs/bicuspid_1.1d-coarse .* 100 -- make
 grep -q -- "^#SBATCH --mem=2G$" <(awk '/^### metrics bicuspid_1.1d/,/^exec/' dry.txt) || fail "metrics.mem"
 grep -q "SCHEDULER\|DRY_RUN" <(grep ^exec dry.txt) && fail "scheduler variables passed to the jobs"
 
+# make fsi CASE=... SCHEDULER=slurm: one case's vessel, valve and FSI jobs, no metrics or report.
+make --no-print-directory fsi SCHEDULER=slurm CASE=bicuspid_1.8d "${vars[@]}" DRY_RUN=1 > dry_fsi.txt
+[ "$(grep '^### ' dry_fsi.txt | cut -d: -f1 | tr '\n' ' ')" = "### vessel ### valve bicuspid_1.8d ### fsi bicuspid_1.8d " ] ||
+  fail "make fsi SCHEDULER=slurm: $(grep '^### ' dry_fsi.txt | cut -d: -f1 | tr '\n' ' ')"
+
 # 3. Submit: ids, dependencies, jobs.tsv.
 make --no-print-directory sweep SCHEDULER=slurm "${vars[@]}" > sub1.txt || { cat sub1.txt; fail "submit"; }
 cat sub1.txt
