@@ -54,9 +54,10 @@ cd "$repo"
 vars=(RES=coarse "CASES=bicuspid_1.1d bicuspid_1.8d" VALVEGEN=stub/valvegen AORTAGEN=stub/aortagen FSIRUN=stub/fsirun
       VALVEMETRICS=stub/valvemetrics "PY=$py")
 
-# 1. Bad settings: one line naming the file/key (and make's own "*** ... Error 2"), exit 2,
-# nothing written or submitted.
-lines() { printf '%s\n' "$1" | grep -v '^make: \*\*\* ' | grep -c .; }
+# 1. Bad settings: one line naming the file/key (and make's own "*** ... Error 2", spelt
+# "make[1]: ***" when the test itself runs under make, as in `make test`), exit 2, nothing
+# written or submitted.
+lines() { printf '%s\n' "$1" | grep -Ev '^make(\[[0-9]+\])?: \*\*\* ' | grep -c .; }
 printf 'partition: main\nstages:\n  fsi: {time: "04:00:00", cpus: 2, memory: 8G}\n' > bad.yaml
 set +e
 out=$(make --no-print-directory sweep SCHEDULER=slurm "${vars[@]}" SLURM_CONFIG=bad.yaml 2>&1); rc=$?
