@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/errors.h"
 
 namespace hv {
 
@@ -45,7 +48,7 @@ AtomicFile::AtomicFile(std::string path) : impl_(new Impl) {
     std::string why = std::strerror(errno);
     delete impl_;
     impl_ = nullptr;
-    throw std::runtime_error("cannot create " + path + " (" + why + ")");
+    throw OutputError("cannot create " + path + " (" + why + ")");
   }
 }
 
@@ -62,13 +65,21 @@ std::ostream& AtomicFile::stream() { return impl_->out; }
 
 void AtomicFile::commit() {
   impl_->out.flush();
-  if (!impl_->out) throw std::runtime_error("write failed for " + impl_->path);
+  if (!impl_->out) {
+    // The stream went bad at some write(2) during fill(); errno may since have changed, so a
+    // full file system is recognised by its free space.
+    int e = errno;
+    struct statvfs fs {};
+    if (::statvfs(dir_of(impl_->path).c_str(), &fs) == 0 && fs.f_bavail == 0) e = ENOSPC;
+    throw OutputError("cannot write " + impl_->path + " (" +
+                      (e ? std::strerror(e) : "write failed") + ")");
+  }
   impl_->out.close();
   fsync_path(impl_->tmp, O_RDONLY);
   if (::rename(impl_->tmp.c_str(), impl_->path.c_str()) != 0) {
     std::string why = std::strerror(errno);
     ::unlink(impl_->tmp.c_str());
-    throw std::runtime_error("cannot rename " + impl_->tmp + " to " + impl_->path + " (" + why + ")");
+    throw OutputError("cannot rename " + impl_->tmp + " to " + impl_->path + " (" + why + ")");
   }
   impl_->committed = true;
   fsync_path(dir_of(impl_->path), O_RDONLY | O_DIRECTORY);
@@ -81,7 +92,8 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  write_file_atomic(path, [&](std::ostream& o) { o.write(content.data(), std::streamsize(content.size())); });
+  write_file_atomic(
+      path, [&](std::ostream& o) { o.write(content.data(), std::streamsize(content.size())); });
 }
 
 void make_directories(const std::string& dir) {
@@ -94,11 +106,11 @@ void make_directories(const std::string& dir) {
     if (part.empty()) continue;
     cur.append(part).push_back('/');
     if (::mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST)
-      throw std::runtime_error("cannot create folder " + cur + " (" + std::strerror(errno) + ")");
+      throw OutputError("cannot create folder " + cur + " (" + std::strerror(errno) + ")");
   }
-  struct stat st{};
+  struct stat st {};
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw std::runtime_error("not a folder: " + dir);
+    throw OutputError(dir + ": not a folder");
 }
 
 }  // namespace hv

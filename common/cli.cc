@@ -5,26 +5,45 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include "common/errors.h"
 
 namespace hv {
 
+namespace {
+// One line, at most about 1,000 characters: a message that echoes a huge value (a 10 MB
+// structure name, a path built from it) keeps its start (file, line, key) and its end.
+std::string one_line(std::string m) {
+  for (char& c : m)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (m.size() > 1000) m = m.substr(0, 700) + " ... " + m.substr(m.size() - 250);
+  return m;
+}
+}  // namespace
+
 int run_guarded(const std::string& program, const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
+    std::cerr << program << ": error: " << one_line(e.what()) << std::endl;
     return kExitBadInput;
   } catch (const ConvergenceError& e) {
-    std::cerr << program << ": not converged: " << e.what() << std::endl;
+    std::cerr << program << ": not converged: " << one_line(e.what()) << std::endl;
     return kExitNoConvergence;
   } catch (const GuardError& e) {
-    std::cerr << program << ": run stopped: " << e.what() << std::endl;
+    std::cerr << program << ": run stopped: " << one_line(e.what()) << std::endl;
     return kExitGuard;
+  } catch (const OutputError& e) {
+    std::cerr << program << ": cannot write: " << one_line(e.what()) << std::endl;
+    return kExitOutput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << program << ": out of memory: the input asks for more memory than this machine has"
+              << std::endl;
+    return kExitOutOfMemory;
   } catch (const std::exception& e) {
-    std::cerr << program << ": failure: " << e.what() << std::endl;
+    std::cerr << program << ": internal error: " << one_line(e.what()) << std::endl;
     return 1;
   }
 }

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   return hv::run_guarded("fsirun", [&]() {
     hv::fsi::DriverOptions opt;
     CLI::App app{"fsirun: Navier-Stokes + immersed boundary in a box"};
+    app.footer(hv::kExitCodesHelp);
     app.add_option("config", opt.config_path, "run description (YAML)")->required();
     app.add_option("-o,--output,--out", opt.out_dir,
                    "output folder (one fsirun at a time; a folder with an earlier run needs "

@@ -43,18 +43,18 @@ bool RunFolder::holds_run(const std::string& dir) {
 RunFolder RunFolder::claim(const std::string& dir, bool resume, bool overwrite) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string lock_path = (fs::path(dir) / ".fsirun.lock").string();
   const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0)
-    throw InputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
+    throw OutputError(dir + ": cannot write in the output folder (" + std::strerror(errno) + ")");
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int e = errno;
     ::close(fd);
     if (e == EWOULDBLOCK)
       throw InputError(dir + ": another fsirun is writing this folder (" + holder(lock_path) +
                        "); one writer per run folder");
-    throw InputError(dir + ": cannot lock the output folder: " + std::strerror(e));
+    throw OutputError(dir + ": cannot lock the output folder (" + std::strerror(e) + ")");
   }
   RunFolder held(fd);
   const bool earlier = holds_run(dir);
@@ -65,7 +65,8 @@ RunFolder RunFolder::claim(const std::string& dir, bool resume, bool overwrite) 
   if (overwrite && !resume)
     for (const char* f : kOutputs) {
       fs::remove_all(fs::path(dir) / f, ec);
-      if (ec) throw InputError(dir + "/" + f + ": --overwrite: cannot remove: " + ec.message());
+      if (ec)
+        throw OutputError(dir + "/" + f + ": --overwrite: cannot remove (" + ec.message() + ")");
     }
   // The holder's identity for a refused second writer and for the sweep status.
   char host[256] = {0};
@@ -74,7 +75,7 @@ RunFolder RunFolder::claim(const std::string& dir, bool resume, bool overwrite) 
   who << "pid " << ::getpid() << " on " << host << "\n";
   const std::string s = who.str();
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, s.data(), s.size(), 0) != ssize_t(s.size()))
-    throw InputError(dir + ": cannot write the lock file: " + std::strerror(errno));
+    throw OutputError(dir + ": cannot write the lock file (" + std::strerror(errno) + ")");
   return held;
 }
 

@@ -14,8 +14,8 @@ namespace hv::fsi {
 class RunFolder {
  public:
   // Throws hv::InputError (exit 2) for a held folder, an earlier run without --resume or
-  // --overwrite, --resume on a folder with no earlier run, and a folder that cannot be
-  // created or locked (with the cause, e.g. EACCES).
+  // --overwrite and --resume on a folder with no earlier run; hv::OutputError (exit 5) for a
+  // folder that cannot be created, written or locked (with the cause, e.g. EACCES).
   static RunFolder claim(const std::string& dir, bool resume, bool overwrite);
   RunFolder(RunFolder&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
   RunFolder(const RunFolder&) = delete;

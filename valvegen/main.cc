@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   return hv::run_guarded("valvegen", [&]() -> int {
     CLI::App app{"valvegen: true-bicuspid aortic valve generator (valvegen-spec.md)"};
+    app.footer(hv::kExitCodesHelp);
     std::string case_file, out_dir, exports;
     int N = 0;
     bool print_config = false, overwrite = false;

@@ -2,13 +2,15 @@
 #include "common/atomic_file.h"
 
 #include <dirent.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include <gtest/gtest.h>
+#include "common/errors.h"
 
 namespace hv {
 namespace {
@@ -70,7 +72,32 @@ TEST(AtomicFile, UncommittedFileNeverAppears) {
 }
 
 TEST(AtomicFile, MissingFolderIsAnError) {
-  EXPECT_THROW(write_file_atomic("/nonexistent_dir_hv/x.txt", "x"), std::runtime_error);
+  EXPECT_THROW(write_file_atomic("/nonexistent_dir_hv/x.txt", "x"), OutputError);
+  try {
+    make_directories("/proc/version/x");  // under a file
+    ADD_FAILURE() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
+  }
+}
+
+// A full disk: a 64 KiB tmpfs (where this process may mount one; skipped otherwise). Writing
+// 1 MiB fails with the cause, leaves neither the file nor its temporary, and keeps what was
+// there before.
+TEST(AtomicFile, FullDiskNamesTheCauseAndLeavesNothingHalfWritten) {
+  const std::string d = temp_dir("full");
+  if (std::system(("mount -t tmpfs -o size=64k hv_full " + d + " 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root, or no mount namespace)";
+  write_file_atomic(d + "/kept.txt", "before\n");
+  try {
+    write_file_atomic(d + "/big.bin", std::string(1 << 20, 'x'));
+    ADD_FAILURE() << "1 MiB fit into 64 KiB";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(list_dir(d), std::vector<std::string>{"kept.txt"});
+  EXPECT_EQ(slurp(d + "/kept.txt"), "before\n");
+  EXPECT_EQ(std::system(("umount " + d).c_str()), 0);
 }
 
 TEST(AtomicFile, MakeDirectoriesIsIdempotent) {

@@ -23,6 +23,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"aortagen: idealized aortic root + ascending aorta (STL, rings, vessel.yaml)"};
+  app.footer(hv::kExitCodesHelp);
   std::string config, out_dir;
   int lobes = -1;
   bool straight = false, print_config = false;

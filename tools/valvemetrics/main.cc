@@ -29,6 +29,7 @@
 int main(int argc, char** argv) {
   return hv::run_guarded("valvemetrics", [&]() -> int {
     CLI::App app{"valvemetrics: orifice area, gradients, stroke volume and leaflet morphology of a run"};
+    app.footer(hv::kExitCodesHelp);
     std::string run_dir, config_path, out_path;
     bool print_config = false;
     app.add_option("RUN_DIR", run_dir, "fsirun run directory")->required();
