@@ -1,5 +1,6 @@
 #include "common/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,11 +27,16 @@ std::string location(const std::string& file, const YAML::Mark& m) {
 
 const char* type_name(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "undefined";
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "undefined";
   }
 }
 
@@ -44,14 +50,32 @@ void check_duplicate_keys(const YAML::Node& n, const std::string& file, const st
       const std::string kp = path.empty() ? k : path + "." + k;
       for (const auto& [prev, mark] : seen)
         if (!k.empty() && prev == k)
-          throw InputError(location(file, it->first.Mark()) + ": " + kp + ": duplicate key (first at line " +
-                           std::to_string(mark.line + 1) + "; a key may appear once)");
+          throw InputError(location(file, it->first.Mark()) + ": " + kp +
+                           ": duplicate key (first at line " + std::to_string(mark.line + 1) +
+                           "; a key may appear once)");
       seen.emplace_back(k, it->first.Mark());
       check_duplicate_keys(it->second, file, kp);
     }
   } else if (n.IsSequence()) {
-    for (size_t i = 0; i < n.size(); ++i) check_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < n.size(); ++i)
+      check_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
   }
+}
+
+// Edits (insert, delete, substitute, swap two neighbours) between a and b: the optimal string
+// alignment distance.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] =
+          std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
 }
 
 }  // namespace
@@ -90,7 +114,8 @@ ParamMap ParamMap::load_string(const std::string& text, const std::string& file_
   }
   check_duplicate_keys(root, file_label, "");
   if (!root.IsMap()) {
-    if (root.IsNull()) throw InputError(file_label + ":1:1: (top level): empty file (expected a mapping)");
+    if (root.IsNull())
+      throw InputError(file_label + ":1:1: (top level): empty file (expected a mapping)");
     throw InputError(location(file_label, root.Mark()) + ": (top level): is " + type_name(root) +
                      " (expected a mapping of keys)");
   }
@@ -128,7 +153,8 @@ void ParamMap::fail_at(const YAML::Node& where, const std::string& key, const st
   throw InputError(msg);
 }
 
-void ParamMap::fail(const std::string& key, const std::string& what, const std::string& expected) const {
+void ParamMap::fail(const std::string& key, const std::string& what,
+                    const std::string& expected) const {
   YAML::Node where = key.empty() ? node_ : node_[key];
   fail_at(where.IsDefined() ? where : node_, key, what, expected);
 }
@@ -176,7 +202,7 @@ double ParamMap::to_number(const YAML::Node& n, const std::string& key, Range r)
 
 double ParamMap::number(const std::string& key, Range r) {
   YAML::Node n = lookup(key);
-  if (!n || n.IsNull()) fail_at(node_, key, "required key is missing", r.describe());
+  if (!n || n.IsNull()) fail_missing(key, "required key is missing", r.describe());
   double v = to_number(n, key, r);
   out_[key] = v;
   return v;
@@ -196,7 +222,7 @@ bool is_integral(double v) { return std::floor(v) == v && std::fabs(v) < 9.0e15;
 long ParamMap::integer(const std::string& key, Range r) {
   YAML::Node n = lookup(key);
   std::string what = "an integer" + (r.describe() == "a finite number" ? "" : ", " + r.describe());
-  if (!n || n.IsNull()) fail_at(node_, key, "required key is missing", what);
+  if (!n || n.IsNull()) fail_missing(key, "required key is missing", what);
   double v = to_number(n, key, Range::any());
   if (!is_integral(v)) fail_at(n, key, "'" + n.Scalar() + "' is not an integer", what);
   if (!r.contains(v)) fail_at(n, key, "value " + n.Scalar() + " is out of range", what);
@@ -221,18 +247,21 @@ long ParamMap::integer(const std::string& key, long def, Range r) {
 namespace {
 bool parse_bool(const std::string& s, bool& v) {
   if (s == "true" || s == "True" || s == "TRUE" || s == "yes" || s == "on") return v = true, true;
-  if (s == "false" || s == "False" || s == "FALSE" || s == "no" || s == "off") return v = false, true;
+  if (s == "false" || s == "False" || s == "FALSE" || s == "no" || s == "off")
+    return v = false, true;
   return false;
 }
 }  // namespace
 
 bool ParamMap::boolean(const std::string& key) {
   YAML::Node n = lookup(key);
-  if (!n || n.IsNull()) fail_at(node_, key, "required key is missing", "true or false");
+  if (!n || n.IsNull()) fail_missing(key, "required key is missing", "true or false");
   bool v = false;
   if (!n.IsScalar() || !parse_bool(n.Scalar(), v))
-    fail_at(n, key, n.IsScalar() ? "'" + n.Scalar() + "' is not a boolean" : std::string("is ") + type_name(n),
-            "true or false");
+    fail_at(
+        n, key,
+        n.IsScalar() ? "'" + n.Scalar() + "' is not a boolean" : std::string("is ") + type_name(n),
+        "true or false");
   out_[key] = v;
   return v;
 }
@@ -248,10 +277,40 @@ bool ParamMap::boolean(const std::string& key, bool def) {
 
 std::string ParamMap::string(const std::string& key) {
   YAML::Node n = lookup(key);
-  if (!n || n.IsNull()) fail_at(node_, key, "required key is missing", "a string");
+  if (!n || n.IsNull()) fail_missing(key, "required key is missing", "a string");
   if (!n.IsScalar()) fail_at(n, key, std::string("is ") + type_name(n), "a string");
   out_[key] = n.Scalar();
   return n.Scalar();
+}
+
+std::string ParamMap::where(const std::string& key) const {
+  const YAML::Node n = key.empty() ? node_ : node_[key];
+  return location(ctx_->file, n.IsDefined() ? n.Mark() : node_.Mark()) + ": " + key_path(key);
+}
+
+void require_file(const std::string& where, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(where + ": " + echo(path, 300) + " is a folder (expected a file)");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(where + ": no file " + echo(path, 300) + " (expected an existing file)");
+}
+
+void require_dir(const std::string& where, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec))
+    throw InputError(where + ": " + echo(path, 300) +
+                     " is not a folder (expected an existing folder)");
+  if (!std::filesystem::is_directory(path, ec))
+    throw InputError(where + ": no folder " + echo(path, 300) + " (expected an existing folder)");
+}
+
+void ParamMap::check_file(const std::string& key, const std::string& path) const {
+  require_file(where(key), path);
+}
+
+void ParamMap::check_dir(const std::string& key, const std::string& path) const {
+  require_dir(where(key), path);
 }
 
 std::string ParamMap::string(const std::string& key, const std::string& def) {
@@ -273,7 +332,7 @@ std::string join_choices(const std::vector<std::string>& c) {
 
 std::string ParamMap::choice(const std::string& key, const std::vector<std::string>& choices) {
   YAML::Node n = lookup(key);
-  if (!n || n.IsNull()) fail_at(node_, key, "required key is missing", join_choices(choices));
+  if (!n || n.IsNull()) fail_missing(key, "required key is missing", join_choices(choices));
   if (!n.IsScalar()) fail_at(n, key, std::string("is ") + type_name(n), join_choices(choices));
   for (const auto& c : choices)
     if (n.Scalar() == c) {
@@ -295,9 +354,10 @@ std::string ParamMap::choice(const std::string& key, const std::string& def,
 
 std::vector<double> ParamMap::numbers(const std::string& key, size_t count, Range r) {
   YAML::Node n = lookup(key);
-  std::string what = (count ? "a sequence of " + std::to_string(count) : std::string("a sequence of")) +
-                     " numbers, each " + r.describe();
-  if (!n || n.IsNull()) fail_at(node_, key, "required key is missing", what);
+  std::string what =
+      (count ? "a sequence of " + std::to_string(count) : std::string("a sequence of")) +
+      " numbers, each " + r.describe();
+  if (!n || n.IsNull()) fail_missing(key, "required key is missing", what);
   if (!n.IsSequence()) fail_at(n, key, std::string("is ") + type_name(n), what);
   if (count && n.size() != count)
     fail_at(n, key, "has " + std::to_string(n.size()) + " entries", what);
@@ -311,7 +371,8 @@ std::vector<double> ParamMap::numbers(const std::string& key, size_t count, Rang
   return v;
 }
 
-std::vector<double> ParamMap::numbers(const std::string& key, const std::vector<double>& def, Range r) {
+std::vector<double> ParamMap::numbers(const std::string& key, const std::vector<double>& def,
+                                      Range r) {
   if (!has(key)) {
     lookup(key);
     YAML::Node o(YAML::NodeType::Sequence);
@@ -325,7 +386,7 @@ std::vector<double> ParamMap::numbers(const std::string& key, const std::vector<
 
 ParamMap ParamMap::map(const std::string& key) {
   YAML::Node n = lookup(key);
-  if (!n || n.IsNull()) fail_at(node_, key, "required section is missing", "a mapping");
+  if (!n || n.IsNull()) fail_missing(key, "required section is missing", "a mapping");
   if (!n.IsMap()) fail_at(n, key, std::string("is ") + type_name(n), "a mapping");
   YAML::Node o(YAML::NodeType::Map);
   out_[key] = o;
@@ -342,7 +403,7 @@ std::optional<ParamMap> ParamMap::optional_map(const std::string& key) {
 
 ParamList ParamMap::list(const std::string& key) {
   YAML::Node n = lookup(key);
-  if (!n || n.IsNull()) fail_at(node_, key, "required list is missing", "a sequence of mappings");
+  if (!n || n.IsNull()) fail_missing(key, "required list is missing", "a sequence of mappings");
   if (!n.IsSequence()) fail_at(n, key, std::string("is ") + type_name(n), "a sequence of mappings");
   YAML::Node o(YAML::NodeType::Sequence);
   ParamList l;
@@ -369,6 +430,21 @@ std::optional<ParamList> ParamMap::optional_list(const std::string& key) {
     return std::nullopt;
   }
   return list(key);
+}
+
+void ParamMap::fail_missing(const std::string& key, const std::string& what,
+                            const std::string& expected) const {
+  if (node_.IsMap())
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const std::string k = it->first.Scalar();
+      if (used_->count(k) || k == key) continue;
+      if (edit_distance(k, key) <= std::min<size_t>(2, key.size() / 3))
+        fail_at(it->first, key,
+                what + ": '" + k + "' here is not a known key, a misspelling of '" + key + "'?",
+                expected);
+    }
+  fail_at(node_, key, what, expected);
 }
 
 void ParamMap::done() {

@@ -37,9 +37,13 @@ struct Range {
 
   static Range any() { return {}; }
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range non_negative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   static Range closed(double a, double b) { return {a, b, false, false}; }
-  static Range at_least(double a) { return {a, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range at_least(double a) {
+    return {a, std::numeric_limits<double>::infinity(), false, false};
+  }
   bool contains(double v) const;
   std::string describe() const;
 };
@@ -63,6 +67,13 @@ class ParamMap {
   bool boolean(const std::string& key, bool def);
   std::string string(const std::string& key);
   std::string string(const std::string& key, const std::string& def);
+  // "file:line:col: path.key", the start of a message about the value of `key` (a file it
+  // names that turns out to be missing when it is read, say).
+  std::string where(const std::string& key) const;
+  // `path` (the value of `key`, resolved by the caller) must be an existing file / folder
+  // (require_file / require_dir below, located at the key).
+  void check_file(const std::string& key, const std::string& path) const;
+  void check_dir(const std::string& key, const std::string& path) const;
   // A string restricted to a set of choices.
   std::string choice(const std::string& key, const std::vector<std::string>& choices);
   std::string choice(const std::string& key, const std::string& def,
@@ -103,8 +114,12 @@ class ParamMap {
   ParamMap(std::shared_ptr<Context> ctx, YAML::Node node, std::string path, YAML::Node out);
   YAML::Node lookup(const std::string& key) const;  // marks used; null node if absent
   std::string key_path(const std::string& key) const;
-  [[noreturn]] void fail_at(const YAML::Node& where, const std::string& key, const std::string& what,
-                            const std::string& expected) const;
+  [[noreturn]] void fail_at(const YAML::Node& where, const std::string& key,
+                            const std::string& what, const std::string& expected) const;
+  // A required key is absent: the message points at a key of this mapping that looks like a
+  // misspelling of it (an unknown key within two edits), else at the mapping.
+  [[noreturn]] void fail_missing(const std::string& key, const std::string& what,
+                                 const std::string& expected) const;
   double to_number(const YAML::Node& n, const std::string& key, Range r) const;
 
   std::shared_ptr<Context> ctx_;
@@ -126,5 +141,11 @@ class ParamList {
   friend class ParamMap;
   std::vector<ParamMap> items_;
 };
+
+// `path` must be an existing file / folder; else an InputError "<where>: no file /abs/path
+// (expected an existing file)", or "... is a folder" where a file is needed (and the reverse).
+// `where` is ParamMap::where(key) of the key that named it.
+void require_file(const std::string& where, const std::string& path);
+void require_dir(const std::string& where, const std::string& path);
 
 }  // namespace hv
