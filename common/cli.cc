@@ -1,5 +1,6 @@
 #include "common/cli.h"
 
+#include <omp.h>
 #include <openssl/evp.h>
 
 #include <cstdio>
@@ -46,6 +47,14 @@ int run_guarded(const std::string& program, const std::function<int()>& body) {
     std::cerr << program << ": internal error: " << one_line(e.what()) << std::endl;
     return 1;
   }
+}
+
+int threads_for(const std::string& program, int n) {
+  const int procs = omp_get_num_procs();
+  if (n <= procs) return n;
+  std::cerr << program << ": warning: --threads " << n << " is more than the " << procs
+            << " processors available: using " << procs << std::endl;
+  return procs;
 }
 
 std::string sha256_file(const std::string& path) {

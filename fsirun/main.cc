@@ -13,7 +13,6 @@
 //
 // Example: fsirun params/fsi/tests/channel.yaml -o out/runs/channel
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "common/cli.h"
@@ -32,7 +31,17 @@ int main(int argc, char** argv) {
                    "output folder (one fsirun at a time; a folder with an earlier run needs "
                    "--resume or --overwrite)");
     app.add_flag("--print-config", opt.print_config, "print the resolved configuration and exit");
-    app.add_option("--threads", opt.threads, "OpenMP threads (default: OMP_NUM_THREADS)")->check(CLI::PositiveNumber);
+    app.add_option("--threads", opt.threads,
+                   "OpenMP threads, at least 1 (default: OMP_NUM_THREADS); more than the "
+                   "processors available are reduced to them, with a warning")
+        ->check(CLI::Validator(
+            [](std::string& v) {
+              return v.find_first_not_of("0123456789") == std::string::npos && v.size() < 10 &&
+                             std::stoi(v) >= 1
+                         ? std::string()
+                         : v + " is not a thread count (a whole number >= 1)";
+            },
+            "INT>=1"));
     auto* res = app.add_flag("--resume", opt.resume,
                              "aortic case: continue from the last checkpoint in DIR/checkpoints");
     app.add_flag("--overwrite", opt.overwrite, "replace the outputs of an earlier run in DIR")
@@ -56,9 +65,11 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
       throw hv::InputError(std::string("command line: ") + e.what());
     }
+    if (opt.threads > 0) opt.threads = hv::threads_for("fsirun", opt.threads);
     if (!ibamr_dir.empty())
       return hv::fsi::run_export_ibamr(opt.config_path, ibamr_dir, opt.overwrite);
-    if (!opt.print_config && opt.out_dir.empty()) throw hv::InputError("command line: -o DIR is required");
+    if (!opt.print_config && opt.out_dir.empty())
+      throw hv::InputError("command line: -o DIR is required");
     if (opt.resume) return hv::fsi::run_aortic_resume(opt);
     return hv::fsi::run_fsirun(opt);
   });

@@ -1,5 +1,9 @@
 #include "fsirun/run_config.h"
 
+#include <fmt/format.h>
+
+#include <unistd.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -45,6 +49,7 @@ Opening read_opening(ParamMap& o, int axis, const std::string& base_dir) {
   } else {
     std::string path = o.string("ring_file");
     if (!path.empty() && path[0] != '/') path = base_dir + "/" + path;
+    o.check_file("ring_file", path);
     std::vector<Vec3> pts;
     try {
       pts = read_vertex_file(path);
@@ -76,6 +81,20 @@ RunConfig read_run_config(ParamMap& root) {
     if (cells[a] != std::floor(cells[a])) box.fail("cells", "cell counts must be integers");
     c.grid.n[a] = int(cells[a]);
     c.grid.lo[a] = lo[a];
+  }
+  {
+    // The fields alone take about 180 bytes per cell (velocity, its previous step, momentum
+    // right-hand sides, pressure, transform buffers: measured as the peak resident size of
+    // box-only runs at 32^3 to 96^3). A box that cannot fit is refused before anything is
+    // allocated.
+    constexpr double kBytesPerCell = 180.0;
+    const double need = cells[0] * cells[1] * cells[2] * kBytesPerCell;
+    const double have = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    if (have > 0 && need > have)
+      box.fail("cells",
+               fmt::format("{:g} x {:g} x {:g} cells need at least {:.3g} GB, this machine has {:.3g} GB", cells[0],
+                           cells[1], cells[2], need / 1e9, have / 1e9),
+               fmt::format("a box that fits the memory, about {:.3g} cells at most", have / kBytesPerCell));
   }
   if (box.has("h_cm") == box.has("extents_cm")) box.fail("h_cm", "give exactly one of h_cm, extents_cm");
   if (box.has("h_cm")) {
@@ -173,10 +192,16 @@ RunConfig read_run_config(ParamMap& root) {
   ParamMap t = root.map("time");
   c.dt = t.number("dt_s", Range::positive());
   if (t.has("steps") == t.has("end_time_s")) t.fail("steps", "give exactly one of steps, end_time_s");
+  // At most 1e9 steps: a year of wall time at 30 ms per step; anything longer is a typo (and
+  // end_time_s / dt_s beyond a long would wrap around to a few steps).
+  constexpr double kMaxSteps = 1e9;
   if (t.has("steps")) {
-    c.steps = t.integer("steps", Range::at_least(1));
+    c.steps = t.integer("steps", Range::closed(1, kMaxSteps));
   } else {
     const double te = t.number("end_time_s", Range::positive());
+    if (te / c.dt > kMaxSteps)
+      t.fail("end_time_s", fmt::format("{:g} s at dt_s {:g} s is {:.3g} steps", te, c.dt, te / c.dt),
+             fmt::format("at most {:g} steps: end_time_s <= {:g} s", kMaxSteps, kMaxSteps * c.dt));
     c.steps = std::max(1L, long(std::llround(te / c.dt)));
   }
   c.output_every = t.integer("output_every_steps", 0, Range::at_least(0));
