@@ -234,6 +234,7 @@ std::vector<Spring> read_spring_file(const std::string& path, long n_vertices) {
     for (size_t t = 5; t < l->tok.size(); ++t)
       s.extra.push_back(r.number(*l, t, "spring parameter " + std::to_string(t - 3)));
     s.comment = l->comment;
+    s.line = l->number;
     // IBAMR keys a spring on its smaller index and keeps the first of a repeated pair.
     if (!seen.insert({std::min(s.i, s.j), std::max(s.i, s.j)}).second) {
       spdlog::warn("{}spring ({}, {}) repeated; keeping the first (as IBAMR does)",

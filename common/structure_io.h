@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -18,12 +17,13 @@ namespace hv {
 using Vec3 = Eigen::Vector3d;
 
 struct Spring {
-  int i = 0, j = 0;            // vertex indices (written smaller first)
-  double kappa = 0.0;          // fn 0: dyn/cm; fn 2/3: dyn
-  double rest = 0.0;           // rest length, cm
-  int fn = 0;                  // IBAMR force function index (0 linear, 2 circ, 3 radial)
-  std::vector<double> extra;   // extra parameters after fn (params[2..])
-  std::string comment;         // text after '#', without the '#'
+  int i = 0, j = 0;           // vertex indices (written smaller first)
+  double kappa = 0.0;         // fn 0: dyn/cm; fn 2/3: dyn
+  double rest = 0.0;          // rest length, cm
+  int fn = 0;                 // IBAMR force function index (0 linear, 2 circ, 3 radial)
+  std::vector<double> extra;  // extra parameters after fn (params[2..])
+  std::string comment;        // text after '#', without the '#'
+  int line = 0;               // line of the .spring file it was read from (0: not read)
 };
 
 struct Target {

@@ -51,7 +51,7 @@ AorticCase::AorticCase(const AorticCaseConfig& cfg, const MacGrid& g, double dt,
   if (inlet_face() == outlet_face())
     throw InputError(cfg.vessel.manifest + ": inlet and outlet rings lie on the same box face");
   if (cfg.valve) {
-    const hv::ValveManifest vm = hv::read_manifest(cfg.valve->manifest);
+    const hv::ValveManifest vm = cfg.valve->read_manifest();
     hv::AnnulusFrame vessel_frame;
     vessel_frame.centre = vessel_.manifest.annulus_frame.origin;
     vessel_frame.normal = vessel_.manifest.annulus_frame.normal;

@@ -16,11 +16,11 @@
 //       reference: [..]
 #pragma once
 
-#include "common/geometry.h"
-#include "common/manifest.h"
-
 #include <optional>
 #include <string>
+
+#include "common/geometry.h"
+#include "common/manifest.h"
 
 namespace hv {
 class ParamMap;
@@ -29,10 +29,13 @@ class ParamMap;
 namespace hv::fsi::aortic {
 
 struct ValveParams {
-  std::string dir, manifest;           // resolved paths
+  std::string dir, manifest;          // resolved paths
+  std::string dir_key, manifest_key;  // "file:line:col: valve.dir" etc., for messages
   double rotation_deg = 0.0;
   std::optional<hv::AnnulusFrame> frame;  // box coordinates; none = the vessel's
   static ValveParams from_params(hv::ParamMap& m);
+  // The valve's manifest; a missing folder or file is an error at the key that named it.
+  hv::ValveManifest read_manifest() const;
 };
 
 struct ValveMount {

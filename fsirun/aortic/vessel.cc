@@ -1,16 +1,16 @@
 #include "fsirun/aortic/vessel.h"
 
-#include "common/errors.h"
-#include "common/geometry.h"
-#include "common/params.h"
-#include "common/structure_io.h"
-#include "fsirun/aortic/side_of_mesh_mask.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <filesystem>
+
+#include "common/errors.h"
+#include "common/geometry.h"
+#include "common/params.h"
+#include "common/structure_io.h"
+#include "fsirun/aortic/side_of_mesh_mask.h"
 
 namespace hv::fsi::aortic {
 
@@ -93,16 +93,19 @@ VesselManifest read_vessel_manifest(const std::string& path) {
 VesselParams VesselParams::from_params(hv::ParamMap& m) {
   VesselParams p;
   p.manifest = resolve(m.file_dir(), m.string("manifest"));
+  p.manifest_key = m.where("manifest");
   p.wall = m.choice("wall", p.wall, {"damping", "targets"});
   // The damping wall needs the unshrunk lumen (the flood fill's lumen is 1-2 cells short of the
   // surface, which froze the leaflets' base and held a leaflet open in the demo).
-  p.mask = m.choice("mask", p.wall == "damping" ? "side_of_mesh" : "flood_fill", {"flood_fill", "side_of_mesh", "none"});
+  p.mask = m.choice("mask", p.wall == "damping" ? "side_of_mesh" : "flood_fill",
+                    {"flood_fill", "side_of_mesh", "none"});
   p.damp_outside = m.boolean("damp_outside", p.damp_outside);
   p.outside_kappa_factor =
       m.number("outside_kappa_factor", p.wall == "damping" ? 1000.0 : 1.0, Range::positive());
   if (auto t = m.optional_map("targets")) {
     p.target_layers = int(t->integer("layers", p.target_layers, Range::closed(1, 8)));
-    p.target_layer_spacing_cm = t->number("layer_spacing_cm", p.target_layer_spacing_cm, Range::positive());
+    p.target_layer_spacing_cm =
+        t->number("layer_spacing_cm", p.target_layer_spacing_cm, Range::positive());
     p.target_kappa = t->number("kappa_dyn_per_cm", p.target_kappa, Range::non_negative());
     p.target_eta = t->number("eta_dyn_s_per_cm", p.target_eta, Range::non_negative());
     t->done();
@@ -113,14 +116,16 @@ VesselParams VesselParams::from_params(hv::ParamMap& m) {
 
 bool RingOpening::contains(double a, double b) const { return point_in_polygon_2d(a, b, polygon); }
 
-RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g, const std::string& label) {
+RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g,
+                         const std::string& label) {
   if (ring.size() < 3) throw InputError(label + ": a ring needs at least 3 points");
   Vector3d lo = ring[0], hi = ring[0];
   for (const auto& p : ring) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   int axis = -1;
   for (int d = 0; d < 3; ++d)
     if (hi[d] - lo[d] <= 1e-2 && (axis < 0 || hi[d] - lo[d] < hi[axis] - lo[axis])) axis = d;
-  if (axis < 0) throw InputError(label + ": ring points do not share one coordinate (within 1e-2 cm)");
+  if (axis < 0)
+    throw InputError(label + ": ring points do not share one coordinate (within 1e-2 cm)");
   RingOpening o;
   o.axis = axis;
   const double c = 0.5 * (lo[axis] + hi[axis]);
@@ -128,8 +133,9 @@ RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g, co
   o.side = std::abs(c - box_hi) <= std::abs(c - box_lo) ? 1 : 0;
   o.offset_cm = c - (o.side ? box_hi : box_lo);
   if (std::abs(o.offset_cm) > g.h)
-    throw InputError(label + ": ring lies " + std::to_string(o.offset_cm) + " cm from the nearest box face (" +
-                     (o.side ? "+" : "-") + "xyz"[axis] + "); it must lie on a face (within one cell)");
+    throw InputError(label + ": ring lies " + std::to_string(o.offset_cm) +
+                     " cm from the nearest box face (" + (o.side ? "+" : "-") + "xyz"[axis] +
+                     "); it must lie on a face (within one cell)");
   const int t0 = axis == 0 ? 1 : 0, t1 = axis == 2 ? 1 : 2;  // increasing order
   for (const auto& p : ring) o.polygon.push_back({p[t0], p[t1]});
   o.centroid = centroid(ring);
@@ -147,7 +153,9 @@ bool LatticeMask::outside_at(const Vector3d& x) const {
   return outside[index(idx[0], idx[1], idx[2])] != 0;
 }
 
-long LatticeMask::count_outside() const { return long(std::count(outside.begin(), outside.end(), 1)); }
+long LatticeMask::count_outside() const {
+  return long(std::count(outside.begin(), outside.end(), 1));
+}
 
 LatticeMask flood_fill_mask(const TriangleMesh& wall, const Vector3d& seed, const MacGrid& g) {
   LatticeMask m;
@@ -171,7 +179,8 @@ LatticeMask flood_fill_mask(const TriangleMesh& wall, const Vector3d& seed, cons
       for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di) {
           const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
-          if (i >= 0 && j >= 0 && k >= 0 && i < m.n[0] && j < m.n[1] && k < m.n[2]) m.marked[m.index(i, j, k)] = 1;
+          if (i >= 0 && j >= 0 && k >= 0 && i < m.n[0] && j < m.n[1] && k < m.n[2])
+            m.marked[m.index(i, j, k)] = 1;
         }
   };
   for (const auto& t : wall.triangles) {
@@ -179,21 +188,25 @@ LatticeMask flood_fill_mask(const TriangleMesh& wall, const Vector3d& seed, cons
     const double e = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
     const int s = std::max(1, int(std::ceil(e / (0.5 * m.dx))));
     for (int i = 0; i <= s; ++i)
-      for (int j = 0; i + j <= s; ++j) mark(a + (double(i) / s) * (b - a) + (double(j) / s) * (c - a));
+      for (int j = 0; i + j <= s; ++j)
+        mark(a + (double(i) / s) * (b - a) + (double(j) / s) * (c - a));
   }
   // 2. 26-connected flood fill of unmarked nodes from the seed
   int sd[3];
-  for (int d = 0; d < 3; ++d) sd[d] = std::clamp(int(std::floor((seed[d] - m.lo[d]) / m.dx)), 0, m.n[d] - 1);
+  for (int d = 0; d < 3; ++d)
+    sd[d] = std::clamp(int(std::floor((seed[d] - m.lo[d]) / m.dx)), 0, m.n[d] - 1);
   const size_t s0 = m.index(sd[0], sd[1], sd[2]);
   if (m.marked[s0])
-    throw InputError("vessel: the flood-fill seed (outlet ring centroid) lies on the marked wall shell");
+    throw InputError(
+        "vessel: the flood-fill seed (outlet ring centroid) lies on the marked wall shell");
   std::vector<uint8_t> reached(total, 0);
   std::deque<size_t> q{s0};
   reached[s0] = 1;
   while (!q.empty()) {
     const size_t id = q.front();
     q.pop_front();
-    const int i = int(id % m.n[0]), j = int((id / m.n[0]) % m.n[1]), k = int(id / (size_t(m.n[0]) * m.n[1]));
+    const int i = int(id % m.n[0]), j = int((id / m.n[0]) % m.n[1]),
+              k = int(id / (size_t(m.n[0]) * m.n[1]));
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
@@ -216,15 +229,18 @@ std::vector<uint8_t> lumen_cells(const LatticeMask& m, const MacGrid& g) {
   if (m.outside.empty()) return l;
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) l[g.cell_index(i, j, k)] = m.outside_at(g.cell_centre(i, j, k)) ? 0 : 1;
+      for (int i = 0; i < g.n[0]; ++i)
+        l[g.cell_index(i, j, k)] = m.outside_at(g.cell_centre(i, j, k)) ? 0 : 1;
   return l;
 }
 
-hv::Structure wall_targets(const TriangleMesh& wall, const VesselParams& p, const std::string& name) {
+hv::Structure wall_targets(const TriangleMesh& wall, const VesselParams& p,
+                           const std::string& name) {
   // area-weighted vertex normals (the triangles are oriented outward)
   std::vector<Vector3d> nrm(wall.vertices.size(), Vector3d::Zero());
   for (const auto& t : wall.triangles) {
-    const Vector3d a = wall.vertices[t[1]] - wall.vertices[t[0]], b = wall.vertices[t[2]] - wall.vertices[t[0]];
+    const Vector3d a = wall.vertices[t[1]] - wall.vertices[t[0]],
+                   b = wall.vertices[t[2]] - wall.vertices[t[0]];
     const Vector3d n2 = a.cross(b);  // |n2| = 2 area
     for (int c = 0; c < 3; ++c) nrm[t[c]] += n2;
   }
@@ -242,6 +258,7 @@ hv::Structure wall_targets(const TriangleMesh& wall, const VesselParams& p, cons
 
 Vessel load_vessel(const VesselParams& p, const MacGrid& g) {
   Vessel v;
+  hv::require_file(p.manifest_key.empty() ? "vessel.manifest" : p.manifest_key, p.manifest);
   v.manifest = read_vessel_manifest(p.manifest);
   v.wall = read_surface(v.manifest.surface);
   if (v.manifest.units == "mm")
@@ -256,7 +273,8 @@ Vessel load_vessel(const VesselParams& p, const MacGrid& g) {
     v.mask_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } else if (p.mask == "side_of_mesh") {
     if (v.manifest.capped_surface.empty())
-      throw InputError(p.manifest + ": mask side_of_mesh needs capped_surface in the vessel manifest");
+      throw InputError(p.manifest +
+                       ": mask side_of_mesh needs capped_surface in the vessel manifest");
     TriangleMesh capped = read_surface(v.manifest.capped_surface);
     if (v.manifest.units == "mm")
       for (auto& x : capped.vertices) x *= 0.1;

@@ -17,15 +17,14 @@
 //     vertex normals, every point a target (kappa, eta) — the reference's wall model.
 #pragma once
 
-#include "fsirun/aortic/surface_mesh.h"
-#include "fsirun/mac_grid.h"
-
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "fsirun/aortic/surface_mesh.h"
+#include "fsirun/mac_grid.h"
 
 namespace hv {
 class ParamMap;
@@ -43,12 +42,12 @@ struct PlaneSpec {
 
 // vessel.yaml written by tools/aortagen (or by hand for a patient surface).
 struct VesselManifest {
-  std::string dir;                     // folder of vessel.yaml; file names are relative to it
-  std::string units = "cm";            // of the surface (rings are always cm)
+  std::string dir;           // folder of vessel.yaml; file names are relative to it
+  std::string units = "cm";  // of the surface (rings are always cm)
   std::string surface, capped_surface, inlet_ring, outlet_ring;
-  std::string inlet_face, outlet_face; // "+x", ... or "none"
+  std::string inlet_face, outlet_face;  // "+x", ... or "none"
   double annulus_diameter_cm = 2.5;
-  PlaneSpec annulus_frame;             // centre + axis (ventricle -> aorta)
+  PlaneSpec annulus_frame;  // centre + axis (ventricle -> aorta)
   Vector3d annulus_reference = Vector3d::UnitX();
   PlaneSpec lvot_plane, stj_plane;
 };
@@ -56,12 +55,13 @@ VesselManifest read_vessel_manifest(const std::string& path);
 
 // The `vessel:` section of a run file.
 struct VesselParams {
-  std::string manifest;                // path to vessel.yaml (resolved against the run file)
-  std::string mask = "side_of_mesh";   // flood_fill | side_of_mesh (CGAL, capped surface) | none;
-                                       // default side_of_mesh with wall: damping, flood_fill (the
-                                       // reference's) with wall: targets
+  std::string manifest;               // path to vessel.yaml (resolved against the run file)
+  std::string manifest_key;           // "file:line:col: vessel.manifest", for messages
+  std::string mask = "side_of_mesh";  // flood_fill | side_of_mesh (CGAL, capped surface) | none;
+                                      // default side_of_mesh with wall: damping, flood_fill (the
+                                      // reference's) with wall: targets
   bool damp_outside = true;
-  std::string wall = "damping";        // damping (mask only) | targets (+ layered targets)
+  std::string wall = "damping";  // damping (mask only) | targets (+ layered targets)
   // Damping outside the vessel, in units of the reference's kappa0 = 0.25 rho/dt. With the
   // pressure-consistent damping (fsirun/viscous.h) a steady damped region obeys Darcy's
   // kappa u = -grad p, so the outside mask is a wall whose leak falls like 1/kappa. Default:
@@ -69,34 +69,37 @@ struct VesselParams {
   double outside_kappa_factor = 1.0;
   int target_layers = 3;
   double target_layer_spacing_cm = 0.025;
-  double target_kappa = 116459.09;     // dyn/cm per point (2 x 58229.54577, fsi-spec §3.3)
+  double target_kappa = 116459.09;  // dyn/cm per point (2 x 58229.54577, fsi-spec §3.3)
   double target_eta = 0.0;
   static VesselParams from_params(hv::ParamMap& m);
 };
 
 struct RingOpening {
-  int axis = 0, side = 1;                          // box face
-  double offset_cm = 0;                            // ring coordinate minus the face coordinate
-  std::vector<std::array<double, 2>> polygon;      // tangential coordinates, increasing axis order
+  int axis = 0, side = 1;                      // box face
+  double offset_cm = 0;                        // ring coordinate minus the face coordinate
+  std::vector<std::array<double, 2>> polygon;  // tangential coordinates, increasing axis order
   Vector3d centroid = Vector3d::Zero();
   double area_cm2 = 0;
   bool contains(double a, double b) const;
 };
 // Throws hv::InputError (label names the ring file) if the ring is not on a box face.
-RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g, const std::string& label);
+RingOpening ring_opening(const std::vector<Vector3d>& ring, const MacGrid& g,
+                         const std::string& label);
 
 struct LatticeMask {
   std::array<int, 3> n{0, 0, 0};  // nodes per axis
   std::array<double, 3> lo{0, 0, 0};
   double dx = 1;
-  std::vector<uint8_t> outside;   // 1 outside the vessel, 0 lumen or wall shell... see below
-  std::vector<uint8_t> marked;    // the surface shell (outside == 0 there only if reached)
+  std::vector<uint8_t> outside;  // 1 outside the vessel, 0 lumen or wall shell... see below
+  std::vector<uint8_t> marked;   // the surface shell (outside == 0 there only if reached)
   // How a position finds its node: false, the node floor((x - lo)/dx) (the reference's flood
   // fill, whose 2x2x2 marking is built for that lookup); true, the nearest node
   // round((x - lo)/dx) (the side-of-mesh mask, whose nodes include every face DOF and cell
   // centre, so each position gets the side of the surface it lies on itself).
   bool nearest = false;
-  size_t index(int i, int j, int k) const { return size_t(i) + size_t(n[0]) * (size_t(j) + size_t(n[1]) * k); }
+  size_t index(int i, int j, int k) const {
+    return size_t(i) + size_t(n[0]) * (size_t(j) + size_t(n[1]) * k);
+  }
   // 1 where the position's node is outside; positions off the lattice count as outside (the
   // reference gives such DOFs mask 0 only beyond the linear index range).
   bool outside_at(const Vector3d& x) const;
@@ -110,16 +113,17 @@ LatticeMask flood_fill_mask(const TriangleMesh& wall_cm, const Vector3d& seed, c
 std::vector<uint8_t> lumen_cells(const LatticeMask& m, const MacGrid& g);
 
 // Layered wall targets (model (c)); the structure is named `name`.
-hv::Structure wall_targets(const TriangleMesh& wall_cm, const VesselParams& p, const std::string& name);
+hv::Structure wall_targets(const TriangleMesh& wall_cm, const VesselParams& p,
+                           const std::string& name);
 
 // Everything the run needs, loaded and checked against the grid.
 struct Vessel {
   VesselManifest manifest;
-  TriangleMesh wall;                   // cm, box coordinates
+  TriangleMesh wall;  // cm, box coordinates
   std::vector<Vector3d> inlet_ring, outlet_ring;
   RingOpening inlet, outlet;
-  LatticeMask mask;                    // empty (n = 0) when mask: none
-  double mask_seconds = 0;             // wall time of the mask construction
+  LatticeMask mask;         // empty (n = 0) when mask: none
+  double mask_seconds = 0;  // wall time of the mask construction
 };
 Vessel load_vessel(const VesselParams& p, const MacGrid& g);
 

@@ -1,5 +1,7 @@
 #include "fsirun/ib/ib_method.h"
 
+#include <spdlog/spdlog.h>
+
 #include "common/errors.h"
 #include "common/manifest.h"
 #include "common/params.h"
@@ -49,7 +51,9 @@ void IBMethod::add_structure(const hv::Structure& s, const StructureOptions& opt
   r.end = X_.size();
   kernel_.resize(r.end, opt.kernel);
   if (opt.enable_springs) {
-    forces_.add_springs(s.springs, offset, opt.b_circ, opt.b_rad, opt.name);
+    // Errors name the file and line ("dir/name.spring:4: spring 2 (0, 1): ...").
+    forces_.add_springs(s.springs, offset, opt.b_circ, opt.b_rad,
+                        opt.dir.empty() ? opt.name : join_path(opt.dir, opt.name + ".spring"));
     r.n_springs = s.springs.size();
   }
   if (opt.enable_targets) {
@@ -88,17 +92,22 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
   auto list = section.optional_list("structures");
   if (!list) return ib;
   std::set<std::string> names;
+  std::set<std::string> valve_parts;  // the leaflets and scaffold a manifest names
   for (hv::ParamMap& item : *list) {
     StructureOptions opt;
     opt.name = item.string("name");
     if (opt.name.empty()) item.fail("name", "must not be empty");
     if (!names.insert(opt.name).second) item.fail("name", "structure '" + opt.name + "' is listed twice");
     opt.dir = join_path(base_dir, item.string("dir", "."));
+    item.check_dir("dir", opt.dir);
     opt.kernel = kernel_from_name(item.choice("kernel", "IB_5", {"IB_4", "IB_5"}));
     const bool has_b = item.has("b_circ") || item.has("b_rad");
     if (item.has("manifest")) {
       if (has_b) item.fail("manifest", "give either manifest or b_circ/b_rad, not both");
-      const hv::ValveManifest m = hv::read_manifest(join_path(base_dir, item.string("manifest")));
+      const std::string manifest = join_path(base_dir, item.string("manifest"));
+      item.check_file("manifest", manifest);
+      const hv::ValveManifest m = hv::read_manifest(manifest);
+      valve_parts.insert({m.name, m.scaffold_name});
       opt.b_circ = m.b_circ;
       opt.b_rad = m.b_rad;
     } else {
@@ -128,10 +137,34 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
       hs.radius_cm = item.number("hold_radius_h", 1.0, hv::Range::closed(0.5, 4.0)) * ib->grid_.h;
       hs.kappa_factor = item.number("hold_kappa_factor", 1000.0, hv::Range::positive());
     }
+    const bool springs_asked = item.has("enable_springs"), targets_asked = item.has("enable_targets"),
+               beams_asked = item.has("enable_beams");
     opt.enable_springs = item.boolean("enable_springs", true);
     opt.enable_targets = item.boolean("enable_targets", true);
     opt.enable_beams = item.boolean("enable_beams", true);
     item.done();
+    // The parts' files: one the run file enables by name, or a valve's springs and targets (a
+    // valvegen valve always has both), must be there; another that is absent means the
+    // structure has none of that part, said at warning level.
+    item.check_file("name", join_path(opt.dir, opt.name + ".vertex"));
+    const bool valve_part = valve_parts.count(opt.name) > 0;
+    const struct {
+      const char* ext;
+      bool enabled, required;
+      const char* key;
+    } parts[] = {{".spring", opt.enable_springs, springs_asked || valve_part, "enable_springs"},
+                 {".target", opt.enable_targets, targets_asked || valve_part, "enable_targets"},
+                 {".beam", opt.enable_beams, beams_asked, "enable_beams"}};
+    for (const auto& part : parts) {
+      const std::string f = join_path(opt.dir, opt.name + part.ext);
+      // (valvegen writes no beams: a valve without them is as designed.)
+      if (!part.enabled || std::filesystem::exists(f) || (valve_part && !part.required)) continue;
+      if (part.required)
+        item.fail(valve_part && !item.has(part.key) ? "name" : part.key,
+                  "no file " + hv::echo(f, 300) + (valve_part ? " (a valve's structure has springs and targets)" : ""),
+                  "the structure's " + std::string(part.ext) + " file");
+      spdlog::warn("structure '{}': no {}: it has no {}s", hv::echo(opt.name), hv::echo(f, 300), part.ext + 1);
+    }
     const hv::Structure s = hv::read_structure(opt.dir, opt.name);  // InputError file:line
     if (held) {
       std::vector<char> is_target(s.vertices.size(), 0);

@@ -81,8 +81,8 @@ void LagrangianForces::add_springs(const std::vector<hv::Spring>& springs, uint3
                                    double b_circ, double b_rad, const std::string& label) {
   for (size_t q = 0; q < springs.size(); ++q) {
     const hv::Spring& s = springs[q];
-    const std::string where = label + ": spring " + std::to_string(q) + " (" + std::to_string(s.i) +
-                              ", " + std::to_string(s.j) + ")";
+    const std::string where = (s.line > 0 ? label + ":" + std::to_string(s.line) : label) + ": spring " +
+                              std::to_string(q) + " (" + std::to_string(s.i) + ", " + std::to_string(s.j) + ")";
     if (s.fn != 0 && s.fn != 2 && s.fn != 3 && s.fn != 4)
       throw std::invalid_argument(where + ": force function " + std::to_string(s.fn) +
                                   " is not supported (0 linear, 2/3 exponential, 4 compressive)");

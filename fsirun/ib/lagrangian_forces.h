@@ -61,7 +61,8 @@ class LagrangianForces {
  public:
   // Springs of one structure whose vertices start at global index `offset`. Functions other
   // than 0, 2, 3, 4 and fn 2/3/4 springs with zero rest length are rejected
-  // (std::invalid_argument naming the spring); fn 2/3 need b > 0 for their law.
+  // (std::invalid_argument naming the spring as "label:line"; label is the .spring file the
+  // springs came from, or a name); fn 2/3 need b > 0 for their law.
   void add_springs(const std::vector<hv::Spring>& springs, uint32_t offset, double b_circ,
                    double b_rad, const std::string& label);
   // Targets of one structure: anchors are the (already placed) vertex positions X[offset + idx].
