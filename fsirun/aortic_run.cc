@@ -259,7 +259,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   std::string valve_name;
   std::string valve_dir, scaffold_name;
   if (acfg.valve) {
-    const ValveManifest vm = read_manifest(acfg.valve->manifest);
+    const ValveManifest vm = acfg.valve->read_manifest();
     valve_name = vm.name;
     scaffold_name = vm.scaffold_name;
     valve_dir = acfg.valve->dir;
@@ -330,7 +330,9 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   make_directories(opt.out_dir + "/fields");
   make_directories(opt.out_dir + "/lagrangian");
   make_directories(ckdir);
+  const int stale = aortic::prepare_checkpoint_folder(ckdir);
   setup_logging(opt.out_dir + "/run.log", opt.verbose);
+  if (stale) spdlog::info("removed {} temporary checkpoint file(s) left by an interrupted run", stale);
   spdlog::info("{} - fsirun {} (aortic case{})", version_string(), opt.config_path, resume ? ", resumed" : "");
   spdlog::info("resolved configuration:\n{}", resolved);
   for (const auto& l : held_log) spdlog::info("{}", l);
@@ -372,7 +374,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         for (const auto& nd : nodes) ring_loop.push_back(nd.second);
       }
     if (ring_loop.size() >= 3) ring_meter.emplace(cfg.grid, ib::ghost_rules_of(ns), 0.5 * cfg.grid.h);
-    log_valve_damped_contact(*ib, valve_name, read_manifest(acfg.valve->manifest), kappa,
+    log_valve_damped_contact(*ib, valve_name, acfg.valve->read_manifest(), kappa,
                              cfg.fluid.rho, cfg.dt);
   }
 #endif
@@ -457,7 +459,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     output_s += std::chrono::duration<double>(Clock::now() - t0).count();
 #endif
   };
-  std::vector<std::string> written_ckpts;
   auto write_checkpoint = [&]() {
     aortic::Checkpoint c;
     const auto& s = ns.state();
@@ -484,12 +485,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     c.put_int("out/series_rows", series->rows_written());
     const std::string path = aortic::checkpoint_path(ckdir, s.step);
     c.write(path);
-    written_ckpts.push_back(path);
-    while (long(written_ckpts.size()) > keys.checkpoint_keep) {
-      std::error_code ec;
-      fs::remove(written_ckpts.front(), ec);
-      written_ckpts.erase(written_ckpts.begin());
-    }
+    aortic::keep_newest_checkpoints(ckdir, keys.checkpoint_keep);
     spdlog::info("checkpoint {} (step {}, t = {} s)", path, s.step, s.t);
   };
 

@@ -1,8 +1,5 @@
 #include "fsirun/aortic/checkpoint.h"
 
-#include "common/atomic_file.h"
-#include "common/errors.h"
-
 #include <openssl/evp.h>
 
 #include <algorithm>
@@ -13,6 +10,9 @@
 #include <iterator>
 #include <regex>
 #include <stdexcept>
+
+#include "common/atomic_file.h"
+#include "common/errors.h"
 
 namespace hv::fsi::aortic {
 
@@ -70,7 +70,8 @@ struct Reader {
   const std::string& file;
   size_t pos = 0;
   void need(size_t n) const {
-    if (end - pos < n) throw InputError(file + ": checkpoint is truncated or damaged (entry runs past the end)");
+    if (end - pos < n)
+      throw InputError(file + ": checkpoint is truncated or damaged (entry runs past the end)");
   }
   template <class T>
   T pod() {
@@ -95,7 +96,7 @@ void Checkpoint::put_bytes(const std::string& name, std::string bytes) {
 }
 void Checkpoint::put_doubles(const std::string& name, const std::vector<double>& v) {
   entries_[name] = Entry{Type::kDoubles, std::string(reinterpret_cast<const char*>(v.data()),
-                                                      v.size() * sizeof(double))};
+                                                     v.size() * sizeof(double))};
 }
 void Checkpoint::put_string(const std::string& name, const std::string& s) {
   entries_[name] = Entry{Type::kString, s};
@@ -203,7 +204,8 @@ Checkpoint Checkpoint::read(const std::string& path) {
     const auto name_len = r.pod<uint32_t>();
     std::string name = r.bytes(name_len);
     const auto type = r.pod<uint8_t>();
-    if (type < 1 || type > 5) throw InputError(path + ": checkpoint entry '" + name + "' has an unknown type");
+    if (type < 1 || type > 5)
+      throw InputError(path + ": checkpoint entry '" + name + "' has an unknown type");
     const auto len = r.pod<uint64_t>();
     if ((type == uint8_t(Type::kInt) || type == uint8_t(Type::kDouble)) && len != 8)
       throw InputError(path + ": checkpoint entry '" + name + "' has a bad length");
@@ -219,20 +221,63 @@ std::string checkpoint_path(const std::string& dir, int64_t step) {
   return (std::filesystem::path(dir) / name).string();
 }
 
+namespace {
+const std::regex& checkpoint_name() {
+  static const std::regex pattern("checkpoint_([0-9]+)\\.hvc");
+  return pattern;
+}
+}  // namespace
+
+int prepare_checkpoint_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  static const std::regex temporary("checkpoint_[0-9]+\\.hvc\\.tmp\\.[0-9]+");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  int removed = 0;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (std::regex_match(name, checkpoint_name()) && !e.is_regular_file())
+      throw OutputError(e.path().string() +
+                        " is not a file: the run could not write its checkpoint there");
+    if (std::regex_match(name, temporary) && e.is_regular_file() && fs::remove(e.path(), ec))
+      ++removed;
+  }
+  return removed;
+}
+
+void keep_newest_checkpoints(const std::string& dir, long keep) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<std::pair<long long, fs::path>> found;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && std::regex_match(name, m, checkpoint_name()))
+      found.emplace_back(std::stoll(m[1].str()), e.path());
+  }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t k = size_t(std::max(0L, keep)); k < found.size(); ++k)
+    fs::remove(found[k].second, ec);
+}
+
 std::optional<std::string> latest_checkpoint(const std::string& dir,
                                              std::vector<std::string>* skipped) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return std::nullopt;
-  static const std::regex pattern("checkpoint_([0-9]+)\\.hvc");
   std::vector<std::pair<long long, std::string>> found;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     std::smatch m;
     const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && std::regex_match(name, m, pattern))
+    if (!std::regex_match(name, m, checkpoint_name())) continue;
+    if (e.is_regular_file())
       found.emplace_back(std::stoll(m[1].str()), e.path().string());
+    else if (skipped)
+      skipped->push_back(e.path().string() + ": not a file");
   }
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [step, path] : found) {
     try {
       Checkpoint::read(path);

@@ -65,4 +65,14 @@ std::string checkpoint_path(const std::string& dir, int64_t step);
 std::optional<std::string> latest_checkpoint(const std::string& dir,
                                              std::vector<std::string>* skipped = nullptr);
 
+// Housekeeping of a run's checkpoint folder, which has one writer (the run folder's lock):
+// - prepare_checkpoint_folder at the start of a run removes the temporary files a killed
+//   writer left (checkpoint_*.hvc.tmp.<pid>) and refuses, with an hv::OutputError, an entry
+//   named like a checkpoint that is not a file (the run could not write its checkpoint there);
+//   returns how many temporaries it removed.
+// - keep_newest_checkpoints after each write keeps the `keep` checkpoints of highest step in
+//   the folder, those of earlier legs of a resumed run included, and removes the others.
+int prepare_checkpoint_folder(const std::string& dir);
+void keep_newest_checkpoints(const std::string& dir, long keep);
+
 }  // namespace hv::fsi::aortic

@@ -2,8 +2,6 @@
 // refused with a message naming the file; latest_checkpoint skips damaged files.
 #include "fsirun/aortic/checkpoint.h"
 
-#include "common/errors.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +12,8 @@
 #include <limits>
 #include <random>
 
+#include "common/errors.h"
+
 namespace hv::fsi::aortic {
 namespace {
 
@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 
 struct TempDir {
   fs::path p;
-  explicit TempDir(const std::string& n) : p(fs::temp_directory_path() / (n + std::to_string(::getpid()))) {
+  explicit TempDir(const std::string& n)
+      : p(fs::temp_directory_path() / (n + std::to_string(::getpid()))) {
     fs::remove_all(p);
     fs::create_directories(p);
   }
@@ -34,7 +35,8 @@ std::string slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 void spit(const std::string& path, const std::string& s) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(s.data(), std::streamsize(s.size()));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(s.data(), std::streamsize(s.size()));
 }
 
 Checkpoint sample() {
@@ -78,7 +80,7 @@ TEST(Checkpoint, RoundTripBitIdentical) {
   r.get_doubles_into("u0", into.data(), into.size());
   EXPECT_EQ(std::memcmp(into.data(), a.data(), a.size() * sizeof(double)), 0);
   EXPECT_THROW(r.get_doubles_into("u0", into.data(), into.size() - 1), InputError);
-  EXPECT_THROW(r.get_int("t_s"), InputError);    // wrong type
+  EXPECT_THROW(r.get_int("t_s"), InputError);  // wrong type
   EXPECT_THROW(r.get_int("missing"), InputError);
 }
 
@@ -99,7 +101,8 @@ TEST(Checkpoint, TruncatedRefused) {
   const auto path = d.file("c.hvc");
   sample().write(path);
   const std::string full = slurp(path);
-  for (size_t keep : {size_t(0), size_t(5), size_t(8), size_t(20), full.size() / 2, full.size() - 1}) {
+  for (size_t keep :
+       {size_t(0), size_t(5), size_t(8), size_t(20), full.size() / 2, full.size() - 1}) {
     spit(path, full.substr(0, keep));
     expect_refused(path, keep < 8 ? "magic" : keep < 48 ? "truncated" : "checksum");
   }
@@ -153,6 +156,45 @@ TEST(Checkpoint, LatestSkipsDamagedAndTemporary) {
   ASSERT_EQ(skipped.size(), 1u);
   EXPECT_NE(skipped[0].find("checkpoint_000016000.hvc"), std::string::npos);
   EXPECT_EQ(Checkpoint::read(*latest_checkpoint(dir)).get_int("step"), 12000);
+}
+
+// Housekeeping: a killed writer's temporaries go at the start of a run; `keep` counts the
+// checkpoints of earlier legs too; an entry named like a checkpoint that is a folder stops the
+// run at once (OutputError) and is reported by latest_checkpoint.
+TEST(Checkpoint, FolderHousekeeping) {
+  TempDir d("hv_ckpt_house");
+  const std::string dir = d.p.string();
+  EXPECT_EQ(prepare_checkpoint_folder(dir + "/nope"), 0);
+  for (int64_t s : {1000, 2000, 3000, 4000, 5000}) {  // two legs: 1000-3000, then 4000-5000
+    Checkpoint c;
+    c.put_int("step", s);
+    c.write(checkpoint_path(dir, s));
+  }
+  spit(checkpoint_path(dir, 6000) + ".tmp.4242", "half");
+  spit(checkpoint_path(dir, 7000) + ".tmp.17", "half");
+  spit(d.file("notes.txt"), "mine");
+  EXPECT_EQ(prepare_checkpoint_folder(dir), 2);
+  EXPECT_FALSE(fs::exists(checkpoint_path(dir, 6000) + ".tmp.4242"));
+  EXPECT_TRUE(fs::exists(d.file("notes.txt")));
+  keep_newest_checkpoints(dir, 3);
+  for (int64_t s : {1000, 2000}) EXPECT_FALSE(fs::exists(checkpoint_path(dir, s))) << s;
+  for (int64_t s : {3000, 4000, 5000}) EXPECT_TRUE(fs::exists(checkpoint_path(dir, s))) << s;
+  EXPECT_TRUE(fs::exists(d.file("notes.txt")));
+
+  fs::create_directories(checkpoint_path(dir, 9000));
+  std::vector<std::string> skipped;
+  EXPECT_EQ(*latest_checkpoint(dir, &skipped), checkpoint_path(dir, 5000));
+  ASSERT_EQ(skipped.size(), 1u);
+  EXPECT_NE(skipped[0].find("checkpoint_000009000.hvc: not a file"), std::string::npos)
+      << skipped[0];
+  try {
+    prepare_checkpoint_folder(dir);
+    ADD_FAILURE() << "a folder named like a checkpoint was accepted";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint_000009000.hvc is not a file"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
