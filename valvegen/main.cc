@@ -14,6 +14,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -23,11 +24,11 @@ int main(int argc, char** argv) {
     CLI::App app{"valvegen: true-bicuspid aortic valve generator (valvegen-spec.md)"};
     app.footer(hv::kExitCodesHelp);
     std::string case_file, out_dir, exports;
-    int N = 0;
+    long long N = 0;
     bool print_config = false, overwrite = false;
     app.add_option("case", case_file, "valve case YAML (params/valves/*.yaml)")->required();
     app.add_option("-o,--output", out_dir, "output valve directory");
-    app.add_option("--N", N, "mesh size N (multiple of 12), overrides the file");
+    auto* n_opt = app.add_option("--N", N, "mesh size N (multiple of 12 in [12, 4096]), overrides the file");
     app.add_flag("--print-config", print_config, "print the resolved configuration and exit");
     app.add_option("--export", exports, "inspection meshes through assimp: any of stl,ply,obj");
     app.add_flag("--overwrite", overwrite, "replace DIR if it exists");
@@ -38,7 +39,9 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
       throw hv::InputError(std::string("command line: ") + e.what());
     }
-    hv::valvegen::ValveCase vc = hv::valvegen::load_valve_case(case_file, N);
+    std::optional<long long> N_flag;
+    if (n_opt->count() > 0) N_flag = N;
+    hv::valvegen::ValveCase vc = hv::valvegen::load_valve_case(case_file, N_flag);
     const auto formats = hv::valvegen::parse_export_formats(exports);
     if (print_config) {
       std::printf("# %s\n%s\n", hv::version_string(), vc.resolved_yaml.c_str());

@@ -4,6 +4,7 @@
 #ifdef HV_HAVE_UMFPACK
 #include <Eigen/UmfPackSupport>
 #endif
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -153,7 +154,17 @@ ContinuationReport solve_with_continuation(NonlinearSystem& sys, std::vector<Vec
     double p_try = p + inc;
     if ((inc > 0 && p_try > c.p_goal) || (inc < 0 && p_try < c.p_goal)) p_try = c.p_goal;
     std::vector<Vec3> Xs = X;
+    if (p_try == p)
+      return done(false, fmt::format("pressure continuation stalled at p = {:.6g} dyn/cm^2: the increment "
+                                     "{:.3g} dyn/cm^2 no longer changes p",
+                                     p, inc));
     if (attempt(p_try, Xs)) {
+      // A step that converges without moving any node made no progress: the increment is below
+      // what the tolerance resolves, and the same increment would be repeated without end.
+      if (Xs == X)
+        return done(false, fmt::format("pressure continuation stalled at p = {:.6g} dyn/cm^2: the "
+                                       "increment {:.3g} dyn/cm^2 moves no node",
+                                       p, inc));
       X.swap(Xs);
       p = p_try;
       rep.p_reached = p;

@@ -6,6 +6,9 @@
 // rejected and the previous iterate kept).
 // Continuation: solve at p_easy, then step toward p_goal by `increment` (initially p_goal - p_easy),
 // dividing the increment by 4 after each failed solve (goal_first: try p_goal before p_easy).
+// It fails after max_continuations reductions, and as soon as it stalls: a converged step that
+// moves no node (the increment is below what the tolerance resolves, so the same increment would
+// be repeated without end) or an increment that no longer changes p.
 #pragma once
 
 #include "valvegen/equilibrium.h"

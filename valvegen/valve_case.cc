@@ -9,24 +9,35 @@
 
 namespace hv::valvegen {
 
-ValveCase load_valve_case(const std::string& path, int N_override) {
+ValveCase load_valve_case(const std::string& path, std::optional<long long> N_override) {
   ValveCase c;
   c.file = path;
   ParamMap root = ParamMap::load_file(path);
   c.case_name = root.string("name", std::filesystem::path(path).stem().string());
-  c.N = int(root.integer("N", 384, Range::closed(12, 4096)));
+  c.N = int(root.integer("N", 384, Range::closed(kMinN, kMaxN)));
   if (c.N % 12 != 0) root.fail("N", "must be a multiple of 12", "a multiple of 12, e.g. 96, 192, 384");
-  if (N_override > 0) {
-    if (N_override % 12 != 0)
-      throw InputError("--N: " + std::to_string(N_override) + " is not a multiple of 12");
-    c.N = N_override;
+  if (N_override) {
+    // The flag obeys the key's range and rule.
+    const long long n = *N_override;
+    const std::string expect = "(expected an integer in [" + std::to_string(kMinN) + ", " +
+                               std::to_string(kMaxN) + "], a multiple of 12, e.g. 96, 192, 384)";
+    if (n < kMinN || n > kMaxN)
+      throw InputError("command line: --N " + std::to_string(n) + ": out of range " + expect);
+    if (n % 12 != 0)
+      throw InputError("command line: --N " + std::to_string(n) + ": not a multiple of 12 " + expect);
+    c.N = int(n);
   }
   c.n_leaflets = int(root.integer("n_leaflets", 2, Range::closed(2, 2)));
 
   ParamMap g = root.map("geometry");
-  c.skeleton.r = g.number("radius_cm", 1.25, Range::positive());
-  c.skeleton.h1 = c.skeleton.r * g.number("commissure_height_over_r", 0.9, Range::positive());
-  c.skeleton.hc = c.skeleton.r * g.number("commissure_tip_over_r", 0.5, Range::positive());
+  // Physical ranges: an adult aortic annulus is 18-30 mm across (radius 0.5-2.5 cm allows
+  // children and large animals); the commissures stand at most about one diameter above the nadirs.
+  c.skeleton.r = g.number("radius_cm", 1.25, Range::closed(0.5, 2.5));
+  c.skeleton.h1 = c.skeleton.r * g.number("commissure_height_over_r", 0.9, Range{0.0, 2.0, true, false});
+  c.skeleton.hc = c.skeleton.r * g.number("commissure_tip_over_r", 0.5, Range{0.0, 1.0, true, false});
+  if (c.skeleton.h_total() > 2.0 * c.skeleton.r)
+    g.fail("commissure_tip_over_r", "puts the commissure tips higher than one diameter above the nadirs",
+           "commissure_height_over_r + commissure_tip_over_r <= 2");
   g.done();
 
   c.design.p_physical = units::mmhg_to_cgs(root.number("pressure_mmHg", 60.0, Range::positive()));

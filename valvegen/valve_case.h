@@ -61,7 +61,11 @@ struct ValveCase {
   std::string resolved_yaml;        // every value as used (defaults included)
 };
 
-// Reads and validates the case; N_override > 0 replaces N. Throws hv::InputError.
-ValveCase load_valve_case(const std::string& path, int N_override = 0);
+// Range of N (the key and the --N flag; also a multiple of 12).
+inline constexpr int kMinN = 12, kMaxN = 4096;
+
+// Reads and validates the case; N_override (the --N flag, checked like the key) replaces N.
+// Throws hv::InputError.
+ValveCase load_valve_case(const std::string& path, std::optional<long long> N_override = std::nullopt);
 
 }  // namespace hv::valvegen

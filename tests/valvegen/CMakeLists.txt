@@ -2,6 +2,7 @@
 hv_add_gtest(valvegen_jacobian SOURCES jacobian_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_loaded_solve SOURCES loaded_solve_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_ceres SOURCES solver_compare_test.cc LIBS hv_valvegen LABELS unit valvegen)
+hv_add_gtest(valvegen_continuation SOURCES continuation_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_free_edge SOURCES free_edge_test.cc LIBS hv_valvegen LABELS unit valvegen)
 hv_add_gtest(valvegen_cli SOURCES cli_test.cc LIBS hv_valvegen LABELS unit valvegen)
 target_compile_definitions(valvegen_cli PRIVATE VALVEGEN_EXE="$<TARGET_FILE:valvegen>"

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -45,6 +46,12 @@ TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
       {"zero rotation axis", "solver:\n", "placement:\n  rotation_axis: [0, 0, 0]\n  rotation_deg: 10\nsolver:\n",
        "placement.rotation_axis"},
       {"unknown solver key", "  tol_dyn: 1.0e-3\n", "  tol_dyn: 1.0e-3\n  tolerance: 1\n", "solver.tolerance"},
+      // Physical ranges of the skeleton (issue 26: a commissure 50 radii high hung the continuation).
+      {"commissure 50 radii high", "commissure_height_over_r: 0.9", "commissure_height_over_r: 50",
+       "geometry.commissure_height_over_r"},
+      {"annulus radius 40 cm", "radius_cm: 1.25", "radius_cm: 40", "geometry.radius_cm"},
+      {"commissure tips above one diameter", "commissure_height_over_r: 0.9", "commissure_height_over_r: 1.8",
+       "geometry.commissure_tip_over_r"},
   };
   int i = 0;
   for (const Bad& b : bads) {
@@ -77,13 +84,21 @@ TEST(ValvegenCli, BadFlagsExitTwo) {
       {good + " --N 96", "-o"},
       {dir + "/missing.yaml -o " + dir + "/o3", "missing.yaml"},
       {good + " -o " + dir + "/o4 --bogus", "bogus"},
+      // --N obeys the key's range and rule (issue 26: 0 and -12 were ignored, 1000000008 died
+      // with std::bad_alloc).
+      {good + " -o " + dir + "/o5 --N 0", "--N 0: out of range"},
+      {good + " -o " + dir + "/o6 --N -12", "--N -12: out of range"},
+      {good + " -o " + dir + "/o7 --N 13", "--N 13: not a multiple of 12"},
+      {good + " -o " + dir + "/o8 --N 1000000008", "--N 1000000008: out of range"},
   };
   for (const F& f : flags) {
     const ExeResult r = run_valvegen(f.args, dir + "/log.txt");
     EXPECT_EQ(r.rc, 2) << f.args << ": " << r.out;
     EXPECT_NE(r.out.find(f.expect), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one line: " << r.out;
   }
-  for (const char* o : {"o1", "o2", "o3", "o4"}) EXPECT_FALSE(fs::exists(dir + "/" + o));
+  for (const char* o : {"o1", "o2", "o3", "o4", "o5", "o6", "o7", "o8"})
+    EXPECT_FALSE(fs::exists(dir + "/" + o));
   // An existing output directory is refused and left untouched.
   fs::create_directories(dir + "/exists");
   write_text(dir + "/exists/keep.txt", "x");

@@ -16,8 +16,9 @@ struct ExeResult {
   std::string out;
 };
 
+// Killed after 300 s (exit code 124): a hang is a failure, not a stuck test.
 inline ExeResult run_valvegen(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(VALVEGEN_EXE) + " " + args + " > " + log + " 2>&1";
+  const std::string cmd = "timeout 300 " + std::string(VALVEGEN_EXE) + " " + args + " > " + log + " 2>&1";
   const int st = std::system(cmd.c_str());
   ExeResult r;
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
