@@ -1,0 +1,28 @@
+# tools/sweep/collect_results.py: where each result came from
+resolution: coarse
+host:
+  name: vm
+  cpu: AMD EPYC
+  cores: 2
+cases:
+  bicuspid_1.8d:
+    fsirun: heartvalve 0.1.0+aef6a0789df5
+    run_file: out/runs/bicuspid_1.8d-coarse.run.yaml
+    resolved_config_sha256: 8e34163c8d6ce093a482cf173d11c6f0b81ba49d39ec08074cb5e397a0e4d7b6
+    valve_parameter_file: /work/main/params/valves/bicuspid_1.8d.yaml
+    valve_parameter_sha256: 697bba5271d7a00dc928f4258e025d39c47a0e8dcc224b7c9147caf927f13e5d
+    steps: 80000
+    legs: 3
+    wall_time_s: 7186.4
+    steps_per_s: 11.13
+missing:
+- bicuspid_1.1d
+- bicuspid_1.2d
+- bicuspid_1.7d
+- bicuspid_1.57d
+- bicuspid_1.5d
+- bicuspid_1.4d
+- bicuspid_1.3d
+- bicuspid_less_bowl
+- bicuspid_less_height
+- bicuspid_less_bowl_height
