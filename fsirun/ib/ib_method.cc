@@ -2,11 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/errors.h"
-#include "common/manifest.h"
-#include "common/params.h"
-#include "common/structure_io.h"
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +10,11 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/errors.h"
+#include "common/manifest.h"
+#include "common/params.h"
+#include "common/structure_io.h"
 
 namespace hv::fsi::ib {
 
@@ -41,7 +41,8 @@ IBMethod::IBMethod(const MacGrid& grid, const GhostRules& rules)
 
 void IBMethod::add_structure(const hv::Structure& s, const StructureOptions& opt) {
   for (const auto& r : structures_)
-    if (r.name == opt.name) throw std::invalid_argument("structure '" + opt.name + "' is listed twice");
+    if (r.name == opt.name)
+      throw std::invalid_argument("structure '" + opt.name + "' is listed twice");
   StructureRange r;
   r.name = opt.name;
   r.begin = X_.size();
@@ -97,7 +98,8 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
     StructureOptions opt;
     opt.name = item.string("name");
     if (opt.name.empty()) item.fail("name", "must not be empty");
-    if (!names.insert(opt.name).second) item.fail("name", "structure '" + opt.name + "' is listed twice");
+    if (!names.insert(opt.name).second)
+      item.fail("name", "structure '" + opt.name + "' is listed twice");
     opt.dir = join_path(base_dir, item.string("dir", "."));
     item.check_dir("dir", opt.dir);
     opt.kernel = kernel_from_name(item.choice("kernel", "IB_5", {"IB_4", "IB_5"}));
@@ -137,8 +139,8 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
       hs.radius_cm = item.number("hold_radius_h", 1.0, hv::Range::closed(0.5, 4.0)) * ib->grid_.h;
       hs.kappa_factor = item.number("hold_kappa_factor", 1000.0, hv::Range::positive());
     }
-    const bool springs_asked = item.has("enable_springs"), targets_asked = item.has("enable_targets"),
-               beams_asked = item.has("enable_beams");
+    const bool springs_asked = item.has("enable_springs"),
+               targets_asked = item.has("enable_targets"), beams_asked = item.has("enable_beams");
     opt.enable_springs = item.boolean("enable_springs", true);
     opt.enable_targets = item.boolean("enable_targets", true);
     opt.enable_beams = item.boolean("enable_beams", true);
@@ -157,13 +159,18 @@ std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInte
                  {".beam", opt.enable_beams, beams_asked, "enable_beams"}};
     for (const auto& part : parts) {
       const std::string f = join_path(opt.dir, opt.name + part.ext);
-      // (valvegen writes no beams: a valve without them is as designed.)
-      if (!part.enabled || std::filesystem::exists(f) || (valve_part && !part.required)) continue;
+      // Beams are optional by nature (valvegen writes none): their absence is said only when
+      // the run file asks for them.
+      if (!part.enabled || std::filesystem::exists(f) ||
+          (part.ext == std::string(".beam") && !part.required))
+        continue;
       if (part.required)
         item.fail(valve_part && !item.has(part.key) ? "name" : part.key,
-                  "no file " + hv::echo(f, 300) + (valve_part ? " (a valve's structure has springs and targets)" : ""),
+                  "no file " + hv::echo(f, 300) +
+                      (valve_part ? " (a valve's structure has springs and targets)" : ""),
                   "the structure's " + std::string(part.ext) + " file");
-      spdlog::warn("structure '{}': no {}: it has no {}s", hv::echo(opt.name), hv::echo(f, 300), part.ext + 1);
+      spdlog::warn("structure '{}': no {}: it has no {}s", hv::echo(opt.name), hv::echo(f, 300),
+                   part.ext + 1);
     }
     const hv::Structure s = hv::read_structure(opt.dir, opt.name);  // InputError file:line
     if (held) {
@@ -225,7 +232,8 @@ void IBMethod::prepare_stencils(const std::vector<Vec3>& X) {
 void IBMethod::initialize(const FluidInterface& fluid) {
   const MacGrid& g = fluid.grid();
   if (g.n != grid_.n || g.h != grid_.h || g.lo != grid_.lo || g.periodic != grid_.periodic)
-    throw std::invalid_argument("IBMethod: the fluid's grid differs from the grid it was built for");
+    throw std::invalid_argument(
+        "IBMethod: the fluid's grid differs from the grid it was built for");
   prepare_stencils(X_);
   const auto t0 = Clock::now();
   transfer_.interpolate(fluid.velocity(), U_);  // U^n = J(X^n) u^n
@@ -312,11 +320,12 @@ void IBMethod::step(FluidInterface& fluid, double dt) {
 }
 
 std::string IBMethod::timing_table() const {
-  const double ms = double(std::max<long>(1, times_.steps)) * double(std::max<size_t>(1, X_.size()));
+  const double ms =
+      double(std::max<long>(1, times_.steps)) * double(std::max<size_t>(1, X_.size()));
   auto row = [&](const char* name, double s) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "  %-14s %10.3f s %12.1f ns/marker-step %9.3f ms/step\n", name, s,
-                  s * 1e9 / ms, s * 1e3 / double(std::max<long>(1, times_.steps)));
+    std::snprintf(buf, sizeof buf, "  %-14s %10.3f s %12.1f ns/marker-step %9.3f ms/step\n", name,
+                  s, s * 1e9 / ms, s * 1e3 / double(std::max<long>(1, times_.steps)));
     return std::string(buf);
   };
   std::ostringstream os;

@@ -2,16 +2,16 @@
 // `structures:` section and its bad-input paths.
 #include "fsirun/ib/ib_method.h"
 
-#include "common/errors.h"
-#include "common/manifest.h"
-#include "common/params.h"
-#include "common/structure_io.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include "common/errors.h"
+#include "common/manifest.h"
+#include "common/params.h"
+#include "common/structure_io.h"
 
 namespace hv::fsi::ib {
 namespace {
@@ -34,7 +34,8 @@ class DampedFluid : public FluidInterface {
   void advance(const FaceField& f, double dt) override {
     prev_ = u_;
     for (int d = 0; d < 3; ++d)
-      for (size_t i = 0; i < u_.c[d].size(); ++i) u_.c[d][i] = (u_.c[d][i] + dt * f.c[d][i]) / (1.0 + dt * gamma_);
+      for (size_t i = 0; i < u_.c[d].size(); ++i)
+        u_.c[d][i] = (u_.c[d][i] + dt * f.c[d][i]) / (1.0 + dt * gamma_);
     t_ += dt;
   }
   GhostRule ghost_rule(int, int axis, int) const override {
@@ -83,9 +84,10 @@ TEST(IBMethod, TetheredPointSettlesWhereTargetForceBalancesLoad) {
     const Vec3 disp = ib.positions()[0] - anchor;
     // kappa * displacement = load
     const double err = (kappa * disp - load).norm() / load.norm();
-    std::printf("%s tethered point: kappa*disp = (%.6f %.6f %.6f), load (%.3f %.3f %.3f), rel err %.2e\n",
-                kernel_name(kernel).c_str(), kappa * disp[0], kappa * disp[1], kappa * disp[2], load[0],
-                load[1], load[2], err);
+    std::printf(
+        "%s tethered point: kappa*disp = (%.6f %.6f %.6f), load (%.3f %.3f %.3f), rel err %.2e\n",
+        kernel_name(kernel).c_str(), kappa * disp[0], kappa * disp[1], kappa * disp[2], load[0],
+        load[1], load[2], err);
     EXPECT_LT(err, 1e-8);
     EXPECT_LT(ib.velocities()[0].norm(), 1e-8);
     // elastic energy of the target spring, kappa/2 |disp|^2
@@ -107,7 +109,8 @@ TEST(IBMethod, MidpointRuleAdvectsWithAUniformFlowExactly) {
   const auto X0 = ib.positions();
   const double dt = 0.013;
   for (int n = 0; n < 100; ++n) ib.step(fluid, dt);
-  for (size_t k = 0; k < X0.size(); ++k) EXPECT_LT((ib.positions()[k] - (X0[k] + 100 * dt * V)).norm(), 1e-12);
+  for (size_t k = 0; k < X0.size(); ++k)
+    EXPECT_LT((ib.positions()[k] - (X0[k] + 100 * dt * V)).norm(), 1e-12);
 }
 
 // Two markers joined by a linear spring of stiffness 20 dyn/cm and rest length 0.15 cm.
@@ -216,8 +219,10 @@ class StructuresYaml : public ::testing::Test {
     hv::Structure s;
     s.name = "ring";
     for (int k = 0; k < 8; ++k)
-      s.vertices.push_back(Vec3(0.5 + 0.2 * std::cos(k * M_PI / 4), 0.5 + 0.2 * std::sin(k * M_PI / 4), 0.5));
-    for (int k = 0; k < 8; ++k) s.springs.push_back({k, (k + 1) % 8, 1.0, 0.1, k % 2 ? 2 : 3, {}, ""});
+      s.vertices.push_back(
+          Vec3(0.5 + 0.2 * std::cos(k * M_PI / 4), 0.5 + 0.2 * std::sin(k * M_PI / 4), 0.5));
+    for (int k = 0; k < 8; ++k)
+      s.springs.push_back({k, (k + 1) % 8, 1.0, 0.1, k % 2 ? 2 : 3, {}, ""});
     for (auto& sp : s.springs)
       if (sp.i > sp.j) std::swap(sp.i, sp.j);
     s.targets = {{0, 5.0, 0.0}};
@@ -352,7 +357,7 @@ TEST_F(StructuresYaml, BadInputsNameFileLineAndKey) {
        "IB_4\n",
        "run.yaml:6"},
       {"structures:\n  - name: ring\n    dir: files\n    kernel: IB_6\n", "run.yaml:4"},
-      {"structures:\n  - name: ring\n    dir: nowhere\n", "ring.vertex"},
+      {"structures:\n  - name: ring\n    dir: nowhere\n", "structures[0].dir: no folder"},
       {"structures:\n  - name: ring\n    dir: files\n", "b_rad"},  // fn 2/3 springs, no rates
       {"structures:\n  - name: ring\n    dir: files\n    b_circ: -1\n", "run.yaml:4"},
       {"structures:\n  - name: ring\n    dir: files\n    b_circ: 1\n    b_rad: 1\n"
