@@ -54,7 +54,7 @@ struct AorticRunKeys {
   long checkpoint_every = 0;  // 0: only on a signal
   long checkpoint_keep = 3;
   double cfl_max = 0.5;
-  double closed_valve_wall_cm = 0.0;  // > 0: a damped disc of this thickness at the annulus
+  double closed_valve_wall_cm = 0.0;          // > 0: a damped disc of this thickness at the annulus
   double closed_valve_kappa_factor = 1000.0;  // its damping, x 0.25 rho/dt
 };
 
@@ -70,7 +70,8 @@ AorticRunKeys read_run_keys(ParamMap& root) {
   // every DOF within thickness/2 of the annulus plane and inside the annulus radius + h).
   if (auto w = root.optional_map("closed_valve_wall")) {
     k.closed_valve_wall_cm = w->number("thickness_cm", Range::positive());
-    k.closed_valve_kappa_factor = w->number("kappa_factor", k.closed_valve_kappa_factor, Range::positive());
+    k.closed_valve_kappa_factor =
+        w->number("kappa_factor", k.closed_valve_kappa_factor, Range::positive());
     w->done();
   }
   if (auto g = root.optional_map("guards")) {
@@ -94,8 +95,8 @@ struct PlaneMeter {
   }
 };
 
-PlaneMeter annulus_meter(const MacGrid& g, const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
-                         double radius) {
+PlaneMeter annulus_meter(const MacGrid& g, const Eigen::Vector3d& centre,
+                         const Eigen::Vector3d& normal, double radius) {
   PlaneMeter m;
   int a = 0;
   normal.cwiseAbs().maxCoeff(&a);
@@ -118,13 +119,14 @@ PlaneMeter annulus_meter(const MacGrid& g, const Eigen::Vector3d& centre, const 
   return m;
 }
 
-void write_fields(const std::string& path, const NavierStokes& ns, const std::vector<uint8_t>& lumen) {
+void write_fields(const std::string& path, const NavierStokes& ns,
+                  const std::vector<uint8_t>& lumen) {
   const MacGrid& g = ns.grid();
   vtk::ImageData im;
   im.origin = {g.lo[0], g.lo[1], g.lo[2]};
   im.spacing = {g.h, g.h, g.h};
   im.cells = g.n;
-  im.cell_data.push_back({"p", 1, ns.pressure(), true});     // dyn/cm^2
+  im.cell_data.push_back({"p", 1, ns.pressure(), true});              // dyn/cm^2
   im.cell_data.push_back({"u", 3, cell_centred_velocity(ns), true});  // cm/s
   im.cell_data.push_back({"lumen", 1, std::vector<double>(lumen.begin(), lumen.end()), true});
   vtk::write_vti(path, im);
@@ -138,13 +140,14 @@ struct Frames {
   void write(const std::string& pvd) const {
     std::ostringstream os;
     os.precision(17);
-    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+          "byte_order=\"LittleEndian\">\n"
        << "  <Collection>\n";
     int part = 0;
     for (size_t i = 0; i < list.size(); ++i) {
       part = (i > 0 && list[i].first == list[i - 1].first) ? part + 1 : 0;
-      os << "    <DataSet timestep=\"" << list[i].first << "\" group=\"\" part=\"" << part << "\" file=\""
-         << list[i].second << "\"/>\n";
+      os << "    <DataSet timestep=\"" << list[i].first << "\" group=\"\" part=\"" << part
+         << "\" file=\"" << list[i].second << "\"/>\n";
     }
     os << "  </Collection>\n</VTKFile>\n";
     write_file_atomic(pvd, os.str());
@@ -173,7 +176,8 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
   const std::vector<double> v = c.get_doubles(name);
   size_t n = 0;
   for (int d = 0; d < 3; ++d) n += f.c[d].size();
-  if (v.size() != n) throw InputError(c.source() + ": entry '" + name + "' has the wrong size for this grid");
+  if (v.size() != n)
+    throw InputError(c.source() + ": entry '" + name + "' has the wrong size for this grid");
   size_t o = 0;
   for (int d = 0; d < 3; ++d) {
     std::copy(v.begin() + long(o), v.begin() + long(o + f.c[d].size()), f.c[d].begin());
@@ -222,7 +226,8 @@ std::string step_name(long step) {
 int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   // 1. Validate everything before writing anything.
-  RunConfig cfg = read_run_config(root);  // box, faces (checked, replaced by the vessel's), fluid, time
+  RunConfig cfg =
+      read_run_config(root);  // box, faces (checked, replaced by the vessel's), fluid, time
   const AorticRunKeys keys = read_run_keys(root);
   const aortic::AorticCaseConfig acfg = aortic::AorticCaseConfig::from_params(root);
   aortic::AorticCase ac(acfg, cfg.grid, cfg.dt, cfg.fluid.rho);
@@ -230,7 +235,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   // fftw_planner: measure times the transforms; the plans chosen go to <out>/fftw.wisdom and a
   // resumed run plans from that file, so it continues bit-identically.
   const std::string wisdom_path = opt.out_dir + "/fftw.wisdom";
-  const bool wisdom_loaded = cfg.pressure.planner_measure && resume && import_fftw_wisdom(wisdom_path);
+  const bool wisdom_loaded =
+      cfg.pressure.planner_measure && resume && import_fftw_wisdom(wisdom_path);
   NavierStokes ns(cfg.grid, bc, cfg.fluid, cfg.pressure);
   DampingField kappa = ac.damping();
   for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
@@ -288,7 +294,9 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
       const Eigen::Vector3d x = all.vertices[size_t(tg.idx)];
       bool inside = true;
       for (int e = 0; e < 3; ++e)
-        if (!cfg.grid.periodic[e] && (x[e] < lo[e] + 0.5 * cfg.grid.h || x[e] > hi[e] - 0.5 * cfg.grid.h)) inside = false;
+        if (!cfg.grid.periodic[e] &&
+            (x[e] < lo[e] + 0.5 * cfg.grid.h || x[e] > hi[e] - 0.5 * cfg.grid.h))
+          inside = false;
       if (!inside) continue;
       kept.vertices.push_back(x);
       auto t2 = tg;
@@ -323,7 +331,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     if (!last) throw InputError(ckdir + ": --resume: no valid checkpoint in this folder");
     ck = aortic::Checkpoint::read(*last);  // refuses a damaged file (InputError)
     if (ck->get_string("run/config") != resolved)
-      throw InputError(*last + ": --resume: the checkpoint was written by another run configuration");
+      throw InputError(*last +
+                       ": --resume: the checkpoint was written by another run configuration");
   }
 
   // 2. Echo and create the output.
@@ -332,30 +341,40 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   make_directories(ckdir);
   const int stale = aortic::prepare_checkpoint_folder(ckdir);
   setup_logging(opt.out_dir + "/run.log", opt.verbose);
-  if (stale) spdlog::info("removed {} temporary checkpoint file(s) left by an interrupted run", stale);
-  spdlog::info("{} - fsirun {} (aortic case{})", version_string(), opt.config_path, resume ? ", resumed" : "");
+  if (stale)
+    spdlog::info("removed {} temporary checkpoint file(s) left by an interrupted run", stale);
+  spdlog::info("{} - fsirun {} (aortic case{})", version_string(), opt.config_path,
+               resume ? ", resumed" : "");
   spdlog::info("resolved configuration:\n{}", resolved);
   for (const auto& l : held_log) spdlog::info("{}", l);
   if (cfg.pressure.planner_measure) {
     if (resume && !wisdom_loaded)
-      spdlog::warn("{}: no FFTW wisdom to resume from: the transforms were planned again and may differ in the "
-                   "last bits from the run being continued", wisdom_path);
+      spdlog::warn(
+          "{}: no FFTW wisdom to resume from: the transforms were planned again and may differ in "
+          "the "
+          "last bits from the run being continued",
+          wisdom_path);
     if (!wisdom_loaded) write_file_atomic(wisdom_path, export_fftw_wisdom());
   }
-  write_file_atomic(opt.out_dir + "/config.yaml", "# " + std::string(version_string()) + "\n" + resolved + "\n");
+  write_file_atomic(opt.out_dir + "/config.yaml",
+                    "# " + std::string(version_string()) + "\n" + resolved + "\n");
   const double cycle = acfg.circulation.cycle_s;
-  write_file_atomic(opt.out_dir + "/run_info.yaml",
-                    ac.run_info_yaml(cfg.output_every, double(cfg.steps) * cfg.dt / cycle, valve_name));
+  write_file_atomic(
+      opt.out_dir + "/run_info.yaml",
+      ac.run_info_yaml(cfg.output_every, double(cfg.steps) * cfg.dt / cycle, valve_name));
   const size_t cells = cfg.grid.n_cells();
   spdlog::info("pressure solve: {}", ns.pressure_solver().description());
-  spdlog::info("grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps ({:.3f} cycles of {} s), {} threads",
-               cfg.grid.n[0], cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps,
-               double(cfg.steps) * cfg.dt / cycle, cycle, omp_get_max_threads());
+  spdlog::info(
+      "grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps ({:.3f} cycles of {} s), {} "
+      "threads",
+      cfg.grid.n[0], cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps,
+      double(cfg.steps) * cfg.dt / cycle, cycle, omp_get_max_threads());
   const std::vector<uint8_t> lumen = ac.lumen();
   const auto& vm = ac.vessel().manifest;
   const double annulus_r = 0.5 * (vm.annulus_diameter_cm > 0 ? vm.annulus_diameter_cm : 2.5);
   std::vector<std::string> extra;  // series.csv columns after the contract's seven
-  const PlaneMeter meter = annulus_meter(cfg.grid, vm.annulus_frame.origin, vm.annulus_frame.normal, annulus_r);
+  const PlaneMeter meter =
+      annulus_meter(cfg.grid, vm.annulus_frame.origin, vm.annulus_frame.normal, annulus_r);
   // Q_valve through the valve's .inst meter 0 (its annulus ring, moving with the markers; the
   // reference's IBInstrumentPanel, fsi-spec.md §2.4) when the valve has one; the face-plane flux
   // at the annulus is then kept as the extra column Q_annulus_plane_ml_per_s.
@@ -373,15 +392,19 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         std::sort(nodes.begin(), nodes.end());
         for (const auto& nd : nodes) ring_loop.push_back(nd.second);
       }
-    if (ring_loop.size() >= 3) ring_meter.emplace(cfg.grid, ib::ghost_rules_of(ns), 0.5 * cfg.grid.h);
-    log_valve_damped_contact(*ib, valve_name, acfg.valve->read_manifest(), kappa,
-                             cfg.fluid.rho, cfg.dt);
+    if (ring_loop.size() >= 3)
+      ring_meter.emplace(cfg.grid, ib::ghost_rules_of(ns), 0.5 * cfg.grid.h);
+    log_valve_damped_contact(*ib, valve_name, acfg.valve->read_manifest(), kappa, cfg.fluid.rho,
+                             cfg.dt);
   }
 #endif
   if (!ring_loop.empty()) extra.push_back("Q_annulus_plane_ml_per_s");
   spdlog::info("Q_valve meter: {}; annulus-plane flux: {} face DOFs (r = {} cm){}",
-               ring_loop.empty() ? std::string("the annulus plane") : fmt::format("{}.inst meter 0 ({} ring points)", valve_name, ring_loop.size()),
-               meter.dofs.size(), annulus_r, meter.axis < 0 ? " - annulus normal not axis aligned: NaN" : "");
+               ring_loop.empty()
+                   ? std::string("the annulus plane")
+                   : fmt::format("{}.inst meter 0 ({} ring points)", valve_name, ring_loop.size()),
+               meter.dofs.size(), annulus_r,
+               meter.axis < 0 ? " - annulus normal not axis aligned: NaN" : "");
 
   // Lagrangian output: points in .vertex order, springs as lines (valve structures).
   std::vector<std::vector<std::array<long, 2>>> lines;
@@ -413,8 +436,10 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     if (ib) {
       const std::vector<double> X = ck->get_doubles("ib/X");
       auto& P = ib->positions();
-      if (X.size() != 3 * P.size()) throw InputError(ck->source() + ": marker count differs from this run");
-      for (size_t i = 0; i < P.size(); ++i) P[i] = Eigen::Vector3d(X[3 * i], X[3 * i + 1], X[3 * i + 2]);
+      if (X.size() != 3 * P.size())
+        throw InputError(ck->source() + ": marker count differs from this run");
+      for (size_t i = 0; i < P.size(); ++i)
+        P[i] = Eigen::Vector3d(X[3 * i], X[3 * i + 1], X[3 * i + 2]);
       ib->initialize(ns);
     }
 #endif
@@ -423,7 +448,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     const long rows = long(ck->get_int("out/series_rows"));
     if (series->rows_written() != rows)
       throw InputError(opt.out_dir + "/series.csv: " + std::to_string(series->rows_written()) +
-                       " rows up to the checkpoint, the checkpoint recorded " + std::to_string(rows));
+                       " rows up to the checkpoint, the checkpoint recorded " +
+                       std::to_string(rows));
     spdlog::info("resumed from {} at step {} (t = {} s)", ck->source(), s.step, s.t);
   } else {
     series.emplace(opt.out_dir + "/series.csv", extra, acfg.circulation.series_interval_steps);
@@ -445,7 +471,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     for (size_t si = 0; si < ib->structures().size(); ++si) {
       const auto& r = ib->structures()[si];
       vtk::PolyData pd;
-      pd.points.assign(ib->positions().begin() + long(r.begin), ib->positions().begin() + long(r.end));
+      pd.points.assign(ib->positions().begin() + long(r.begin),
+                       ib->positions().begin() + long(r.end));
       pd.lines = lines[si];
       std::vector<double> U;
       for (size_t k = r.begin; k < r.end; ++k)
@@ -549,12 +576,13 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     // Guards (before anything of this step is written).
     const double umax = ns.max_velocity();
     if (!std::isfinite(umax) || !ns.pressure_finite())
-      guard_fail("run guard: non-finite velocity at step " + std::to_string(n + 1) + " (t = " +
-                       std::to_string(ns.time()) + " s)");
+      guard_fail("run guard: non-finite velocity at step " + std::to_string(n + 1) +
+                 " (t = " + std::to_string(ns.time()) + " s)");
     const double cfl = umax * cfg.dt / h;
     if (cfl > keys.cfl_max)
-      guard_fail("run guard: CFL " + std::to_string(cfl) + " > cfl_max " + std::to_string(keys.cfl_max) +
-                       " at step " + std::to_string(n + 1) + " (max |u| " + std::to_string(umax) + " cm/s)");
+      guard_fail("run guard: CFL " + std::to_string(cfl) + " > cfl_max " +
+                 std::to_string(keys.cfl_max) + " at step " + std::to_string(n + 1) + " (max |u| " +
+                 std::to_string(umax) + " cm/s)");
     const double q_in = -ns.face_flux(ac.inlet_face(), 0);
     const double q_out = ns.face_flux(ac.outlet_face(), 0);
     const double q_plane = meter.flux(ns.velocity(), h);
@@ -562,7 +590,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     const long m = n + 1;
 #ifdef HV_AORTIC_HAVE_IB
     if (ring_meter)
-      q_valve = ring_meter->flux(ns.velocity(), ib->positions(), ring_loop, vm.annulus_frame.normal);
+      q_valve =
+          ring_meter->flux(ns.velocity(), ib->positions(), ring_loop, vm.annulus_frame.normal);
 #endif
     ac.after_step(t_n, q_in, q_out, q_valve);
     if (series->due(m)) {
@@ -571,18 +600,21 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
       series->append(row);
     }
     if ((cfg.output_every > 0 && m % cfg.output_every == 0) || m == cfg.steps) output_fields();
-    if ((keys.lagrangian_every > 0 && m % keys.lagrangian_every == 0) || m == cfg.steps) output_lagrangian();
+    if ((keys.lagrangian_every > 0 && m % keys.lagrangian_every == 0) || m == cfg.steps)
+      output_lagrangian();
     if (keys.checkpoint_every > 0 && m % keys.checkpoint_every == 0) write_checkpoint();
     if (m % 16 == 0 || m == cfg.steps) {
       const auto row = ac.series_row();
       char status[200];
       std::snprintf(status, sizeof status,
-                    "t %.5f s, cycle %.3f, P_LV %.1f mmHg, P_Ao %.1f mmHg, Q_out %.1f ml/s, Q_valve %.1f ml/s, CFL %.3f",
+                    "t %.5f s, cycle %.3f, P_LV %.1f mmHg, P_Ao %.1f mmHg, Q_out %.1f ml/s, "
+                    "Q_valve %.1f ml/s, CFL %.3f",
                     row[0], std::fmod(row[0], cycle) / cycle, row[1], row[2], row[5], row[6], cfl);
       progress.update(double(m), status);
     }
     if (g_stop_signal) {
-      spdlog::warn("signal {} at step {}: writing a checkpoint and stopping", int(g_stop_signal), m);
+      spdlog::warn("signal {} at step {}: writing a checkpoint and stopping", int(g_stop_signal),
+                   m);
       if (!(keys.checkpoint_every > 0 && m % keys.checkpoint_every == 0)) write_checkpoint();
       rc = 128 + int(g_stop_signal);
       break;
@@ -629,7 +661,8 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
 int run_aortic_resume(const DriverOptions& opt) {
   ParamMap root = ParamMap::load_file(opt.config_path);
   if (!root.has("circulation"))
-    throw InputError(opt.config_path + ": --resume needs an aortic run file (a `circulation:` section)");
+    throw InputError(opt.config_path +
+                     ": --resume needs an aortic run file (a `circulation:` section)");
   return run_aortic(opt, root, true);
 }
 

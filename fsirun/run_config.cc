@@ -1,7 +1,6 @@
 #include "fsirun/run_config.h"
 
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -20,7 +19,8 @@ const char* kFaceNames[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
 
 double read_pressure(ParamMap& m) {
   const bool mm = m.has("pressure_mmHg"), cgs = m.has("pressure_dyn_per_cm2");
-  if (mm && cgs) m.fail("pressure_dyn_per_cm2", "give either pressure_mmHg or pressure_dyn_per_cm2");
+  if (mm && cgs)
+    m.fail("pressure_dyn_per_cm2", "give either pressure_mmHg or pressure_dyn_per_cm2");
   if (cgs) return m.number("pressure_dyn_per_cm2");
   return units::mmhg_to_cgs(m.number("pressure_mmHg", 0.0));
 }
@@ -44,7 +44,8 @@ Opening read_opening(ParamMap& o, int axis, const std::string& base_dir) {
     }
   } else if (o.has("polygon_cm")) {
     const auto v = o.numbers("polygon_cm", 0);
-    if (v.size() < 6 || v.size() % 2) o.fail("polygon_cm", "needs an even count >= 6 (a0, b0, a1, b1, ...)");
+    if (v.size() < 6 || v.size() % 2)
+      o.fail("polygon_cm", "needs an even count >= 6 (a0, b0, a1, b1, ...)");
     for (size_t i = 0; i < v.size(); i += 2) op.polygon.push_back({v[i], v[i + 1]});
   } else {
     std::string path = o.string("ring_file");
@@ -92,11 +93,14 @@ RunConfig read_run_config(ParamMap& root) {
     const double have = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
     if (have > 0 && need > have)
       box.fail("cells",
-               fmt::format("{:g} x {:g} x {:g} cells need at least {:.3g} GB, this machine has {:.3g} GB", cells[0],
-                           cells[1], cells[2], need / 1e9, have / 1e9),
-               fmt::format("a box that fits the memory, about {:.3g} cells at most", have / kBytesPerCell));
+               fmt::format(
+                   "{:g} x {:g} x {:g} cells need at least {:.3g} GB, this machine has {:.3g} GB",
+                   cells[0], cells[1], cells[2], need / 1e9, have / 1e9),
+               fmt::format("a box that fits the memory, about {:.3g} cells at most",
+                           have / kBytesPerCell));
   }
-  if (box.has("h_cm") == box.has("extents_cm")) box.fail("h_cm", "give exactly one of h_cm, extents_cm");
+  if (box.has("h_cm") == box.has("extents_cm"))
+    box.fail("h_cm", "give exactly one of h_cm, extents_cm");
   if (box.has("h_cm")) {
     c.grid.h = box.number("h_cm", Range::positive());
   } else {
@@ -135,8 +139,11 @@ RunConfig read_run_config(ParamMap& root) {
     m->done();
   }
   for (int a = 0; a < 3; ++a) {
-    const bool p0 = c.faces[2 * a].kind == FaceKind::kPeriodic, p1 = c.faces[2 * a + 1].kind == FaceKind::kPeriodic;
-    if (p0 != p1) faces.fail(kFaceNames[2 * a + (p0 ? 1 : 0)], "periodic must be set on both faces of the axis");
+    const bool p0 = c.faces[2 * a].kind == FaceKind::kPeriodic,
+               p1 = c.faces[2 * a + 1].kind == FaceKind::kPeriodic;
+    if (p0 != p1)
+      faces.fail(kFaceNames[2 * a + (p0 ? 1 : 0)],
+                 "periodic must be set on both faces of the axis");
     c.grid.periodic[a] = p0;
   }
   // Mixed faces: every opening must hold at least one boundary cell centre.
@@ -154,7 +161,8 @@ RunConfig read_run_config(ParamMap& root) {
   if (auto fl = root.optional_map("fluid")) {
     c.fluid.rho = fl->number("rho_g_per_cm3", 1.0, Range::positive());
     c.fluid.mu = fl->number("mu_poise", 0.04, Range::non_negative());
-    const std::string conv = fl->choice("convection", "upwind_biased3", {"upwind_biased3", "upwind2", "centred2", "none"});
+    const std::string conv = fl->choice("convection", "upwind_biased3",
+                                        {"upwind_biased3", "upwind2", "centred2", "none"});
     c.fluid.stokes = conv == "none";
     c.fluid.convection = conv == "upwind2"    ? ConvectionScheme::kUpwind2
                          : conv == "centred2" ? ConvectionScheme::kCentred2
@@ -191,7 +199,8 @@ RunConfig read_run_config(ParamMap& root) {
   // Time.
   ParamMap t = root.map("time");
   c.dt = t.number("dt_s", Range::positive());
-  if (t.has("steps") == t.has("end_time_s")) t.fail("steps", "give exactly one of steps, end_time_s");
+  if (t.has("steps") == t.has("end_time_s"))
+    t.fail("steps", "give exactly one of steps, end_time_s");
   // At most 1e9 steps: a year of wall time at 30 ms per step; anything longer is a typo (and
   // end_time_s / dt_s beyond a long would wrap around to a few steps).
   constexpr double kMaxSteps = 1e9;
@@ -200,15 +209,18 @@ RunConfig read_run_config(ParamMap& root) {
   } else {
     const double te = t.number("end_time_s", Range::positive());
     if (te / c.dt > kMaxSteps)
-      t.fail("end_time_s", fmt::format("{:g} s at dt_s {:g} s is {:.3g} steps", te, c.dt, te / c.dt),
+      t.fail("end_time_s",
+             fmt::format("{:g} s at dt_s {:g} s is {:.3g} steps", te, c.dt, te / c.dt),
              fmt::format("at most {:g} steps: end_time_s <= {:g} s", kMaxSteps, kMaxSteps * c.dt));
     c.steps = std::max(1L, long(std::llround(te / c.dt)));
   }
   c.output_every = t.integer("output_every_steps", 0, Range::at_least(0));
   const double nu_number = c.fluid.mu / c.fluid.rho * c.dt / (c.grid.h * c.grid.h);
   if (!c.fluid.crank_nicolson && nu_number > kMaxViscousNumber)
-    t.fail("dt_s", "explicit viscosity needs nu dt / h^2 <= 1/12, here " + std::to_string(nu_number),
-           "dt_s <= " + std::to_string(kMaxViscousNumber * c.grid.h * c.grid.h * c.fluid.rho / c.fluid.mu));
+    t.fail("dt_s",
+           "explicit viscosity needs nu dt / h^2 <= 1/12, here " + std::to_string(nu_number),
+           "dt_s <= " +
+               std::to_string(kMaxViscousNumber * c.grid.h * c.grid.h * c.fluid.rho / c.fluid.mu));
   t.done();
 
   // Damping.
@@ -230,15 +242,19 @@ RunConfig read_run_config(ParamMap& root) {
 
   // Pressure solver.
   if (auto p = root.optional_map("pressure_solver")) {
-    const std::string method = p->choice("mixed_face_method", "auto", {"auto", "capacitance", "pcg"});
+    const std::string method =
+        p->choice("mixed_face_method", "auto", {"auto", "capacitance", "pcg"});
     c.pressure.method = method == "capacitance" ? MixedFaceMethod::kCapacitance
                         : method == "pcg"       ? MixedFaceMethod::kPcg
                                                 : MixedFaceMethod::kAuto;
-    c.pressure.max_capacitance_cells = int(p->integer("max_capacitance_cells", 8000, Range::at_least(1)));
-    c.pressure.mixed_as_wall = p->choice("mixed_preconditioner", "wall", {"wall", "traction"}) == "wall";
+    c.pressure.max_capacitance_cells =
+        int(p->integer("max_capacitance_cells", 8000, Range::at_least(1)));
+    c.pressure.mixed_as_wall =
+        p->choice("mixed_preconditioner", "wall", {"wall", "traction"}) == "wall";
     c.pressure.rel_tolerance = p->number("tolerance", 1e-14, Range::positive());
     c.pressure.max_iterations = int(p->integer("max_iterations", 200, Range::at_least(1)));
-    c.pressure.planner_measure = p->choice("fftw_planner", "estimate", {"estimate", "measure"}) == "measure";
+    c.pressure.planner_measure =
+        p->choice("fftw_planner", "estimate", {"estimate", "measure"}) == "measure";
     p->done();
   }
   c.has_structures = root.has("structures");

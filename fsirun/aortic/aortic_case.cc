@@ -1,13 +1,13 @@
 #include "fsirun/aortic/aortic_case.h"
 
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
 #include "common/errors.h"
 #include "common/manifest.h"
 #include "common/params.h"
 #include "common/units.h"
-
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
 
 namespace hv::fsi::aortic {
 
@@ -43,7 +43,11 @@ LvWaveform tabulated(const LvWaveformParams& p, double dt) {
 }  // namespace
 
 AorticCase::AorticCase(const AorticCaseConfig& cfg, const MacGrid& g, double dt, double rho)
-    : cfg_(cfg), g_(g), dt_(dt), rho_(rho), lv_(tabulated(cfg.circulation.lv, dt)),
+    : cfg_(cfg),
+      g_(g),
+      dt_(dt),
+      rho_(rho),
+      lv_(tabulated(cfg.circulation.lv, dt)),
       vessel_(load_vessel(cfg.vessel, g)),
       windkessel_(cfg.circulation.windkessel, mmhg_to_cgs(lv_.table_at_index(0)),
                   mmhg_to_cgs(lv_.table_at_index(
@@ -56,7 +60,8 @@ AorticCase::AorticCase(const AorticCaseConfig& cfg, const MacGrid& g, double dt,
     vessel_frame.centre = vessel_.manifest.annulus_frame.origin;
     vessel_frame.normal = vessel_.manifest.annulus_frame.normal;
     vessel_frame.reference = vessel_.manifest.annulus_reference;
-    mount_ = mount_valve(vm.frame, cfg.valve->frame ? *cfg.valve->frame : vessel_frame, cfg.valve->rotation_deg);
+    mount_ = mount_valve(vm.frame, cfg.valve->frame ? *cfg.valve->frame : vessel_frame,
+                         cfg.valve->rotation_deg);
   }
   build_backflow_dofs();
   begin_step(0.0);
@@ -84,8 +89,8 @@ void AorticCase::build_backflow_dofs() {
           // Inside the opening's polygon is inside the vessel's cross-section: never outside-damped
           // (the lattice mask calls the DOFs on an upper box face outside, and 1000 kappa0 there
           // would turn the opening into a porous plug: measured 32 mmHg lost at 161 ml/s).
-          backflow_.push_back({g_.face_index(d, idx[0], idx[1], idx[2]), 0.5 * (1.0 + std::cos(kPi * dist / L)),
-                               is_inlet});
+          backflow_.push_back({g_.face_index(d, idx[0], idx[1], idx[2]),
+                               0.5 * (1.0 + std::cos(kPi * dist / L)), is_inlet});
         }
     }
   }
@@ -155,7 +160,9 @@ DampingField AorticCase::damping() const {
               if (dist >= L) continue;
               // inside an opening on its face: not damped here (backflow part is dynamic)
               const int f = face_id(axis, side);
-              const RingOpening* o = f == inlet_face() ? &vessel_.inlet : f == outlet_face() ? &vessel_.outlet : nullptr;
+              const RingOpening* o = f == inlet_face()    ? &vessel_.inlet
+                                     : f == outlet_face() ? &vessel_.outlet
+                                                          : nullptr;
               if (o) {
                 const auto ta = tangential_axes(axis);
                 if (o->contains(x[ta[0]], x[ta[1]])) {
@@ -169,7 +176,8 @@ DampingField AorticCase::damping() const {
           // (3) outside the vessel, where (1) left nothing (the reference), at least the outside
           // factor where that is stronger than the reference's kappa0 (a damping wall)
           const double fo = cfg_.vessel.outside_kappa_factor;
-          if (!in_opening && cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() && vessel_.mask.outside_at(x)) {
+          if (!in_opening && cfg_.vessel.damp_outside && !vessel_.mask.outside.empty() &&
+              vessel_.mask.outside_at(x)) {
             if (w == 0.0)
               w = fo;
             else if (fo > 1.0)
@@ -230,7 +238,8 @@ void plane(YAML::Emitter& e, const char* key, const PlaneSpec& p) {
 }
 }  // namespace
 
-std::string AorticCase::run_info_yaml(long output_interval_steps, double cycles, const std::string& valve_name) const {
+std::string AorticCase::run_info_yaml(long output_interval_steps, double cycles,
+                                      const std::string& valve_name) const {
   YAML::Emitter e;
   e.SetDoublePrecision(15);
   e << YAML::BeginMap;
@@ -254,9 +263,10 @@ std::string AorticCase::run_info_yaml(long output_interval_steps, double cycles,
   e << YAML::Key << "manifest" << YAML::Value << cfg_.vessel.manifest;
   e << YAML::EndMap;
   e << YAML::Key << "grid" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "n" << YAML::Value << YAML::Flow << YAML::BeginSeq << g_.n[0] << g_.n[1] << g_.n[2] << YAML::EndSeq;
-  e << YAML::Key << "lo" << YAML::Value << YAML::Flow << YAML::BeginSeq << g_.lo[0] << g_.lo[1] << g_.lo[2]
-    << YAML::EndSeq;
+  e << YAML::Key << "n" << YAML::Value << YAML::Flow << YAML::BeginSeq << g_.n[0] << g_.n[1]
+    << g_.n[2] << YAML::EndSeq;
+  e << YAML::Key << "lo" << YAML::Value << YAML::Flow << YAML::BeginSeq << g_.lo[0] << g_.lo[1]
+    << g_.lo[2] << YAML::EndSeq;
   e << YAML::Key << "h" << YAML::Value << g_.h;
   e << YAML::EndMap;
   e << YAML::Key << "dt_s" << YAML::Value << dt_;

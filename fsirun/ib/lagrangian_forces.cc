@@ -1,9 +1,9 @@
 #include "fsirun/ib/lagrangian_forces.h"
 
-#include "common/structure_io.h"
-
 #include <cmath>
 #include <stdexcept>
+
+#include "common/structure_io.h"
 
 namespace hv::fsi::ib {
 
@@ -15,7 +15,7 @@ inline double law(double kappa, double rest, double b, double R) {
   if constexpr (kFn == 0) {
     return kappa * (R - rest);  // T = kappa (R - L0)
   } else if constexpr (kFn == 2 || kFn == 3) {
-    const double E = R / rest - 1.0;  // strain
+    const double E = R / rest - 1.0;                   // strain
     return E > 0.0 ? kappa * std::expm1(b * E) : 0.0;  // T = kappa (e^{bE} - 1)
   } else {
     const double E = R / rest - 1.0;
@@ -44,17 +44,22 @@ void spring_terms(const SpringGroup& g, const std::vector<Vec3>& X, Vec3* out) {
 
 double LagrangianForces::tension(int fn, double kappa, double rest, double b, double R) {
   switch (fn) {
-    case 0: return law<0>(kappa, rest, b, R);
-    case 2: return law<2>(kappa, rest, b, R);
-    case 3: return law<3>(kappa, rest, b, R);
-    case 4: return law<4>(kappa, rest, b, R);
+    case 0:
+      return law<0>(kappa, rest, b, R);
+    case 2:
+      return law<2>(kappa, rest, b, R);
+    case 3:
+      return law<3>(kappa, rest, b, R);
+    case 4:
+      return law<4>(kappa, rest, b, R);
   }
   throw std::invalid_argument("unsupported spring function " + std::to_string(fn));
 }
 
 double LagrangianForces::spring_energy(int fn, double kappa, double rest, double b, double R) {
   switch (fn) {
-    case 0: return 0.5 * kappa * (R - rest) * (R - rest);
+    case 0:
+      return 0.5 * kappa * (R - rest) * (R - rest);
     case 2:
     case 3: {
       const double E = R / rest - 1.0;
@@ -81,8 +86,9 @@ void LagrangianForces::add_springs(const std::vector<hv::Spring>& springs, uint3
                                    double b_circ, double b_rad, const std::string& label) {
   for (size_t q = 0; q < springs.size(); ++q) {
     const hv::Spring& s = springs[q];
-    const std::string where = (s.line > 0 ? label + ":" + std::to_string(s.line) : label) + ": spring " +
-                              std::to_string(q) + " (" + std::to_string(s.i) + ", " + std::to_string(s.j) + ")";
+    const std::string where = (s.line > 0 ? label + ":" + std::to_string(s.line) : label) +
+                              ": spring " + std::to_string(q) + " (" + std::to_string(s.i) + ", " +
+                              std::to_string(s.j) + ")";
     if (s.fn != 0 && s.fn != 2 && s.fn != 3 && s.fn != 4)
       throw std::invalid_argument(where + ": force function " + std::to_string(s.fn) +
                                   " is not supported (0 linear, 2/3 exponential, 4 compressive)");
@@ -145,10 +151,18 @@ void LagrangianForces::compute(const std::vector<Vec3>& X, const std::vector<Vec
   for (const auto& g : groups_) {
     Vec3* out = spring_buffer_.data() + base;
     switch (g.fn) {
-      case 0: spring_terms<0>(g, X, out); break;
-      case 2: spring_terms<2>(g, X, out); break;
-      case 3: spring_terms<3>(g, X, out); break;
-      default: spring_terms<4>(g, X, out); break;
+      case 0:
+        spring_terms<0>(g, X, out);
+        break;
+      case 2:
+        spring_terms<2>(g, X, out);
+        break;
+      case 3:
+        spring_terms<3>(g, X, out);
+        break;
+      default:
+        spring_terms<4>(g, X, out);
+        break;
     }
     for (size_t q = 0; q < g.size(); ++q) {
       F[g.master[q]] += out[q];  // F_m += T D/R
@@ -183,7 +197,8 @@ double LagrangianForces::energy(const std::vector<Vec3>& X) const {
       e += spring_energy(g.fn, g.kappa[q], g.rest[q], g.b, (X[g.slave[q]] - X[g.master[q]]).norm());
   for (size_t q = 0; q < beams_.size(); ++q)
     e += 0.5 * beams_.bend[q] *
-         (X[beams_.next[q]] + X[beams_.prev[q]] - 2.0 * X[beams_.master[q]] - beams_.curvature[q]).squaredNorm();
+         (X[beams_.next[q]] + X[beams_.prev[q]] - 2.0 * X[beams_.master[q]] - beams_.curvature[q])
+             .squaredNorm();
   for (size_t q = 0; q < targets_.size(); ++q)
     e += 0.5 * targets_.kappa[q] * (targets_.anchor[q] - X[targets_.idx[q]]).squaredNorm();
   return e;

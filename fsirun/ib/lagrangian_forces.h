@@ -10,7 +10,8 @@
 //
 // and the stored energy whose negative gradient these are:
 //   fn 0: kappa/2 (R - L0)^2;  fn 2/3: kappa [L0/b (exp(b(R/L0 - 1)) - 1) - (R - L0)] for R > L0;
-//   fn 4: kappa L0/2 (R/L0 - 1)^2 for R < L0;  target: kappa/2 |X_target - X|^2;  beam: K/2 |X_q + X_p - 2X_m - c|^2.
+//   fn 4: kappa L0/2 (R/L0 - 1)^2 for R < L0;  target: kappa/2 |X_target - X|^2;  beam: K/2 |X_q +
+//   X_p - 2X_m - c|^2.
 //
 // Storage: flat arrays (structure of arrays), springs grouped by law so the hot loop has no
 // per-spring branch on the law or virtual call. Vertex indices are global marker indices.
@@ -19,7 +20,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,8 +36,8 @@ using Vec3 = Eigen::Vector3d;
 
 // Springs of one force function (and one exponential rate).
 struct SpringGroup {
-  int fn = 0;     // 0, 2, 3 or 4
-  double b = 0;   // exponential rate (fn 2, 3)
+  int fn = 0;    // 0, 2, 3 or 4
+  double b = 0;  // exponential rate (fn 2, 3)
   std::vector<uint32_t> master, slave;
   std::vector<double> kappa, rest;
   size_t size() const { return master.size(); }

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Hostile but fair inputs (issue 26): every bad input ends in ONE line on stderr that names
+"""Hostile but fair inputs: every bad input ends in ONE line on stderr that names
 the file (and line and key, where the input is YAML), a listed exit code, and nothing written.
 
 Each case mutates a good input (a regex substitution on the text of a shipped parameter file,

@@ -1,14 +1,14 @@
 // Bad-input and non-convergence paths of the valvegen executable: one-line message naming the
 // file (and line:col, key) or the flag, exit code 2 (bad input) or 3 (no convergence), and
 // nothing written.
-#include "tests/valvegen/run_exe.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+
+#include "tests/valvegen/run_exe.h"
 
 namespace fs = std::filesystem;
 using namespace hv::valvegen::testing;
@@ -35,7 +35,8 @@ struct Bad {
 TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
   const std::string dir = scratch_dir("cli_bad");
   const std::vector<Bad> bads = {
-      {"unknown key", "  c_rad_dec: 1.3\n", "  c_rad_dec: 1.3\n  c_rad_decc: 1.0\n", "tension.c_rad_decc"},
+      {"unknown key", "  c_rad_dec: 1.3\n", "  c_rad_dec: 1.3\n  c_rad_decc: 1.0\n",
+       "tension.c_rad_decc"},
       {"negative coefficient", "c_circ_dec: 2.9", "c_circ_dec: -2.9", "tension.c_circ_dec"},
       {"not a number", "pressure_mmHg: 60 ", "pressure_mmHg: sixty ", "pressure_mmHg"},
       {"N not a multiple of 12", "N: 384 ", "N: 100 ", "N"},
@@ -43,15 +44,18 @@ TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
       {"missing required key", "  c_rad_dec: 1.3\n", "", "c_rad_dec"},
       {"malformed YAML", "tension:\n", "tension: [\n", "malformed"},
       {"bad output name", "solver:\n", "output:\n  name: ../escape\nsolver:\n", "output.name"},
-      {"zero rotation axis", "solver:\n", "placement:\n  rotation_axis: [0, 0, 0]\n  rotation_deg: 10\nsolver:\n",
+      {"zero rotation axis", "solver:\n",
+       "placement:\n  rotation_axis: [0, 0, 0]\n  rotation_deg: 10\nsolver:\n",
        "placement.rotation_axis"},
-      {"unknown solver key", "  tol_dyn: 1.0e-3\n", "  tol_dyn: 1.0e-3\n  tolerance: 1\n", "solver.tolerance"},
-      // Physical ranges of the skeleton (issue 26: a commissure 50 radii high hung the continuation).
+      {"unknown solver key", "  tol_dyn: 1.0e-3\n", "  tol_dyn: 1.0e-3\n  tolerance: 1\n",
+       "solver.tolerance"},
+      // Physical ranges of the skeleton: a geometry that cannot be a valve is refused before any
+      // solve.
       {"commissure 50 radii high", "commissure_height_over_r: 0.9", "commissure_height_over_r: 50",
        "geometry.commissure_height_over_r"},
       {"annulus radius 40 cm", "radius_cm: 1.25", "radius_cm: 40", "geometry.radius_cm"},
-      {"commissure tips above one diameter", "commissure_height_over_r: 0.9", "commissure_height_over_r: 1.8",
-       "geometry.commissure_tip_over_r"},
+      {"commissure tips above one diameter", "commissure_height_over_r: 0.9",
+       "commissure_height_over_r: 1.8", "geometry.commissure_tip_over_r"},
   };
   int i = 0;
   for (const Bad& b : bads) {
@@ -70,22 +74,24 @@ TEST(ValvegenCli, BadYamlExitsTwoNamingFileLineAndKeyAndWritesNothing) {
     }
   }
   // Nothing else appeared next to the outputs (no temporary directories left).
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
   fs::remove_all(dir);
 }
 
 TEST(ValvegenCli, BadFlagsExitTwo) {
   const std::string dir = scratch_dir("cli_flags");
   const std::string good = source_root() + "/params/valves/bicuspid_1.57d.yaml";
-  struct F { std::string args, expect; };
+  struct F {
+    std::string args, expect;
+  };
   const std::vector<F> flags = {
       {good + " -o " + dir + "/o1 --N 100", "--N"},
       {good + " -o " + dir + "/o2 --N 96 --export stl,gif", "--export"},
       {good + " --N 96", "-o"},
       {dir + "/missing.yaml -o " + dir + "/o3", "missing.yaml"},
       {good + " -o " + dir + "/o4 --bogus", "bogus"},
-      // --N obeys the key's range and rule (issue 26: 0 and -12 were ignored, 1000000008 died
-      // with std::bad_alloc).
+      // --N obeys the key's range and rule, like the N key.
       {good + " -o " + dir + "/o5 --N 0", "--N 0: out of range"},
       {good + " -o " + dir + "/o6 --N -12", "--N -12: out of range"},
       {good + " -o " + dir + "/o7 --N 13", "--N 13: not a multiple of 12"},
@@ -130,8 +136,8 @@ TEST(ValvegenCli, NonConvergenceExitsThreeWithResidualAndPressureAndWritesNothin
 
 TEST(ValvegenCli, PrintConfigEchoesResolvedValuesAndVersion) {
   const std::string dir = scratch_dir("cli_print");
-  const ExeResult r = run_valvegen(source_root() + "/params/valves/bicuspid_1.8d.yaml --print-config --N 96",
-                                   dir + "/log.txt");
+  const ExeResult r = run_valvegen(
+      source_root() + "/params/valves/bicuspid_1.8d.yaml --print-config --N 96", dir + "/log.txt");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("c_circ_dec: 2.98"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("heartvalve"), std::string::npos) << r.out;

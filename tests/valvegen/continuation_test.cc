@@ -1,13 +1,13 @@
 // Pressure continuation (valvegen-spec.md §2.5, newton_solver.h) with a scripted fixed-pressure
-// solver: it reaches the goal through increment reductions, and it ends as soon as it stalls
-// (issue 26: `commissure_height_over_r: 50` repeated "converged after 0 its" at one pressure
-// without end) instead of stepping by increments that move nothing.
-#include "valvegen/newton_solver.h"
-
+// solver: it reaches the goal through increment reductions, and it ends as soon as it stalls (a
+// converged step that moves no node, or an increment that no longer changes p) instead of
+// stepping without end by increments that move nothing.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+
+#include "valvegen/newton_solver.h"
 
 using namespace hv::valvegen;
 
@@ -88,10 +88,9 @@ TEST(ValvegenContinuation, StallEndsWithTheLastConvergedState) {
   ContinuationSettings c;
   c.p_goal = -79993.42;
   NewtonSettings ns;
-  const ContinuationReport rep =
-      solve_with_continuation(sys, X, c, ns, "scripted", [&](const NonlinearSystem& q, std::vector<Vec3>& Y) {
-        return s(q, Y);
-      });
+  const ContinuationReport rep = solve_with_continuation(
+      sys, X, c, ns, "scripted",
+      [&](const NonlinearSystem& q, std::vector<Vec3>& Y) { return s(q, Y); });
   EXPECT_FALSE(rep.converged);
   EXPECT_NE(rep.why.find("stalled"), std::string::npos) << rep.why;
   // The last state is the last converged one, short of the wall.
