@@ -3,19 +3,19 @@
 // Generates one valve directory (architecture.md "Valve directory"). Everything is validated
 // before any work; the directory is assembled under DIR.tmp-<pid> and renamed to DIR at the end,
 // so a failed run (bad input: exit 2, no convergence: exit 3) leaves nothing behind.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
 #include "common/cli.h"
 #include "common/errors.h"
 #include "valvegen/ipopt_target_solve.h"
 #include "valvegen/pipeline.h"
 #include "valvegen/valve_case.h"
-
-#include <CLI/CLI.hpp>
-#include <spdlog/spdlog.h>
-
-#include <cstdio>
-#include <filesystem>
-#include <optional>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
     bool print_config = false, overwrite = false;
     app.add_option("case", case_file, "valve case YAML (params/valves/*.yaml)")->required();
     app.add_option("-o,--output", out_dir, "output valve directory");
-    auto* n_opt = app.add_option("--N", N, "mesh size N (multiple of 12 in [12, 4096]), overrides the file");
+    auto* n_opt =
+        app.add_option("--N", N, "mesh size N (multiple of 12 in [12, 4096]), overrides the file");
     app.add_flag("--print-config", print_config, "print the resolved configuration and exit");
     app.add_option("--export", exports, "inspection meshes through assimp: any of stl,ply,obj");
     app.add_flag("--overwrite", overwrite, "replace DIR if it exists");
@@ -49,7 +50,8 @@ int main(int argc, char** argv) {
     }
     if (out_dir.empty()) throw hv::InputError("command line: -o DIR is required");
     if (fs::exists(out_dir) && !overwrite)
-      throw hv::InputError("command line: -o " + out_dir + ": exists (use --overwrite to replace it)");
+      throw hv::InputError("command line: -o " + out_dir +
+                           ": exists (use --overwrite to replace it)");
     if (fs::exists(out_dir) && !fs::is_directory(out_dir))
       throw hv::InputError("command line: -o " + out_dir + ": exists and is not a directory");
 
@@ -58,8 +60,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (vc.targets) {  // design to targets (issue 8): the coefficients found replace the case's;
       const auto tr = hv::valvegen::design_to_targets(vc, *vc.targets);  // out of reach: the
-      vc.design = tr.coefficients;                                        // closest valve is
-      hv::valvegen::run_pipeline(vc, out_dir, formats, overwrite);        // written, then exit 3
+      vc.design = tr.coefficients;                                       // closest valve is
+      hv::valvegen::run_pipeline(vc, out_dir, formats, overwrite);       // written, then exit 3
       hv::valvegen::record_targets_in_manifest(out_dir, *vc.targets, tr);
       hv::valvegen::require_reached(tr);
       return 0;

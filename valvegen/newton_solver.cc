@@ -42,7 +42,8 @@ bool have_umfpack() {
 
 namespace {
 template <class LU>
-NewtonReport newton_impl(const NonlinearSystem& sys, std::vector<Vec3>& X, const NewtonSettings& st) {
+NewtonReport newton_impl(const NonlinearSystem& sys, std::vector<Vec3>& X,
+                         const NewtonSettings& st) {
   const double t0 = now_s();
   NewtonReport rep;
   const ValveMesh& m = sys.mesh();
@@ -66,7 +67,8 @@ NewtonReport newton_impl(const NonlinearSystem& sys, std::vector<Vec3>& X, const
     if (extra < 0 && err < st.tol) extra = 0;
     if (extra >= st.extra_iterations) return finish(true, "");
     if (extra < 0 && rep.iterations >= st.max_iterations)
-      return finish(false, "no convergence in " + std::to_string(st.max_iterations) + " iterations");
+      return finish(false,
+                    "no convergence in " + std::to_string(st.max_iterations) + " iterations");
     sys.jacobian(X, J);
     if (!pattern_done) {
       lu.analyzePattern(J);
@@ -91,7 +93,8 @@ NewtonReport newton_impl(const NonlinearSystem& sys, std::vector<Vec3>& X, const
     if (!(err_try < err)) {
       // After convergence a non-decreasing step is rejected; the previous iterate is the answer.
       if (extra >= 0) return finish(true, "");
-      return finish(false, "line search failed after " + std::to_string(st.max_halvings) + " halvings");
+      return finish(false,
+                    "line search failed after " + std::to_string(st.max_halvings) + " halvings");
     }
     X.swap(Xtry);
     F.swap(Ftry);
@@ -103,7 +106,8 @@ NewtonReport newton_impl(const NonlinearSystem& sys, std::vector<Vec3>& X, const
 
 }  // namespace
 
-NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X, const NewtonSettings& st) {
+NewtonReport newton_solve(const NonlinearSystem& sys, std::vector<Vec3>& X,
+                          const NewtonSettings& st) {
 #ifdef HV_HAVE_UMFPACK
   if (st.linear_solver == "umfpack") return newton_impl<Eigen::UmfPackLU<SparseMatrix>>(sys, X, st);
 #endif
@@ -123,9 +127,10 @@ ContinuationReport solve_with_continuation(NonlinearSystem& sys, std::vector<Vec
     ++rep.solves;
     rep.iterations += r.iterations;
     rep.last_residual = r.residual;
-    spdlog::info("{}: p = {:.6g} dyn/cm^2 ({:.4g} mmHg): {} after {} its, |F| = {:.3e} dyn, {:.2f} s{}",
-                 label, p, p / 1333.22368, r.converged ? "converged" : "FAILED", r.iterations,
-                 r.residual, r.seconds, r.converged ? "" : " (" + r.why + ")");
+    spdlog::info(
+        "{}: p = {:.6g} dyn/cm^2 ({:.4g} mmHg): {} after {} its, |F| = {:.3e} dyn, {:.2f} s{}",
+        label, p, p / 1333.22368, r.converged ? "converged" : "FAILED", r.iterations, r.residual,
+        r.seconds, r.converged ? "" : " (" + r.why + ")");
     return r.converged;
   };
   auto done = [&](bool ok, const std::string& why) {
@@ -155,9 +160,10 @@ ContinuationReport solve_with_continuation(NonlinearSystem& sys, std::vector<Vec
     if ((inc > 0 && p_try > c.p_goal) || (inc < 0 && p_try < c.p_goal)) p_try = c.p_goal;
     std::vector<Vec3> Xs = X;
     if (p_try == p)
-      return done(false, fmt::format("pressure continuation stalled at p = {:.6g} dyn/cm^2: the increment "
-                                     "{:.3g} dyn/cm^2 no longer changes p",
-                                     p, inc));
+      return done(false,
+                  fmt::format("pressure continuation stalled at p = {:.6g} dyn/cm^2: the increment "
+                              "{:.3g} dyn/cm^2 no longer changes p",
+                              p, inc));
     if (attempt(p_try, Xs)) {
       // A step that converges without moving any node made no progress: the increment is below
       // what the tolerance resolves, and the same increment would be repeated without end.

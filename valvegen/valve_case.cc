@@ -1,11 +1,11 @@
 #include "valvegen/valve_case.h"
 
+#include <filesystem>
+
 #include "common/errors.h"
 #include "common/geometry.h"
 #include "common/params.h"
 #include "common/units.h"
-
-#include <filesystem>
 
 namespace hv::valvegen {
 
@@ -15,7 +15,8 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
   ParamMap root = ParamMap::load_file(path);
   c.case_name = root.string("name", std::filesystem::path(path).stem().string());
   c.N = int(root.integer("N", 384, Range::closed(kMinN, kMaxN)));
-  if (c.N % 12 != 0) root.fail("N", "must be a multiple of 12", "a multiple of 12, e.g. 96, 192, 384");
+  if (c.N % 12 != 0)
+    root.fail("N", "must be a multiple of 12", "a multiple of 12, e.g. 96, 192, 384");
   if (N_override) {
     // The flag obeys the key's range and rule.
     const long long n = *N_override;
@@ -24,7 +25,8 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
     if (n < kMinN || n > kMaxN)
       throw InputError("command line: --N " + std::to_string(n) + ": out of range " + expect);
     if (n % 12 != 0)
-      throw InputError("command line: --N " + std::to_string(n) + ": not a multiple of 12 " + expect);
+      throw InputError("command line: --N " + std::to_string(n) + ": not a multiple of 12 " +
+                       expect);
     c.N = int(n);
   }
   c.n_leaflets = int(root.integer("n_leaflets", 2, Range::closed(2, 2)));
@@ -33,10 +35,13 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
   // Physical ranges: an adult aortic annulus is 18-30 mm across (radius 0.5-2.5 cm allows
   // children and large animals); the commissures stand at most about one diameter above the nadirs.
   c.skeleton.r = g.number("radius_cm", 1.25, Range::closed(0.5, 2.5));
-  c.skeleton.h1 = c.skeleton.r * g.number("commissure_height_over_r", 0.9, Range{0.0, 2.0, true, false});
-  c.skeleton.hc = c.skeleton.r * g.number("commissure_tip_over_r", 0.5, Range{0.0, 1.0, true, false});
+  c.skeleton.h1 =
+      c.skeleton.r * g.number("commissure_height_over_r", 0.9, Range{0.0, 2.0, true, false});
+  c.skeleton.hc =
+      c.skeleton.r * g.number("commissure_tip_over_r", 0.5, Range{0.0, 1.0, true, false});
   if (c.skeleton.h_total() > 2.0 * c.skeleton.r)
-    g.fail("commissure_tip_over_r", "puts the commissure tips higher than one diameter above the nadirs",
+    g.fail("commissure_tip_over_r",
+           "puts the commissure tips higher than one diameter above the nadirs",
            "commissure_height_over_r + commissure_tip_over_r <= 2");
   g.done();
 
@@ -49,7 +54,8 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
   c.design.dec_base = t.number("dec_tension_coeff_base", 20.0, Range::positive());
   c.design.c_circ_dec = t.number("c_circ_dec", Range::positive());
   c.design.c_rad_dec = t.number("c_rad_dec", Range::positive());
-  c.design.c_circ_dec_annulus = t.number("c_circ_dec_annulus", c.design.c_circ_dec, Range::positive());
+  c.design.c_circ_dec_annulus =
+      t.number("c_circ_dec_annulus", c.design.c_circ_dec, Range::positive());
   t.done();
 
   ParamMap r = root.map("reference");
@@ -106,7 +112,8 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
     c.placement.t = Eigen::Vector3d(tr[0], tr[1], tr[2]);
     c.placement.identity = deg == 0.0 && c.placement.t.isZero(0.0);
   }
-  if (auto tg = root.optional_map("targets")) c.targets = read_design_targets(*tg, 2.0 * c.skeleton.r);
+  if (auto tg = root.optional_map("targets"))
+    c.targets = read_design_targets(*tg, 2.0 * c.skeleton.r);
   root.done();
   c.resolved_yaml = root.resolved_yaml();
   return c;

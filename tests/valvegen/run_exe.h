@@ -18,7 +18,8 @@ struct ExeResult {
 
 // Killed after 300 s (exit code 124): a hang is a failure, not a stuck test.
 inline ExeResult run_valvegen(const std::string& args, const std::string& log) {
-  const std::string cmd = "timeout 300 " + std::string(VALVEGEN_EXE) + " " + args + " > " + log + " 2>&1";
+  const std::string cmd =
+      "timeout 300 " + std::string(VALVEGEN_EXE) + " " + args + " > " + log + " 2>&1";
   const int st = std::system(cmd.c_str());
   ExeResult r;
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -30,7 +31,8 @@ inline ExeResult run_valvegen(const std::string& args, const std::string& log) {
 }
 
 inline std::string scratch_dir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("valvegen_test_" + name + "_" + std::to_string(::getpid()));
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("valvegen_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();

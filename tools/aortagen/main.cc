@@ -9,17 +9,15 @@
 // files, annulus frame, LVOT/STJ planes for the metrics, the box faces of the openings).
 // CONFIG.yaml holds one mapping `aorta:` (tools/aortagen/aorta_geometry.h, params/vessels/).
 // Bad YAML or flags: one line naming file:line:col and key, exit 2, nothing written.
-#include "tools/aortagen/aorta_geometry.h"
-#include "tools/aortagen/vessel_manifest_writer.h"
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
 
 #include "common/cli.h"
 #include "common/errors.h"
 #include "common/params.h"
-
-#include <CLI/CLI.hpp>
-
-#include <cstdio>
-#include <iostream>
+#include "tools/aortagen/aorta_geometry.h"
+#include "tools/aortagen/vessel_manifest_writer.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"aortagen: idealized aortic root + ascending aorta (STL, rings, vessel.yaml)"};
@@ -61,22 +59,23 @@ int main(int argc, char** argv) {
     }
     if (straight) p.bend_angle_deg = 0;
     if (spacing != 0) {
-      if (!(spacing >= 1e-3 && spacing <= 1)) throw hv::InputError("--spacing-cm: must be in [0.001, 1]");
+      if (!(spacing >= 1e-3 && spacing <= 1))
+        throw hv::InputError("--spacing-cm: must be in [0.001, 1]");
       p.spacing_cm = spacing;
     }
     p.validate(config.empty() ? "aortagen" : config);
     std::string resolved = root.resolved_yaml();
     resolved += "# flags: sinus_lobes " + std::to_string(p.sinus_lobes) + ", bend_angle_deg " +
-                std::to_string(p.bend_angle_deg) + ", spacing_cm " + std::to_string(p.spacing_cm) + "\n";
+                std::to_string(p.bend_angle_deg) + ", spacing_cm " + std::to_string(p.spacing_cm) +
+                "\n";
     std::cerr << "aortagen " << hv::version_string() << "\n" << resolved;
     if (print_config) return 0;
     const auto a = hv::aortagen::build_aorta(p);
     const std::string sha = config.empty() ? "" : hv::sha256_file(config);
     hv::aortagen::write_outputs(out_dir, a, p, {}, config, sha, resolved);
-    std::fprintf(stderr,
-                 "aortagen: %zu vertices, %zu triangles, %d ring points, centreline %.3f cm -> %s\n",
-                 a.wall.vertices.size(), a.wall.triangles.size(), a.n_theta, a.length_cm,
-                 out_dir.c_str());
+    std::fprintf(
+        stderr, "aortagen: %zu vertices, %zu triangles, %d ring points, centreline %.3f cm -> %s\n",
+        a.wall.vertices.size(), a.wall.triangles.size(), a.n_theta, a.length_cm, out_dir.c_str());
     return 0;
   });
 }

@@ -13,6 +13,12 @@
 // All windows and frame times come from the config (defaults: the reference's).
 // Exit codes: 0 ok, 2 bad input (bad YAML key, missing file or frame, run too short for a
 // window; one line naming the file, nothing written), 1 other failure.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
 #include "common/cli.h"
 #include "common/errors.h"
 #include "common/logging.h"
@@ -20,20 +26,16 @@
 #include "tools/valvemetrics/metrics_yaml.h"
 #include "tools/valvemetrics/run_metrics.h"
 
-#include <CLI/CLI.hpp>
-#include <spdlog/spdlog.h>
-
-#include <filesystem>
-#include <iostream>
-
 int main(int argc, char** argv) {
   return hv::run_guarded("valvemetrics", [&]() -> int {
-    CLI::App app{"valvemetrics: orifice area, gradients, stroke volume and leaflet morphology of a run"};
+    CLI::App app{
+        "valvemetrics: orifice area, gradients, stroke volume and leaflet morphology of a run"};
     app.footer(hv::kExitCodesHelp);
     std::string run_dir, config_path, out_path;
     bool print_config = false;
     app.add_option("RUN_DIR", run_dir, "fsirun run directory")->required();
-    app.add_option("--config", config_path, "metrics config YAML (default: built-in reference values)");
+    app.add_option("--config", config_path,
+                   "metrics config YAML (default: built-in reference values)");
     app.add_option("-o,--output", out_path, "output file (default RUN_DIR/metrics.yaml)");
     app.add_flag("--print-config", print_config, "print the resolved config and exit");
     app.set_version_flag("--version", std::string(hv::version_string()));
@@ -45,8 +47,9 @@ int main(int argc, char** argv) {
       throw hv::InputError(std::string("command line: ") + e.what());
     }
     hv::setup_logging();
-    hv::metrics::MetricsConfig cfg =
-        config_path.empty() ? hv::metrics::default_metrics_config() : hv::metrics::load_metrics_config(config_path);
+    hv::metrics::MetricsConfig cfg = config_path.empty()
+                                         ? hv::metrics::default_metrics_config()
+                                         : hv::metrics::load_metrics_config(config_path);
     if (print_config) {
       std::cout << cfg.resolved_yaml << "\n";
       return 0;
