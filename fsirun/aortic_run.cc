@@ -36,6 +36,7 @@
 #include "fsirun/ib/damped_contact.h"
 #include "fsirun/ib/ib_method.h"
 #include "fsirun/ib/ring_meter.h"
+#include "fsirun/ib/structure_polydata.h"
 #define HV_AORTIC_HAVE_IB 1
 #endif
 
@@ -470,14 +471,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     const auto t0 = Clock::now();
     for (size_t si = 0; si < ib->structures().size(); ++si) {
       const auto& r = ib->structures()[si];
-      vtk::PolyData pd;
-      pd.points.assign(ib->positions().begin() + long(r.begin),
-                       ib->positions().begin() + long(r.end));
-      pd.lines = lines[si];
-      std::vector<double> U;
-      for (size_t k = r.begin; k < r.end; ++k)
-        for (int e = 0; e < 3; ++e) U.push_back(ib->velocities()[k][e]);
-      pd.point_data.push_back({"U_cm_per_s", 3, std::move(U), true});
+      const vtk::PolyData pd = ib::structure_polydata(*ib, si, lines[si]);
       const std::string name = "lagrangian/" + r.name + "_" + step_name(ns.state().step) + ".vtp";
       vtk::write_vtp(opt.out_dir + "/" + name, pd);
       lagr.add(ns.time(), name);

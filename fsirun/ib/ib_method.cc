@@ -56,6 +56,7 @@ void IBMethod::add_structure(const hv::Structure& s, const StructureOptions& opt
     forces_.add_springs(s.springs, offset, opt.b_circ, opt.b_rad,
                         opt.dir.empty() ? opt.name : join_path(opt.dir, opt.name + ".spring"));
     r.n_springs = s.springs.size();
+    for (const auto& sp : s.springs) r.spring_lines.push_back({long(sp.i), long(sp.j)});
   }
   if (opt.enable_targets) {
     forces_.add_targets(s.targets, offset, X_);

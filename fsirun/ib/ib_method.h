@@ -32,6 +32,7 @@
 // The hot path (step) allocates nothing after the first step.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,8 @@ struct StructureRange {
   size_t begin = 0, end = 0;
   Kernel kernel = Kernel::kIB5;
   size_t n_springs = 0, n_targets = 0, n_beams = 0;
+  // The springs as vertex-index pairs within the structure (for the output's lines).
+  std::vector<std::array<long, 2>> spring_lines;
   size_t size() const { return end - begin; }
 };
 
@@ -81,7 +84,8 @@ struct HeldStructure {
 
 // Wall-clock seconds per IB stage, summed over steps.
 struct IBStageTimes {
-  double predict = 0, stencils = 0, forces = 0, spreading = 0, fluid = 0, interpolation = 0, correct = 0;
+  double predict = 0, stencils = 0, forces = 0, spreading = 0, fluid = 0, interpolation = 0,
+         correct = 0;
   long steps = 0;
 };
 
@@ -117,13 +121,13 @@ class IBMethod {
   size_t n_markers() const { return X_.size(); }
   const MacGrid& grid() const { return grid_; }
   const GhostRules& ghost_rules() const { return rules_; }
-  const std::vector<Vec3>& positions() const { return X_; }      // X^n
+  const std::vector<Vec3>& positions() const { return X_; }  // X^n
   // Writable for setting an initial state; call initialize() afterwards (U^n is derived from X^n).
   std::vector<Vec3>& positions() { return X_; }
-  const std::vector<Vec3>& velocities() const { return U_; }     // U^n = J(X^n) u^n
-  const std::vector<Vec3>& forces() const { return F_; }         // F^{n-1/2} of the last step
+  const std::vector<Vec3>& velocities() const { return U_; }  // U^n = J(X^n) u^n
+  const std::vector<Vec3>& forces() const { return F_; }      // F^{n-1/2} of the last step
   const std::vector<Vec3>& half_step_velocities() const { return U_half_; }  // U^{n-1/2}
-  const FaceField& body_force() const { return f_; }             // f^{n-1/2}, dyn/cm^3
+  const FaceField& body_force() const { return f_; }                         // f^{n-1/2}, dyn/cm^3
   const std::vector<StructureRange>& structures() const { return structures_; }
   const std::vector<HeldStructure>& held_structures() const { return held_; }
   const StructureRange& structure(const std::string& name) const;

@@ -20,3 +20,10 @@ if(TARGET fsirun AND TARGET aortagen)
   hv_add_gtest(fsirun_case_ibamr_export_test SOURCES ibamr_export_test.cc LIBS hv_fsirun LABELS unit fsirun_case TIMEOUT 300)
   add_dependencies(fsirun_case_ibamr_export_test fsirun aortagen)
 endif()
+# A box-only run writes its structures' frames; the enclosed volume of a closed sphere, read back
+# from them, against resolution (32^3 and 64^3).
+if(TARGET fsirun AND TARGET hv_valvemetrics_core)
+  hv_add_gtest(fsirun_case_sphere_volume_test SOURCES sphere_volume_test.cc
+               LIBS hv_fsirun hv_valvemetrics_core LABELS unit fsirun_case TIMEOUT 600)
+  add_dependencies(fsirun_case_sphere_volume_test fsirun)
+endif()
