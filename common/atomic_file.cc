@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -111,6 +113,25 @@ void make_directories(const std::string& dir) {
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw OutputError(dir + ": not a folder");
+}
+
+void require_writable_folder(const std::string& dir, double bytes_needed) {
+  make_directories(dir);
+  std::string probe = dir + "/.hv_write_probe.XXXXXX";
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) throw OutputError(dir + " (" + std::strerror(errno) + ")");
+  ::close(fd);
+  ::unlink(probe.c_str());
+  struct statvfs fs {};
+  if (bytes_needed > 0 && ::statvfs(dir.c_str(), &fs) == 0) {
+    const double free_bytes = double(fs.f_bavail) * double(fs.f_frsize);
+    if (free_bytes < bytes_needed) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (%s): the output needs about %.3g MB, %.3g MB are free",
+                    std::strerror(ENOSPC), bytes_needed / 1e6, free_bytes / 1e6);
+      throw OutputError(dir + buf);
+    }
+  }
 }
 
 }  // namespace hv

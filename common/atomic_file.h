@@ -31,4 +31,10 @@ class AtomicFile {
 // mkdir -p; throws std::runtime_error on failure.
 void make_directories(const std::string& dir);
 
+// Before long work whose result goes into `dir`: creates it (mkdir -p), proves that a file can
+// be created there and that the file system has at least `bytes_needed` free. Throws
+// OutputError naming the folder and the cause (EACCES, EROFS, ENOSPC, ...), so the tool exits
+// with 5 at once instead of after its computation.
+void require_writable_folder(const std::string& dir, double bytes_needed = 0.0);
+
 }  // namespace hv

@@ -11,10 +11,12 @@
 #include <optional>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/cli.h"
 #include "common/errors.h"
 #include "valvegen/ipopt_target_solve.h"
 #include "valvegen/pipeline.h"
+#include "valvegen/resource_estimate.h"
 #include "valvegen/valve_case.h"
 
 namespace fs = std::filesystem;
@@ -54,6 +56,10 @@ int main(int argc, char** argv) {
                            ": exists (use --overwrite to replace it)");
     if (fs::exists(out_dir) && !fs::is_directory(out_dir))
       throw hv::InputError("command line: -o " + out_dir + ": exists and is not a directory");
+
+    // The folder that receives DIR must take the valve before minutes of solving are spent.
+    hv::require_writable_folder(fs::absolute(fs::path(out_dir)).parent_path().string(),
+                                hv::valvegen::valve_directory_bytes(vc.N));
 
     std::printf("valvegen %s\n# resolved configuration of %s\n%s\n", hv::version_string(),
                 case_file.c_str(), vc.resolved_yaml.c_str());

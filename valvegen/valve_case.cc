@@ -1,11 +1,14 @@
 #include "valvegen/valve_case.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "common/errors.h"
 #include "common/geometry.h"
 #include "common/params.h"
 #include "common/units.h"
+#include "valvegen/resource_estimate.h"
 
 namespace hv::valvegen {
 
@@ -28,6 +31,15 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
       throw InputError("command line: --N " + std::to_string(n) + ": not a multiple of 12 " +
                        expect);
     c.N = int(n);
+  }
+  // A mesh that cannot fit the machine is refused before anything is allocated.
+  if (const double need = peak_memory_bytes(c.N), have = physical_memory_bytes();
+      have > 0 && need > have) {
+    const std::string what =
+        fmt::format("N = {} needs about {:.3g} GB of memory, this machine has {:.3g} GB", c.N,
+                    need / 1e9, have / 1e9);
+    if (N_override) throw InputError("command line: --N " + std::to_string(c.N) + ": " + what);
+    root.fail("N", what, "a smaller N (e.g. 384)");
   }
   c.n_leaflets = int(root.integer("n_leaflets", 2, Range::closed(2, 2)));
 

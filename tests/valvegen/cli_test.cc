@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "tests/valvegen/run_exe.h"
+#include "valvegen/resource_estimate.h"
 
 namespace fs = std::filesystem;
 using namespace hv::valvegen::testing;
@@ -111,6 +112,46 @@ TEST(ValvegenCli, BadFlagsExitTwo) {
   const ExeResult r = run_valvegen(good + " -o " + dir + "/exists --N 96", dir + "/log.txt");
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_TRUE(fs::exists(dir + "/exists/keep.txt"));
+  fs::remove_all(dir);
+}
+
+// What the machine cannot give is found before the solve: a mesh larger than the memory (exit 2
+// with the estimate), an output folder that cannot be created or written (exit 5 with the cause),
+// a file system without room for the valve (exit 5, ENOSPC). None of them starts the solve.
+TEST(ValvegenCli, MemoryAndOutputFolderAreCheckedBeforeTheSolve) {
+  const std::string dir = scratch_dir("cli_resources");
+  const std::string good = source_root() + "/params/valves/bicuspid_1.57d.yaml";
+  const int n_big = 4092;
+  if (hv::valvegen::physical_memory_bytes() < hv::valvegen::peak_memory_bytes(n_big)) {
+    const ExeResult r = run_valvegen(good + " -o " + dir + "/big --N 4092", dir + "/log.txt");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    EXPECT_NE(r.out.find("--N 4092: N = 4092 needs about"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("GB of memory, this machine has"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir + "/big"));
+  } else {
+    std::printf("this machine has memory for N = %d: refusal not tested\n", n_big);
+  }
+  // The parent of -o is a regular file: the folder cannot be created.
+  write_text(dir + "/plain_file", "x");
+  ExeResult r = run_valvegen(good + " -o " + dir + "/plain_file/valve --N 96", dir + "/log.txt");
+  EXPECT_EQ(r.rc, 5) << r.out;
+  EXPECT_NE(r.out.find("plain_file: not a folder"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("[1/5]"), std::string::npos) << "the solve started: " << r.out;
+  // A full file system (a 64 KiB tmpfs where this process may mount one).
+  const std::string small = dir + "/small";
+  fs::create_directories(small);
+  if (std::system(
+          ("mount -t tmpfs -o size=64k hv_valvegen_full " + small + " 2> /dev/null").c_str()) ==
+      0) {
+    r = run_valvegen(good + " -o " + small + "/valve --N 96", dir + "/log.txt");
+    std::system(("umount " + small).c_str());
+    EXPECT_EQ(r.rc, 5) << r.out;
+    EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("MB are free"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("[1/5]"), std::string::npos) << "the solve started: " << r.out;
+  } else {
+    std::printf("cannot mount a tmpfs here: the full-disk case is not tested\n");
+  }
   fs::remove_all(dir);
 }
 
