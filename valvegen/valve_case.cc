@@ -1,6 +1,7 @@
 #include "valvegen/valve_case.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 
@@ -128,6 +129,14 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
     c.targets = read_design_targets(*tg, 2.0 * c.skeleton.r);
   root.done();
   c.resolved_yaml = root.resolved_yaml();
+  if (N_override) {  // the configuration echoed is the one used: N as the flag set it
+    YAML::Node resolved = YAML::Load(c.resolved_yaml);
+    resolved["N"] = c.N;
+    YAML::Emitter e;
+    e.SetDoublePrecision(17);
+    e << resolved;
+    c.resolved_yaml = std::string(e.c_str()) + "\n";
+  }
   return c;
 }
 

@@ -183,6 +183,7 @@ TEST(ValvegenCli, PrintConfigEchoesResolvedValuesAndVersion) {
   EXPECT_NE(r.out.find("c_circ_dec: 2.98"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("heartvalve"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("max_halvings: 20"), std::string::npos) << r.out;  // defaults resolved
+  EXPECT_NE(r.out.find("\nN: 96\n"), std::string::npos) << "N as --N set it: " << r.out;
   fs::remove_all(dir);
 }
 
