@@ -2,9 +2,6 @@
 // written by valvemetrics' own writer (so the format the script parses is the real one) plus a
 // series.csv each. The report must hold the tables with one row per case and the values, the
 // CSV files, and the PNG plots (the trends against F/d and the systolic waveforms of all cases).
-#include "tools/valvemetrics/metrics_config.h"
-#include "tools/valvemetrics/metrics_yaml.h"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -13,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "tools/valvemetrics/metrics_config.h"
+#include "tools/valvemetrics/metrics_yaml.h"
 
 namespace hv::metrics {
 namespace {
@@ -86,13 +86,14 @@ TEST(Report, WritesBothTablesCsvAndPlots) {
     for (int k = 1; k <= 160; ++k) {
       double t = 0.01 * k, ph = 2 * M_PI * t / 0.8;
       s << t << "," << 60 + 60 * std::sin(ph) << "," << 90 + 10 * std::cos(ph) << ",88,"
-        << 300 * std::max(0.0, std::sin(ph)) << "," << 300 * std::max(0.0, std::sin(ph)) - 5 << ",0\n";
+        << 300 * std::max(0.0, std::sin(ph)) << "," << 300 * std::max(0.0, std::sin(ph)) - 5
+        << ",0\n";
     }
     runs += " " + d.string();
   }
   fs::path out = root / "report";
-  std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py" + runs + " -o " + out.string() +
-                    " > " + (root / "log.txt").string() + " 2>&1";
+  std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py" + runs + " -o " +
+                    out.string() + " > " + (root / "log.txt").string() + " 2>&1";
   int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp((root / "log.txt").string());
 
@@ -101,8 +102,11 @@ TEST(Report, WritesBothTablesCsvAndPlots) {
   EXPECT_NE(md.find("## Diastole, leaflet 1"), std::string::npos);
   EXPECT_NE(md.find("## Run settings"), std::string::npos);
   // Case 1.3d: area 1.75, mean gradient 17.00, SV 71.00; F/d = 3.25/2.5 = 1.30, billow -0.20.
-  EXPECT_NE(md.find("| case_1.3d-coarse | 1.75 | 17.00 | 35.00 | 71.00 | 2.50 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| case_1.3d-coarse | 1.70 | 1.36 | -0.20 | 0.95 | 1.15 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| case_1.3d-coarse | 1.75 | 17.00 | 35.00 | 71.00 | 2.50 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| case_1.3d-coarse | 1.70 | 1.36 | -0.20 | 0.95 | 1.15 |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("96x48x128"), std::string::npos);
   EXPECT_NE(md.find("2e-05"), std::string::npos);
 
@@ -119,12 +123,59 @@ TEST(Report, WritesBothTablesCsvAndPlots) {
   EXPECT_NE(md.find("| case_1.3d-coarse | 3.50 | 4.9 | 0.40 | 0.6 | -151.0 |"), std::string::npos)
       << md;
   EXPECT_NE(csv.find("closing_volume_ml"), std::string::npos);
+  // The paper's conclusions, checked against these cases (gradients 20, 17, 14 mmHg; billow
+  // 0.1, 0.2, 0.3 cm below the annulus; leakage 0.4-0.7 % of the forward volume).
+  EXPECT_NE(md.find("| Stenosis (mean gradient > 12 mmHg) at free-edge lengths of 1.3d or less | "
+                    "reproduced | mean gradient (mmHg): 1.1d 20.0, 1.3d 17.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("at 1.57d and longer | not tested | no case of 1.57d or longer |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("| Billow grows with the free-edge length | reproduced | billow below the annulus "
+              "(cm, mean of the leaflets): 1.1d 0.10, 1.3d 0.20, 1.5d 0.30 |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("of the forward volume) | reproduced | leakage: case_1.1d-coarse 0.30 ml"),
+            std::string::npos)
+      << md;
   for (std::string png :
        {"trends_vs_Fd.png", "systolic_waveforms.png", "waveforms_case_1.1d-coarse.png"}) {
     std::string b = slurp((out / png).string());
     ASSERT_GT(b.size(), 1000u) << png;
     EXPECT_EQ(b.substr(1, 3), "PNG") << png;
   }
+}
+
+// A result that disagrees with the paper is said so: 1.57d at 8.0 mmHg is not "below 8".
+TEST(Report, ConclusionsSayWhereTheRunsDisagree) {
+  const char* py = std::getenv("HV_PYTHON");
+  const char* src = std::getenv("HV_SOURCE_ROOT");
+  ASSERT_NE(py, nullptr);
+  ASSERT_NE(src, nullptr);
+  fs::path root = fs::temp_directory_path() / "valvemetrics_report_conclusions";
+  fs::remove_all(root);
+  std::string runs;
+  MetricsConfig cfg = default_metrics_config();
+  const std::pair<const char*, int> cases[] = {{"case_1.57d-coarse", 4}, {"case_1.8d-coarse", 5}};
+  for (const auto& [name, i] : cases) {
+    fs::create_directories(root / name);
+    write_metrics_yaml((root / name / "metrics.yaml").string(), synthetic(i), cfg);
+    runs += " " + (root / name).string();
+  }
+  const fs::path out = root / "report";
+  std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py" + runs + " -o " +
+                    out.string() + " > " + (root / "log.txt").string() + " 2>&1";
+  int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << slurp((root / "log.txt").string());
+  const std::string md = slurp((out / "report.md").string());
+  EXPECT_NE(md.find("at 1.57d and longer | not reproduced | mean gradient (mmHg): 1.57d 8.0, "
+                    "1.8d 5.0; spread 3.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("or less | not tested | no case of 1.3d or less |"), std::string::npos) << md;
+  fs::remove_all(root);
 }
 
 TEST(Report, MissingMetricsIsAnError) {
@@ -134,8 +185,9 @@ TEST(Report, MissingMetricsIsAnError) {
   fs::path root = fs::temp_directory_path() / "valvemetrics_report_missing";
   fs::remove_all(root);
   fs::create_directories(root / "run");
-  std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py " + (root / "run").string() +
-                    " -o " + (root / "report").string() + " > /dev/null 2>&1";
+  std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py " +
+                    (root / "run").string() + " -o " + (root / "report").string() +
+                    " > /dev/null 2>&1";
   int st = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 2);
   EXPECT_FALSE(fs::exists(root / "report" / "report.md"));

@@ -510,6 +510,86 @@ def plot_valve(case, run_dir, path):
     return True
 
 
+DESIGN_F_OVER_D = re.compile(r"_(\d+(?:\.\d+)?)d(?:-|$)")  # bicuspid_1.57d-coarse -> 1.57
+STENOSIS_MMHG = 12.0     # the paper's stenosis threshold (mean gradient)
+LOW_GRADIENT_MMHG = 8.0  # "sustained gradients below 8 mmHg" for 1.57d and longer
+LEAK_PERCENT = 2.0       # leakage (closed valve) above 2 % of the forward volume counts as regurgitation
+
+
+def design_f_over_d(name):
+    """The free-edge rest length over d that a paper case is named for (None for the variants)."""
+    m = DESIGN_F_OVER_D.search(name)
+    return float(m.group(1)) if m else None
+
+
+def mean_leaflets(m, key):
+    vals = [get(m, "diastole", f"leaflet_{c}", key) for c in (1, 2)]
+    vals = [v for v in vals if isinstance(v, (int, float)) and v == v]
+    return sum(vals) / len(vals) if vals else float("nan")
+
+
+def paper_conclusions(cases):
+    """The paper's four conclusions, each checked against the cases present: a markdown list of
+    (conclusion, verdict, the numbers). A verdict is 'reproduced', 'not reproduced' or 'not
+    tested' (no case of that kind ran yet)."""
+    rows = []
+    by_fd = sorted(((design_f_over_d(c["name"]), c) for c in cases if design_f_over_d(c["name"])),
+                   key=lambda x: x[0])
+    grad = lambda c: get(c["metrics"], "systole", "mean_gradient_mmHg")
+    listing = lambda cs: ", ".join(f"{fd:g}d {grad(c):.1f}" for fd, c in cs)
+
+    short = [(fd, c) for fd, c in by_fd if fd <= 1.3]
+    long_ = [(fd, c) for fd, c in by_fd if fd >= 1.57]
+    if short:
+        ok = all(grad(c) > STENOSIS_MMHG for _, c in short)
+        rows.append(("Stenosis (mean gradient > 12 mmHg) at free-edge lengths of 1.3d or less",
+                     "reproduced" if ok else "not reproduced", f"mean gradient (mmHg): {listing(short)}"))
+    else:
+        rows.append(("Stenosis (mean gradient > 12 mmHg) at free-edge lengths of 1.3d or less",
+                     "not tested", "no case of 1.3d or less"))
+    if long_:
+        ok = all(grad(c) < LOW_GRADIENT_MMHG for _, c in long_)
+        g = [grad(c) for _, c in long_]
+        rows.append(("Sustained gradients below 8 mmHg, and little change, at 1.57d and longer",
+                     "reproduced" if ok else "not reproduced",
+                     f"mean gradient (mmHg): {listing(long_)}; spread {max(g) - min(g):.1f}"))
+    else:
+        rows.append(("Sustained gradients below 8 mmHg, and little change, at 1.57d and longer",
+                     "not tested", "no case of 1.57d or longer"))
+    c14 = [(fd, c) for fd, c in by_fd if abs(fd - 1.4) < 1e-9]
+    if c14 and long_:
+        g14 = grad(c14[0][1])
+        ok = max(grad(c) for _, c in long_) < g14 <= STENOSIS_MMHG
+        rows.append(("1.4d slightly higher than the longer valves (not stenotic)",
+                     "reproduced" if ok else "not reproduced",
+                     f"1.4d {g14:.1f} mmHg against {listing(long_)}"))
+    else:
+        rows.append(("1.4d slightly higher than the longer valves (not stenotic)", "not tested",
+                     "needs 1.4d and a case of 1.57d or longer"))
+    depth = [(fd, -mean_leaflets(c["metrics"], "billow_cm")) for fd, c in by_fd]
+    if len(depth) >= 3:
+        ok = all(b2 >= b1 for (_, b1), (_, b2) in zip(depth, depth[1:]))
+        rows.append(("Billow grows with the free-edge length",
+                     "reproduced" if ok else "not reproduced",
+                     "billow below the annulus (cm, mean of the leaflets): " +
+                     ", ".join(f"{fd:g}d {b:.2f}" for fd, b in depth)))
+    else:
+        rows.append(("Billow grows with the free-edge length", "not tested", "needs three F/d cases"))
+    leak = [(c["name"], get(c["metrics"], "regurgitation", "leakage_volume_ml"),
+             get(c["metrics"], "regurgitation", "leakage_volume_percent_of_forward")) for c in cases]
+    leak = [x for x in leak if x[2] == x[2]]
+    if leak:
+        ok = all(p <= LEAK_PERCENT for _, _, p in leak)
+        rows.append(("No apparent regurgitation in any case (leakage through the closed valve at "
+                     f"most {LEAK_PERCENT:g} % of the forward volume)",
+                     "reproduced" if ok else "not reproduced",
+                     "leakage: " + ", ".join(f"{n} {v:.2f} ml ({p:.1f} %)" for n, v, p in leak)))
+    return ["## The paper's conclusions, checked", "",
+            "Each of the paper's conclusions against the cases in this report (design F/d from the "
+            "case name; the thresholds are the paper's).", "",
+            md_table(["Conclusion", "Here", "Numbers"], [list(r) for r in rows]), ""]
+
+
 def make_report(run_dirs, out, labels=None):
     cases = load_cases(run_dirs, labels)
     os.makedirs(out, exist_ok=True)
@@ -549,6 +629,7 @@ def make_report(run_dirs, out, labels=None):
            "closing volume flows back while the valve closes, the leakage volume through the closed "
            "valve (valvemetrics `flow.closed_below_ml_per_s`).", "",
            md_table(reg_headers, reg_rows), ""]
+    md += paper_conclusions(cases)
     md += ["## Run settings", "", md_table(set_headers, set_rows), "", "## Plots", ""]
 
     pngs = []
