@@ -10,7 +10,10 @@ Writes (nothing else: no fields, no checkpoints):
                                the sha256 of its resolved configuration, the valve's parameter
                                file and hash, steps, legs (one per start or resume), wall time
                                and steps per second; the host (CPU model, cores)
-A case without metrics.yaml is listed as missing and left out.
+A case without metrics.yaml in its run folder keeps what an earlier collection put in
+results/<res>/ (its metrics and provenance entry, marked `kept_from_earlier_collection`), so a
+sweep that ran over several sittings or machines, whose early run folders are gone, keeps its
+finished cases; a case with neither is listed as missing.
 """
 import argparse
 import glob
@@ -69,12 +72,16 @@ def main(argv=None):
     os.makedirs(os.path.join(a.output, "cases"), exist_ok=True)
     prov = {"resolution": a.res, "host": {"name": socket.gethostname(), "cpu": cpu_model(),
                                          "cores": os.cpu_count()}, "cases": {}}
+    earlier = read_yaml(os.path.join(a.output, "provenance.yaml")).get("cases") or {}
     missing = []
     for c in a.cases:
         run = os.path.join(a.runs, f"{c}-{a.res}")
         m = os.path.join(run, "metrics.yaml")
         if not os.path.isfile(m):
-            missing.append(c)
+            if c in earlier and os.path.isfile(os.path.join(a.output, "cases", c, "metrics.yaml")):
+                prov["cases"][c] = dict(earlier[c], kept_from_earlier_collection=True)
+            else:
+                missing.append(c)
             continue
         os.makedirs(os.path.join(a.output, "cases", c), exist_ok=True)
         shutil.copyfile(m, os.path.join(a.output, "cases", c, "metrics.yaml"))
