@@ -1,10 +1,14 @@
 #include "valvegen/ceres_solver.h"
 
 #include <ceres/ceres.h>
-#include <Eigen/Geometry>
+#include <omp.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace hv::valvegen {
 
@@ -70,20 +74,92 @@ class NodeCost final : public ceres::CostFunction {
   const double* p_;
 };
 
+// The Newton path's stopping rule (newton_solver.h) on the Ceres iterations: done once
+// 1/2 ||F||^2 < 1/2 tol^2 and `extra` further steps were taken, or at the first rejected step after
+// that (the last accepted state is the answer).
 class StopAtTolerance final : public ceres::IterationCallback {
  public:
-  explicit StopAtTolerance(double tol) : half_tol2_(0.5 * tol * tol) {}
+  StopAtTolerance(double tol, int extra) : half_tol2_(0.5 * tol * tol), extra_(extra) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    return s.cost < half_tol2_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    if (taken_ < 0) {
+      if (!(s.cost < half_tol2_)) return ceres::SOLVER_CONTINUE;
+      taken_ = 0;
+    } else if (!s.step_is_successful) {
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    } else {
+      ++taken_;
+    }
+    return taken_ >= extra_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
 
  private:
   double half_tol2_;
+  int extra_;
+  int taken_ = -1;  // -1: not yet below tol; else polishing steps taken
 };
+
+// CHOLMOD (SuiteSparse 5) runs the loops of its supernodal factorization on a team of 4 OpenMP
+// threads fixed at its compile time, whatever OMP_NUM_THREADS says. On a machine with fewer free
+// cores the team's waits cost more than the loops save. While `on`, OpenMP regions run on the
+// calling thread alone; Ceres' own threads (--threads) are std::threads and do not count.
+class SerialOpenMP {
+ public:
+  explicit SerialOpenMP(bool on) : on_(on), saved_(omp_get_max_active_levels()) {
+    if (on_) omp_set_max_active_levels(0);
+  }
+  ~SerialOpenMP() {
+    if (on_) omp_set_max_active_levels(saved_);
+  }
+  SerialOpenMP(const SerialOpenMP&) = delete;
+  SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+ private:
+  bool on_;
+  int saved_;
+};
+
+// Ceres spells its enums in capitals (SPARSE_NORMAL_CHOLESKY); the settings in lower case.
+std::string upper_case(std::string s) {
+  for (char& ch : s) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+  return s;
+}
 }  // namespace
 
+ceres::Solver::Options ceres_options(const CeresSettings& st) {
+  ceres::Solver::Options opt;
+  if (!ceres::StringToLinearSolverType(upper_case(st.linear_solver), &opt.linear_solver_type))
+    throw std::invalid_argument("ceres: unknown linear solver '" + st.linear_solver + "'");
+  if (!ceres::StringToSparseLinearAlgebraLibraryType(upper_case(st.sparse_library),
+                                                     &opt.sparse_linear_algebra_library_type))
+    throw std::invalid_argument("ceres: unknown sparse library '" + st.sparse_library + "'");
+  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(opt.sparse_linear_algebra_library_type))
+    opt.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  if (!ceres::StringToTrustRegionStrategyType(upper_case(st.trust_region),
+                                              &opt.trust_region_strategy_type))
+    throw std::invalid_argument("ceres: unknown trust-region strategy '" + st.trust_region + "'");
+  opt.initial_trust_region_radius = st.initial_radius;
+  opt.jacobi_scaling = st.jacobi_scaling;
+  if (!st.dogleg_lm_term) {
+    // Dogleg solves (J^T J + mu diag(J^T J)) s = -J^T F with mu >= 1e-8, diag(J^T J) clamped to
+    // [min_lm_diagonal, max_lm_diagonal]; the valve's softest modes lie below that term, which
+    // turns the convergence linear. Clamping the diagonal to ~1e-30 removes the term (and, as the
+    // same diagonal scales dogleg's region, makes every radius admit the full step).
+    opt.min_lm_diagonal = 1e-32;
+    opt.max_lm_diagonal = 1e-30;
+  }
+  opt.max_num_iterations = st.max_iterations;
+  // Only the tolerance on ||F|| stops a solve (StopAtTolerance), as on the Newton path.
+  opt.function_tolerance = 0.0;
+  opt.gradient_tolerance = 0.0;
+  opt.parameter_tolerance = 1e-16;
+  opt.num_threads = st.threads;
+  opt.logging_type = ceres::SILENT;
+  return opt;
+}
+
 template <class Law>
-NewtonReport ceres_solve(const Equilibrium<Law>& sys, std::vector<Vec3>& X, const CeresSettings& st) {
+NewtonReport ceres_solve(const Equilibrium<Law>& sys, std::vector<Vec3>& X,
+                         const CeresSettings& st) {
   const auto t0 = std::chrono::steady_clock::now();
   const ValveMesh& m = sys.mesh();
   const auto& uk = m.unknown_of();
@@ -118,24 +194,20 @@ NewtonReport ceres_solve(const Equilibrium<Law>& sys, std::vector<Vec3>& X, cons
     problem.AddResidualBlock(cost, nullptr, blocks);
   }
   for (int n = 0; n < m.n_nodes(); ++n)
-    if (uk[n] < 0 && problem.HasParameterBlock(X[n].data())) problem.SetParameterBlockConstant(X[n].data());
+    if (uk[n] < 0 && problem.HasParameterBlock(X[n].data()))
+      problem.SetParameterBlockConstant(X[n].data());
 
-  ceres::Solver::Options opt;
-  opt.linear_solver_type = st.sparse_schur ? ceres::SPARSE_SCHUR : ceres::SPARSE_NORMAL_CHOLESKY;
-  opt.max_num_iterations = st.max_iterations;
-  opt.function_tolerance = 0.0;
-  opt.gradient_tolerance = 0.0;
-  opt.parameter_tolerance = 1e-16;
-  opt.num_threads = st.threads;
-  opt.logging_type = ceres::SILENT;
-  StopAtTolerance stop(st.tol);
+  ceres::Solver::Options opt = ceres_options(st);
+  StopAtTolerance stop(st.tol, st.extra_iterations);
   opt.callbacks.push_back(&stop);
-  opt.update_state_every_iteration = true;
   ceres::Solver::Summary summary;
-  ceres::Solve(opt, &problem, &summary);
+  {
+    const SerialOpenMP serial(!st.cholmod_openmp);
+    ceres::Solve(opt, &problem, &summary);
+  }
 
   NewtonReport rep;
-  rep.iterations = int(summary.iterations.size()) - 1;
+  rep.iterations = std::max(0, summary.num_successful_steps - 1);  // less iteration 0
   rep.residual = residual_norm(sys, X);
   rep.converged = rep.residual < st.tol;
   if (!rep.converged) rep.why = "ceres: " + summary.message;

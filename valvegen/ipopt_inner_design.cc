@@ -1,15 +1,15 @@
 #include "valvegen/ipopt_inner_design.h"
 
-#include "common/errors.h"
-#include "valvegen/equilibrium.h"
-#include "valvegen/newton_solver.h"
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <limits>
+
+#include "common/errors.h"
+#include "valvegen/equilibrium.h"
+#include "valvegen/newton_solver.h"
 
 namespace hv::valvegen {
 
@@ -24,7 +24,8 @@ void coeffs_of(const DesignCoefficients& d, double c[3]) {
 }
 }  // namespace
 
-DesignOutputs design_outputs(const ValveMesh& mesh, const std::vector<Vec3>& X, const ReferenceConfig& ref) {
+DesignOutputs design_outputs(const ValveMesh& mesh, const std::vector<Vec3>& X,
+                             const ReferenceConfig& ref) {
   DesignOutputs o;
   o.summary = summarize(mesh, X, ref, 0);
   double zmin = std::numeric_limits<double>::infinity();
@@ -63,7 +64,7 @@ InnerEvaluation InnerDesignSolver::solve(const DesignCoefficients& d, std::vecto
   const double p_goal = -d.p_physical;
   Equilibrium<DecreasingTension> sys(mesh_, links_, design_laws(mesh_, links_, d), p_goal);
   const NewtonSettings ns = newton_settings(case_);
-  const FixedPressureSolver solver = make_solver(case_, sys);
+  const FixedPressureSolver solver = make_solver(case_, sys, case_.solver.method);
   ContinuationReport rep;
   rep.p_reached = std::numeric_limits<double>::quiet_NaN();
 
@@ -97,7 +98,8 @@ InnerEvaluation InnerDesignSolver::solve(const DesignCoefficients& d, std::vecto
     rep.iterations += warm_its;
     ev.ok = rep.converged;
     if (!ev.ok)
-      ev.why = fmt::format("loaded solve failed ({}), last residual {:.3e} dyn", rep.why, rep.last_residual);
+      ev.why = fmt::format("loaded solve failed ({}), last residual {:.3e} dyn", rep.why,
+                           rep.last_residual);
   }
   ev.newton_iterations = rep.iterations;
   sys.set_pressure(p_goal);
@@ -130,9 +132,10 @@ DesignResult InnerDesignSolver::design_result(const DesignCoefficients& d) {
   std::vector<Vec3> X;
   const InnerEvaluation ev = solve(d, X, &r.report);
   if (!ev.ok)
-    throw ConvergenceError(fmt::format("loaded design solve for c_circ_dec = {}, c_rad_dec = {}, "
-                                       "c_circ_dec_annulus = {}: {}",
-                                       d.c_circ_dec, d.c_rad_dec, d.c_circ_dec_annulus, ev.why));
+    throw ConvergenceError(
+        fmt::format("loaded design solve for c_circ_dec = {}, c_rad_dec = {}, "
+                    "c_circ_dec_annulus = {}: {}",
+                    d.c_circ_dec, d.c_rad_dec, d.c_circ_dec_annulus, ev.why));
   r.mesh = std::make_unique<ValveMesh>(case_.N, case_.n_leaflets, case_.skeleton);
   r.mesh->X = std::move(X);
   r.residual = ev.residual;

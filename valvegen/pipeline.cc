@@ -1,5 +1,12 @@
 #include "valvegen/pipeline.h"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
 #include "common/cli.h"
 #include "common/errors.h"
 #include "common/geometry.h"
@@ -8,13 +15,6 @@
 #include "valvegen/design_stage.h"
 #include "valvegen/ibamr_output.h"
 #include "valvegen/relaxed_stage.h"
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <filesystem>
 
 namespace fs = std::filesystem;
 
@@ -43,7 +43,9 @@ std::map<std::string, double> geometry_checks(const std::string& dir) {
   const Structure s = read_structure(dir, man.name);
   const RigidTransform to_local =
       RigidTransform::from_frame(man.frame.centre, man.frame.normal, man.frame.reference).inverse();
-  auto X = [&](int layer, int j, int k) { return to_local.apply(s.vertices[man.vertex(layer, j, k)]); };
+  auto X = [&](int layer, int j, int k) {
+    return to_local.apply(s.vertices[man.vertex(layer, j, k)]);
+  };
   std::map<std::string, double> g;
   const int ne = man.n_each(), kf = man.k_max - 1;
   for (int l = 0; l < man.n_leaflets; ++l) {
@@ -83,8 +85,9 @@ PipelineResult run_pipeline(const ValveCase& c, const std::string& out_dir,
   DesignResult d = solve_design(c);
   const DesignSummary ds = d.summary;
   const double dia = 2.0 * c.skeleton.r;
-  spdlog::info("summary (§7): radius {:.4f} cm, pi r {:.4f} cm, geometric height goal 1.3 r = {:.4f} cm",
-               c.skeleton.r, 3.14159265358979323846 * c.skeleton.r, 1.3 * c.skeleton.r);
+  spdlog::info(
+      "summary (§7): radius {:.4f} cm, pi r {:.4f} cm, geometric height goal 1.3 r = {:.4f} cm",
+      c.skeleton.r, 3.14159265358979323846 * c.skeleton.r, 1.3 * c.skeleton.r);
   spdlog::info("  free edge loaded {:.4f} cm ({:.4f} d), rest {:.4f} cm ({:.4f} d), ratio {:.6f}",
                ds.free_edge_loaded_cm, ds.free_edge_loaded_cm / dia, ds.free_edge_rest_cm,
                ds.free_edge_rest_cm / dia, ds.free_edge_loaded_cm / ds.free_edge_rest_cm);
@@ -100,18 +103,20 @@ PipelineResult run_pipeline(const ValveCase& c, const std::string& out_dir,
   ValveStructures vs = build_structures(c, *d.mesh, d.ref);
   place(vs, c.placement);
   stage("structures");
-  spdlog::info("  leaflets: {} vertices ({} per layer x {} + ring {} + split {}), {} springs, {} targets; "
-               "scaffold: {} vertices ({} shell layers)",
-               vs.leaflets.vertices.size(), d.mesh->n_nodes(), c.output.layers, vs.counts.ring_count,
-               vs.counts.leaflet_vertices - c.output.layers * d.mesh->n_nodes() - vs.counts.ring_count,
-               vs.leaflets.springs.size(), vs.leaflets.targets.size(), vs.scaffold.vertices.size(),
-               vs.counts.scaffold_layers);
+  spdlog::info(
+      "  leaflets: {} vertices ({} per layer x {} + ring {} + split {}), {} springs, {} targets; "
+      "scaffold: {} vertices ({} shell layers)",
+      vs.leaflets.vertices.size(), d.mesh->n_nodes(), c.output.layers, vs.counts.ring_count,
+      vs.counts.leaflet_vertices - c.output.layers * d.mesh->n_nodes() - vs.counts.ring_count,
+      vs.leaflets.springs.size(), vs.leaflets.targets.size(), vs.scaffold.vertices.size(),
+      vs.counts.scaffold_layers);
 
   spdlog::info("[4/5] writing {}", out_dir);
   const fs::path final_dir = fs::absolute(fs::path(out_dir));
   if (!final_dir.parent_path().empty()) fs::create_directories(final_dir.parent_path());
   TempDir tmp;
-  tmp.path = final_dir.parent_path() / (final_dir.filename().string() + ".tmp-" + std::to_string(getpid()));
+  tmp.path = final_dir.parent_path() /
+             (final_dir.filename().string() + ".tmp-" + std::to_string(getpid()));
   fs::remove_all(tmp.path);
   fs::create_directories(tmp.path);
   write_structure(tmp.path.string(), vs.leaflets);
@@ -144,9 +149,11 @@ PipelineResult run_pipeline(const ValveCase& c, const std::string& out_dir,
   S["radial_height_loaded_cm"] = ds.radial_height_loaded_cm;
   S["radial_height_rest_cm"] = ds.radial_height_rest_cm;
   for (size_t l = 0; l < d.per_leaflet.size(); ++l) {
-    S[fmt::format("leaflet{}_free_edge_loaded_length_cm", l)] = d.per_leaflet[l].free_edge_loaded_cm;
+    S[fmt::format("leaflet{}_free_edge_loaded_length_cm", l)] =
+        d.per_leaflet[l].free_edge_loaded_cm;
     S[fmt::format("leaflet{}_free_edge_rest_length_cm", l)] = d.per_leaflet[l].free_edge_rest_cm;
-    S[fmt::format("leaflet{}_radial_height_loaded_cm", l)] = d.per_leaflet[l].radial_height_loaded_cm;
+    S[fmt::format("leaflet{}_radial_height_loaded_cm", l)] =
+        d.per_leaflet[l].radial_height_loaded_cm;
     S[fmt::format("leaflet{}_radial_height_rest_cm", l)] = d.per_leaflet[l].radial_height_rest_cm;
   }
   S["loaded_residual_dyn"] = d.residual;
@@ -168,6 +175,7 @@ PipelineResult run_pipeline(const ValveCase& c, const std::string& out_dir,
   man.provenance["version"] = version_string();
   man.provenance["case"] = c.case_name;
   man.provenance["solver"] = c.solver.method;
+  man.provenance["relaxed_solver"] = c.solver.relaxed_method;
   const std::string man_path = (tmp.path / "valve.yaml").string();
   write_manifest(man_path, man);
   // Geometry checks from the files just written, then stored in the manifest as well.

@@ -74,7 +74,8 @@ ValveCase load_valve_case(const std::string& path, std::optional<long long> N_ov
   }
 
   if (auto s = root.optional_map("solver")) {
-    c.solver.method = s->choice("method", "newton", {"newton", "ceres"});
+    c.solver.method = s->choice("method", "ceres", {"ceres", "newton"});
+    c.solver.relaxed_method = s->choice("relaxed_method", "newton", {"newton", "ceres"});
     c.solver.linear_solver = s->choice("linear_solver", "sparselu", {"sparselu", "umfpack"});
     c.solver.tol_dyn = s->number("tol_dyn", 1e-3, Range::positive());
     c.solver.max_iterations = int(s->integer("max_iterations", 200, Range::closed(1, 1e6)));

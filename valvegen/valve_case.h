@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "valvegen/ceres_settings.h"
 #include "valvegen/design_law.h"
 #include "valvegen/design_targets.h"
 #include "valvegen/reference_config.h"
@@ -15,7 +16,8 @@
 namespace hv::valvegen {
 
 struct SolverConfig {
-  std::string method = "newton";           // newton | ceres
+  std::string method = "ceres";            // loaded design solve: ceres | newton
+  std::string relaxed_method = "newton";   // zero-pressure relaxation: newton | ceres
   std::string linear_solver = "sparselu";  // Newton sparse LU: sparselu | umfpack
   double tol_dyn = 1e-3;                   // on ||F||_2 (§2.4)
   int max_iterations = 200;                // Newton its per pressure value
@@ -23,6 +25,10 @@ struct SolverConfig {
   int extra_iterations = 2;
   int max_continuations = 100;  // loaded solve: increment reductions
   int max_continuations_relaxed = 6;
+  int threads = 1;  // Ceres' Jacobian evaluation and linear algebra (the --threads flag)
+  // Ceres' tuning (not case keys; valvegen_loaded_timing varies it). Its tol, iteration limits
+  // and threads are replaced by the ones above (design_stage.h ceres_settings).
+  CeresSettings ceres;
 };
 
 struct FreeEdgeConfig {

@@ -28,6 +28,7 @@ free_edge:
   respacing_iterations: 2000
   respacing_tol: 1.0e-10
 solver:
-  method: newton             # newton (§2.4 with sparse LU) | ceres
+  method: ceres              # loaded solve: ceres (Levenberg-Marquardt, CHOLMOD) | newton (§2.4)
+  relaxed_method: newton     # zero-pressure relaxation: newton | ceres (valvegen/README.md)
   linear_solver: sparselu    # sparselu (Eigen::SparseLU, least CPU time measured) | umfpack
   tol_dyn: 1.0e-3

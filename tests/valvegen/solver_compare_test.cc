@@ -1,11 +1,11 @@
 // Ceres (same residual, analytic Jacobian blocks) reaches the same loaded equilibrium as the
 // Newton + SparseLU path; times of both are printed.
-#include "tests/valvegen/test_support.h"
-#include "valvegen/ceres_solver.h"
-
 #include <gtest/gtest.h>
 
 #include <ctime>
+
+#include "tests/valvegen/test_support.h"
+#include "valvegen/ceres_solver.h"
 
 using namespace hv::valvegen;
 using namespace hv::valvegen::testing;
@@ -35,31 +35,32 @@ TEST(ValvegenCeres, SameLoadedEquilibriumAsNewton) {
   ASSERT_TRUE(rn.converged);
   CeresSettings cers;
   c0 = cpu();
-  const auto rc = solve_with_continuation(sys, Xc, cs, ns, "ceres",
-                                          [&](const NonlinearSystem&, std::vector<Vec3>& X) {
-                                            return ceres_solve(sys, X, cers);
-                                          });
+  const auto rc = solve_with_continuation(
+      sys, Xc, cs, ns, "ceres",
+      [&](const NonlinearSystem&, std::vector<Vec3>& X) { return ceres_solve(sys, X, cers); });
   const double cpu_ceres = cpu() - c0;
   ASSERT_TRUE(rc.converged) << rc.why;
   sys.set_pressure(cs.p_goal);
   EXPECT_LT(residual_norm(sys, Xc), 1e-3);
   double diff = 0.0;
   for (size_t i = 0; i < Xn.size(); ++i) diff = std::max(diff, (Xn[i] - Xc[i]).norm());
-  // Both meet ||F|| < 1e-3 dyn; the stiffness is ~1e4-1e6 dyn/cm, so positions agree to << 1e-6 cm.
-  EXPECT_LT(diff, 1e-6);
-  std::printf("N=96 1.57d: newton/%s %d its %.3f s wall %.3f s cpu; newton/umfpack %d its %.3f s wall %.3f s cpu; "
-              "ceres (SPARSE_NORMAL_CHOLESKY) %d its %.3f s wall %.3f s cpu; max |dX| %.3e cm\n",
-              ns.linear_solver.c_str(), rn.iterations, rn.seconds, cpu_newton, rl.iterations, rl.seconds, cpu_slu,
-              rc.iterations, rc.seconds, cpu_ceres, diff);
+  // Both stop by the same rule (||F|| < 1e-3 dyn, then polishing steps while ||F|| falls), so
+  // both reach the equilibrium to round-off: the valve is the same to far below 1e-9 cm.
+  EXPECT_LT(diff, 1e-9);
+  std::printf(
+      "N=96 1.57d: newton/%s %d its %.3f s wall %.3f s cpu; newton/umfpack %d its %.3f s wall %.3f "
+      "s cpu; "
+      "ceres (dogleg, SPARSE_NORMAL_CHOLESKY) %d its %.3f s wall %.3f s cpu; max |dX| %.3e cm\n",
+      ns.linear_solver.c_str(), rn.iterations, rn.seconds, cpu_newton, rl.iterations, rl.seconds,
+      cpu_slu, rc.iterations, rc.seconds, cpu_ceres, diff);
   // The same with SPARSE_SCHUR (Ceres picks the elimination groups itself).
-  cers.sparse_schur = true;
+  cers.linear_solver = "sparse_schur";
   std::vector<Vec3> Xs = m.X;
   c0 = cpu();
-  const auto rs = solve_with_continuation(sys, Xs, cs, ns, "ceres-schur",
-                                          [&](const NonlinearSystem&, std::vector<Vec3>& X) {
-                                            return ceres_solve(sys, X, cers);
-                                          });
+  const auto rs = solve_with_continuation(
+      sys, Xs, cs, ns, "ceres-schur",
+      [&](const NonlinearSystem&, std::vector<Vec3>& X) { return ceres_solve(sys, X, cers); });
   ASSERT_TRUE(rs.converged) << rs.why;
-  std::printf("N=96 1.57d: ceres (SPARSE_SCHUR) %d its %.3f s wall %.3f s cpu\n", rs.iterations, rs.seconds,
-              cpu() - c0);
+  std::printf("N=96 1.57d: ceres (SPARSE_SCHUR) %d its %.3f s wall %.3f s cpu\n", rs.iterations,
+              rs.seconds, cpu() - c0);
 }
