@@ -1,4 +1,5 @@
-// valvegen CASE.yaml -o DIR [--N n] [--print-config] [--export stl,ply,obj] [--overwrite]
+// valvegen CASE.yaml -o DIR [--N n] [--threads n] [--print-config] [--export stl,ply,obj]
+//          [--overwrite] [--version]
 //
 // Generates one valve directory (architecture.md "Valve directory"). Everything is validated
 // before any work; the directory is assembled under DIR.tmp-<pid> and renamed to DIR at the end,
@@ -33,9 +34,15 @@ int main(int argc, char** argv) {
     app.add_flag("--print-config", print_config, "print the resolved configuration and exit");
     app.add_option("--export", exports, "inspection meshes through assimp: any of stl,ply,obj");
     app.add_flag("--overwrite", overwrite, "replace DIR if it exists");
+    int threads = 1;
+    app.add_option("--threads", threads,
+                   "threads of the Ceres solves, at least 1 (default 1); more than the processors "
+                   "available are reduced to them, with a warning")
+        ->check(CLI::Range(1, 1000000));
+    app.set_version_flag("--version", std::string(hv::version_string()));
     try {
       app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
+    } catch (const CLI::Success& e) {  // --help, --version
       return app.exit(e);
     } catch (const CLI::ParseError& e) {
       throw hv::InputError(std::string("command line: ") + e.what());
@@ -43,6 +50,7 @@ int main(int argc, char** argv) {
     std::optional<long long> N_flag;
     if (n_opt->count() > 0) N_flag = N;
     hv::valvegen::ValveCase vc = hv::valvegen::load_valve_case(case_file, N_flag);
+    vc.solver.threads = hv::threads_for("valvegen", threads);
     const auto formats = hv::valvegen::parse_export_formats(exports);
     if (print_config) {
       std::printf("# %s\n%s\n", hv::version_string(), vc.resolved_yaml.c_str());

@@ -1,7 +1,7 @@
 // aortagen: an idealized aortic root + ascending aorta for the aortic FSI case.
 //
 //   aortagen [CONFIG.yaml] -o DIR [--sinus-lobes 0|2|3] [--straight] [--spacing-cm H]
-//            [--print-config]
+//            [--print-config] [--version]
 //
 // Writes into DIR: aorta.stl (open wall, binary STL through assimp), aorta_capped.stl
 // (closed lumen), aorta_inlet.vertex / aorta_outlet.vertex (the rings, IBAMR vertex format,
@@ -32,9 +32,10 @@ int main(int argc, char** argv) {
   app.add_flag("--straight", straight, "no bend (bend_angle_deg = 0)");
   app.add_option("--spacing-cm", spacing, "mesh spacing, cm (overrides the file)");
   app.add_flag("--print-config", print_config, "print the resolved parameters and exit");
+  app.set_version_flag("--version", std::string(hv::version_string()));
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "aortagen: error: " << e.what() << std::endl;
