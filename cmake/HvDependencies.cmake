@@ -6,6 +6,11 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Ceres REQUIRED)
+# Boost.Math (header-only): the free edge's bracketed root (valvegen/free_edge.cc, TOMS 748).
+find_package(Boost 1.65 REQUIRED)
+# SuiteSparse: UMFPACK for the Newton path's sparse LU (valvegen/newton_solver.cc); CHOLMOD is
+# Ceres' sparse Cholesky and arrives with Ceres (cmake/FindSuiteSparse.cmake).
+find_package(SuiteSparse REQUIRED COMPONENTS UMFPACK)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
 find_package(GTest REQUIRED)

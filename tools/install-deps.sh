@@ -8,7 +8,8 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config
-  libeigen3-dev libceres-dev coinor-libipopt-dev libcgal-dev libassimp-dev
+  libeigen3-dev libceres-dev libsuitesparse-dev libboost-dev coinor-libipopt-dev libcgal-dev
+  libassimp-dev
   libyaml-cpp-dev libfftw3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libssl-dev
   python3-vtk9 python3-numpy python3-matplotlib python3-yaml

@@ -7,14 +7,9 @@ target_include_directories(hv_valvegen PUBLIC ${HV_SOURCE_ROOT})
 target_link_libraries(hv_valvegen PUBLIC hv_common Eigen3::Eigen Ceres::ceres spdlog::spdlog fmt::fmt
   ${HV_ASSIMP_TARGET} PkgConfig::IPOPT)
 
-# UMFPACK (SuiteSparse, a Ceres dependency on Debian) for the Newton linear solves when present.
-find_path(HV_UMFPACK_INCLUDE umfpack.h PATH_SUFFIXES suitesparse)
-find_library(HV_UMFPACK_LIBRARY umfpack)
-if(HV_UMFPACK_INCLUDE AND HV_UMFPACK_LIBRARY)
-  target_include_directories(hv_valvegen PRIVATE ${HV_UMFPACK_INCLUDE})
-  target_link_libraries(hv_valvegen PUBLIC ${HV_UMFPACK_LIBRARY})
-  target_compile_definitions(hv_valvegen PRIVATE HV_HAVE_UMFPACK)
-endif()
+# Boost.Math for the free edge's root; UMFPACK (SuiteSparse) for the Newton linear solves.
+target_link_libraries(hv_valvegen PUBLIC Boost::headers SuiteSparse::UMFPACK)
+target_compile_definitions(hv_valvegen PRIVATE HV_HAVE_UMFPACK)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
   add_executable(valvegen main.cc)

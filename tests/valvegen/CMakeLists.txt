@@ -14,7 +14,8 @@ target_compile_definitions(valvegen_output PRIVATE VALVEGEN_EXE="$<TARGET_FILE:v
 add_dependencies(valvegen_output valvegen)
 hv_add_gtest(valvegen_paper_table SOURCES paper_table_test.cc LIBS hv_valvegen LABELS slow valvegen TIMEOUT 1800)
 
-hv_add_benchmark(valvegen_bench_loaded SOURCES bench_loaded_solve.cc LIBS hv_valvegen)
+# `make bench` runs it (tools/run-benchmarks.sh runs every bench_* executable).
+hv_add_benchmark(bench_valvegen_loaded SOURCES bench_loaded_solve.cc LIBS hv_valvegen)
 
 # Ceres vs Newton wall time of the loaded solve in alternating pairs (not a test; see its header).
 add_executable(valvegen_loaded_timing loaded_solver_timing.cc)
