@@ -5,4 +5,4 @@ configure_file(version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
 add_library(hv_common STATIC ${HV_COMMON_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 target_include_directories(hv_common PUBLIC ${HV_SOURCE_ROOT})
 target_link_libraries(hv_common PUBLIC Eigen3::Eigen ${HV_YAML_TARGET} spdlog::spdlog fmt::fmt
-  OpenSSL::Crypto OpenMP::OpenMP_CXX)
+  OpenSSL::Crypto OpenMP::OpenMP_CXX ZLIB::ZLIB)

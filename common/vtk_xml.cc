@@ -3,8 +3,15 @@
 // inline ASCII DataArrays or one <AppendedData encoding="raw"> block that starts with '_' and
 // holds, for each array in document order, a UInt64 byte count followed by the raw bytes; each
 // DataArray's `offset` is the position of its byte count relative to the byte after '_'.
+// zlib (VTKFile compressor="vtkZLibDataCompressor"): each array's bytes are cut into blocks of
+// kZlibBlockBytes, each compressed on its own; its header is UInt64 [number of blocks, block size,
+// size of the last block if partial (0 if full), compressed size of each block], then the
+// compressed blocks.
 #include "common/vtk_xml.h"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstdio>
@@ -53,6 +60,30 @@ std::string num(double v) {
   return buf;
 }
 
+// VTK's own block size; blocks are compressed independently, so a reader may inflate one alone.
+constexpr size_t kZlibBlockBytes = 32768;
+// zlib level 1: higher levels shrink a flow frame hardly further and take longer.
+constexpr int kZlibLevel = 1;
+
+// The array's bytes as the zlib appended encoding stores them: header, then compressed blocks.
+std::string zlib_block(const char* data, size_t nbytes) {
+  const uint64_t nblocks = (nbytes + kZlibBlockBytes - 1) / kZlibBlockBytes;
+  std::vector<uint64_t> head{nblocks, kZlibBlockBytes, nbytes % kZlibBlockBytes};
+  std::string body;
+  std::vector<Bytef> buf(compressBound(kZlibBlockBytes));
+  for (uint64_t b = 0; b < nblocks; ++b) {
+    const size_t n = std::min(kZlibBlockBytes, nbytes - b * kZlibBlockBytes);
+    uLongf out = uLongf(buf.size());
+    if (compress2(buf.data(), &out, reinterpret_cast<const Bytef*>(data + b * kZlibBlockBytes),
+                  uLong(n), kZlibLevel) != Z_OK)
+      throw std::runtime_error("zlib compression failed");
+    head.push_back(out);
+    body.append(reinterpret_cast<const char*>(buf.data()), out);
+  }
+  std::string block(reinterpret_cast<const char*>(head.data()), head.size() * sizeof(uint64_t));
+  return block + body;
+}
+
 // One array to be written: its XML attributes and a view of its values.
 struct Array {
   std::string type;  // "Float64", "Float32", "Int64"
@@ -62,6 +93,13 @@ struct Array {
   const int64_t* ivals = nullptr;  // Int64 source
   size_t count = 0;                // number of scalar values
   size_t bytes() const { return count * (type == "Float32" ? 4 : 8); }
+  // The values as stored: little-endian, Float32 narrowed from the double source.
+  const char* raw(std::vector<float>& f32) const {
+    if (ivals) return reinterpret_cast<const char*>(ivals);
+    if (type != "Float32") return reinterpret_cast<const char*>(dvals);
+    f32.assign(dvals, dvals + count);  // narrowing to float is the point
+    return reinterpret_cast<const char*>(f32.data());
+  }
 };
 
 // Writes DataArray elements and, for the appended encoding, collects them for the data block.
@@ -77,6 +115,13 @@ class Writer {
       os_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
       offset_ += sizeof(uint64_t) + a.bytes();
       appended_.push_back(a);
+      return;
+    }
+    if (enc_ == Encoding::kAppendedZlib) {  // compressed now: the offsets need its size
+      os_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
+      std::vector<float> f32;
+      compressed_.push_back(zlib_block(a.raw(f32), a.bytes()));
+      offset_ += compressed_.back().size();
       return;
     }
     os_ << " format=\"ascii\">\n";
@@ -95,7 +140,8 @@ class Writer {
     os_ << indent << "</DataArray>\n";
   }
 
-  // The appended block: '_' then, per array, a UInt64 byte count and the little-endian values.
+  // The appended block: '_' then, per array, a UInt64 byte count and the little-endian values
+  // (raw), or the array's zlib header and blocks.
   void finish() {
     if (enc_ == Encoding::kAppendedRaw) {
       os_ << "  <AppendedData encoding=\"raw\">\n   _";
@@ -103,15 +149,12 @@ class Writer {
       for (const Array& a : appended_) {
         const uint64_t nbytes = a.bytes();
         os_.write(reinterpret_cast<const char*>(&nbytes), sizeof nbytes);
-        if (a.ivals) {
-          os_.write(reinterpret_cast<const char*>(a.ivals), std::streamsize(nbytes));
-        } else if (a.type == "Float32") {
-          f32.assign(a.dvals, a.dvals + a.count);  // narrowing to float is the point
-          os_.write(reinterpret_cast<const char*>(f32.data()), std::streamsize(nbytes));
-        } else {
-          os_.write(reinterpret_cast<const char*>(a.dvals), std::streamsize(nbytes));
-        }
+        os_.write(a.raw(f32), std::streamsize(nbytes));
       }
+      os_ << "\n  </AppendedData>\n";
+    } else if (enc_ == Encoding::kAppendedZlib) {
+      os_ << "  <AppendedData encoding=\"raw\">\n   _";
+      for (const std::string& b : compressed_) os_.write(b.data(), std::streamsize(b.size()));
       os_ << "\n  </AppendedData>\n";
     }
     os_ << "</VTKFile>\n";
@@ -122,11 +165,14 @@ class Writer {
   Encoding enc_;
   uint64_t offset_ = 0;
   std::vector<Array> appended_;
+  std::vector<std::string> compressed_;
 };
 
-void header(std::ostream& os, const char* type) {
+void header(std::ostream& os, const char* type, Encoding enc) {
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << type
-     << "\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+     << "\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"";
+  if (enc == Encoding::kAppendedZlib) os << " compressor=\"vtkZLibDataCompressor\"";
+  os << ">\n";
 }
 
 void check_array(const DataArray& d, size_t tuples, const std::string& where) {
@@ -205,7 +251,7 @@ void write_vtp(const std::string& path, const PolyData& pd, Encoding enc) {
   for (const auto& p : pd.points) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
 
   write_file_atomic(path, [&](std::ostream& os) {
-    header(os, "PolyData");
+    header(os, "PolyData", enc);
     Writer w(os, enc);
     os << "  <PolyData>\n    <Piece NumberOfPoints=\"" << np
        << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << pd.lines.size()
@@ -236,7 +282,7 @@ void write_vti(const std::string& path, const ImageData& im, Encoding enc) {
   const std::string extent = "0 " + std::to_string(im.cells[0]) + " 0 " +
                              std::to_string(im.cells[1]) + " 0 " + std::to_string(im.cells[2]);
   write_file_atomic(path, [&](std::ostream& os) {
-    header(os, "ImageData");
+    header(os, "ImageData", enc);
     Writer w(os, enc);
     os << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << num(im.origin[0]) << " "
        << num(im.origin[1]) << " " << num(im.origin[2]) << "\" Spacing=\"" << num(im.spacing[0])

@@ -1,17 +1,16 @@
 // VTK XML writers that ParaView opens: PolyData (.vtp), ImageData (.vti) and time
-// collections (.pvd). Binary appended (raw, little endian, UInt64 headers) by default,
-// ASCII on request. All writes are atomic.
+// collections (.pvd). Binary appended, zlib-compressed (vtkZLibDataCompressor, little endian,
+// UInt64 headers) by default; raw appended or ASCII on request. All writes are atomic.
 #pragma once
 
 #include <Eigen/Core>
-
 #include <array>
 #include <string>
 #include <vector>
 
 namespace hv::vtk {
 
-enum class Encoding { kAppendedRaw, kAscii };
+enum class Encoding { kAppendedZlib, kAppendedRaw, kAscii };
 
 // One named array; values are tuple-major (x0 y0 z0 x1 y1 z1 ...).
 struct DataArray {
@@ -23,10 +22,10 @@ struct DataArray {
 
 struct PolyData {
   std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<long, 2>> lines;    // segments
-  std::vector<std::vector<long>> polys;      // polygons (triangles, quads, ...)
+  std::vector<std::array<long, 2>> lines;  // segments
+  std::vector<std::vector<long>> polys;    // polygons (triangles, quads, ...)
   std::vector<DataArray> point_data;
-  std::vector<DataArray> cell_data;          // one tuple per line, then per polygon
+  std::vector<DataArray> cell_data;  // one tuple per line, then per polygon
 };
 
 // Image data on a uniform grid with `cells` cells per direction. Cell data has
@@ -39,8 +38,9 @@ struct ImageData {
   std::vector<DataArray> cell_data;
 };
 
-void write_vtp(const std::string& path, const PolyData& pd, Encoding enc = Encoding::kAppendedRaw);
-void write_vti(const std::string& path, const ImageData& im, Encoding enc = Encoding::kAppendedRaw);
+void write_vtp(const std::string& path, const PolyData& pd, Encoding enc = Encoding::kAppendedZlib);
+void write_vti(const std::string& path, const ImageData& im,
+               Encoding enc = Encoding::kAppendedZlib);
 
 // A .pvd collection: (time, file relative to the .pvd's folder). write() rewrites the whole
 // collection atomically, so it can be called after every new frame.

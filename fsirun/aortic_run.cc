@@ -120,7 +120,7 @@ PlaneMeter annulus_meter(const MacGrid& g, const Eigen::Vector3d& centre,
 }
 
 void write_fields(const std::string& path, const NavierStokes& ns,
-                  const std::vector<uint8_t>& lumen) {
+                  const std::vector<uint8_t>& lumen, vtk::Encoding enc) {
   const MacGrid& g = ns.grid();
   vtk::ImageData im;
   im.origin = {g.lo[0], g.lo[1], g.lo[2]};
@@ -129,7 +129,7 @@ void write_fields(const std::string& path, const NavierStokes& ns,
   im.cell_data.push_back({"p", 1, ns.pressure(), true});              // dyn/cm^2
   im.cell_data.push_back({"u", 3, cell_centred_velocity(ns), true});  // cm/s
   im.cell_data.push_back({"lumen", 1, std::vector<double>(lumen.begin(), lumen.end()), true});
-  vtk::write_vti(path, im);
+  vtk::write_vti(path, im, enc);
 }
 
 // A .pvd collection that can be saved in a checkpoint and rebuilt on resume. Files at the
@@ -459,7 +459,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   auto output_fields = [&]() {
     const auto t0 = Clock::now();
     const std::string name = "fields/fields_" + step_name(ns.state().step) + ".vti";
-    write_fields(opt.out_dir + "/" + name, ns, lumen);
+    write_fields(opt.out_dir + "/" + name, ns, lumen, opt.vtk_encoding());
     fields.add(ns.time(), name);
     fields.write(opt.out_dir + "/fields.pvd");
     output_s += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -479,7 +479,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         for (int e = 0; e < 3; ++e) U.push_back(ib->velocities()[k][e]);
       pd.point_data.push_back({"U_cm_per_s", 3, std::move(U), true});
       const std::string name = "lagrangian/" + r.name + "_" + step_name(ns.state().step) + ".vtp";
-      vtk::write_vtp(opt.out_dir + "/" + name, pd);
+      vtk::write_vtp(opt.out_dir + "/" + name, pd, opt.vtk_encoding());
       lagr.add(ns.time(), name);
     }
     lagr.write(opt.out_dir + "/lagrangian.pvd");

@@ -73,7 +73,8 @@ std::string series_header(const NavierStokes& ns) {
     h += std::string(",flux_") + face_name(f) + "_ml_per_s";
     const auto& fc = ns.boundary().face(f);
     if (fc.kind == FaceKind::kMixed)
-      for (const auto& o : fc.openings) h += std::string(",flux_") + face_name(f) + "_" + o.name + "_ml_per_s";
+      for (const auto& o : fc.openings)
+        h += std::string(",flux_") + face_name(f) + "_" + o.name + "_ml_per_s";
   }
   return h + "\n";
 }
@@ -81,8 +82,8 @@ std::string series_header(const NavierStokes& ns) {
 std::string series_row(const NavierStokes& ns) {
   std::ostringstream r;
   r.precision(10);
-  r << ns.state().step << "," << ns.time() << "," << ns.max_velocity() << "," << ns.kinetic_energy() << ","
-    << ns.max_divergence() << "," << ns.last_pressure_report().iterations;
+  r << ns.state().step << "," << ns.time() << "," << ns.max_velocity() << "," << ns.kinetic_energy()
+    << "," << ns.max_divergence() << "," << ns.last_pressure_report().iterations;
   for (int f = 0; f < 6; ++f) {
     if (ns.grid().periodic[f / 2]) continue;
     r << "," << ns.face_flux(f);
@@ -94,7 +95,7 @@ std::string series_row(const NavierStokes& ns) {
   return r.str();
 }
 
-void write_fields(const std::string& path, const NavierStokes& ns) {
+void write_fields(const std::string& path, const NavierStokes& ns, vtk::Encoding enc) {
   const MacGrid& g = ns.grid();
   vtk::ImageData im;
   im.origin = g.lo;
@@ -102,15 +103,18 @@ void write_fields(const std::string& path, const NavierStokes& ns) {
   im.cells = g.n;
   im.cell_data.push_back({"p_dyn_per_cm2", 1, ns.pressure(), true});
   im.cell_data.push_back({"u_cm_per_s", 3, cell_centred_velocity(ns), true});
-  vtk::write_vti(path, im);
+  vtk::write_vti(path, im, enc);
 }
 
-std::string timing_table(const StageTimes& t, double output_s, double total_s, size_t cells, long steps) {
+std::string timing_table(const StageTimes& t, double output_s, double total_s, size_t cells,
+                         long steps) {
   const double per = 1e9 / (double(cells) * double(std::max(1L, steps)));
   char buf[160];
-  std::string s = "timing (ns per cell-step, " + std::to_string(steps) + " steps, " + std::to_string(cells) + " cells)\n";
+  std::string s = "timing (ns per cell-step, " + std::to_string(steps) + " steps, " +
+                  std::to_string(cells) + " cells)\n";
   auto line = [&](const char* name, double sec) {
-    std::snprintf(buf, sizeof buf, "  %-22s %10.2f ns  %8.3f ms/step\n", name, sec * per, 1e3 * sec / std::max(1L, steps));
+    std::snprintf(buf, sizeof buf, "  %-22s %10.2f ns  %8.3f ms/step\n", name, sec * per,
+                  1e3 * sec / std::max(1L, steps));
     s += buf;
   };
   line("ghost fill", t.ghosts);
@@ -126,8 +130,8 @@ std::string timing_table(const StageTimes& t, double output_s, double total_s, s
   line("output", output_s);
   line("other (IB, guards)", total_s - t.total() - output_s);
   line("total", total_s);
-  std::snprintf(buf, sizeof buf, "  pressure iterations: %ld total, %.2f per step\n", t.pressure_iterations,
-                double(t.pressure_iterations) / std::max(1L, steps));
+  std::snprintf(buf, sizeof buf, "  pressure iterations: %ld total, %.2f per step\n",
+                t.pressure_iterations, double(t.pressure_iterations) / std::max(1L, steps));
   s += buf;
   return s;
 }
@@ -179,11 +183,13 @@ int run_fsirun(const DriverOptions& opt) {
 #ifdef HV_HAVE_IB
   for (const auto& l : held_log) spdlog::info("{}", l);
 #endif
-  write_file_atomic(opt.out_dir + "/config.yaml", "# " + std::string(version_string()) + "\n" + resolved + "\n");
+  write_file_atomic(opt.out_dir + "/config.yaml",
+                    "# " + std::string(version_string()) + "\n" + resolved + "\n");
   const size_t cells = cfg.grid.n_cells();
   spdlog::info("pressure solve: {}", ns.pressure_solver().description());
-  spdlog::info("grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps, {} threads", cfg.grid.n[0],
-               cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps, omp_get_max_threads());
+  spdlog::info("grid {} x {} x {} = {} cells, h = {} cm, dt = {} s, {} steps, {} threads",
+               cfg.grid.n[0], cfg.grid.n[1], cfg.grid.n[2], cells, cfg.grid.h, cfg.dt, cfg.steps,
+               omp_get_max_threads());
 
   // 3-4. Time stepping.
   Series series{series_header(ns), ""};
@@ -195,7 +201,7 @@ int run_fsirun(const DriverOptions& opt) {
     write_file_atomic(opt.out_dir + "/series.csv", series.header + series.rows);
     char name[64];
     std::snprintf(name, sizeof name, "fields/fields_%08ld.vti", ns.state().step);
-    write_fields(opt.out_dir + "/" + name, ns);
+    write_fields(opt.out_dir + "/" + name, ns, opt.vtk_encoding());
     pvd.add(ns.time(), name);
     pvd.write(opt.out_dir + "/fields.pvd");
     output_s += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -213,19 +219,22 @@ int run_fsirun(const DriverOptions& opt) {
     ns.advance(cfg.dt);
 #endif
     const auto& rep = ns.last_pressure_report();
-    spdlog::debug("step {} t {:.6e} s: pressure {} iterations, rel. residual {:.2e}, {:.3f} ms", ns.state().step,
-                  ns.time(), rep.iterations, rep.rel_residual, 1e3 * rep.seconds);
-    const bool out_now = (cfg.output_every > 0 && ns.state().step % cfg.output_every == 0) || s + 1 == cfg.steps;
+    spdlog::debug("step {} t {:.6e} s: pressure {} iterations, rel. residual {:.2e}, {:.3f} ms",
+                  ns.state().step, ns.time(), rep.iterations, rep.rel_residual, 1e3 * rep.seconds);
+    const bool out_now =
+        (cfg.output_every > 0 && ns.state().step % cfg.output_every == 0) || s + 1 == cfg.steps;
     if (out_now || s % 16 == 0) {
       const double umax = ns.max_velocity();
       if (!std::isfinite(umax))
         throw GuardError("non-finite velocity at step " + std::to_string(ns.state().step));
       const double cfl = umax * cfg.dt / cfg.grid.h;
       if (cfl > 1.0)
-        throw GuardError("CFL " + std::to_string(cfl) + " > 1 at step " + std::to_string(ns.state().step) +
-                         " (max |u| " + std::to_string(umax) + " cm/s)");
+        throw GuardError("CFL " + std::to_string(cfl) + " > 1 at step " +
+                         std::to_string(ns.state().step) + " (max |u| " + std::to_string(umax) +
+                         " cm/s)");
       char status[96];
-      std::snprintf(status, sizeof status, "t %.4e s, max|u| %.3e cm/s, CFL %.3f", ns.time(), umax, cfl);
+      std::snprintf(status, sizeof status, "t %.4e s, max|u| %.3e cm/s, CFL %.3f", ns.time(), umax,
+                    cfl);
       progress.update(double(s + 1), status);
     }
     if (out_now) output();
@@ -236,7 +245,8 @@ int run_fsirun(const DriverOptions& opt) {
   // 5. Summary.
   const StageTimes& t = ns.times();
   spdlog::info("pressure solver: {} iterations in {} steps ({:.2f} per step), {:.3f} ms per solve",
-               t.pressure_iterations, t.steps, double(t.pressure_iterations) / std::max(1L, t.steps),
+               t.pressure_iterations, t.steps,
+               double(t.pressure_iterations) / std::max(1L, t.steps),
                1e3 * t.pressure / std::max(1L, t.steps));
   spdlog::info("{}", timing_table(t, output_s, total_s, cells, t.steps));
 #ifdef HV_HAVE_IB

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "common/vtk_xml.h"
+
 namespace hv::fsi {
 
 struct DriverOptions {
@@ -18,6 +20,10 @@ struct DriverOptions {
   bool verbose = false;       // debug-level log (one solver report per step)
   bool resume = false;        // continue the run in out_dir from its last checkpoint
   bool overwrite = false;     // replace an earlier run's outputs in out_dir
+  bool vtk_raw = false;       // .vti/.vtp frames uncompressed (default zlib, common/vtk_xml.h)
+  vtk::Encoding vtk_encoding() const {
+    return vtk_raw ? vtk::Encoding::kAppendedRaw : vtk::Encoding::kAppendedZlib;
+  }
 };
 
 // Returns the process exit code; throws hv::InputError / GuardError / ConvergenceError

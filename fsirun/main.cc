@@ -1,6 +1,7 @@
 // fsirun - incompressible Navier-Stokes (+ immersed boundary) on a uniform MAC grid in a box.
 //
 //   fsirun RUN.yaml -o DIR [--resume | --overwrite] [--print-config] [--threads n] [-v]
+//          [--vtk-raw] [--version]
 //   fsirun RUN.yaml --export-ibamr DIR [--overwrite]   (the case as an IBAMR input deck)
 //
 // RUN.yaml is described in fsirun/run_config.h (box, faces with openings, fluid, initial
@@ -52,6 +53,8 @@ int main(int argc, char** argv) {
                    "this folder, run nothing (fsirun/ibamr_export.h)")
         ->excludes(res);
     app.add_flag("-v,--verbose", opt.verbose, "debug log: one solver report per step");
+    app.add_flag("--vtk-raw", opt.vtk_raw,
+                 "write the .vti/.vtp frames uncompressed (default: zlib-compressed VTK XML)");
     app.add_flag_callback("--version", [] {
       std::cout << hv::version_string() << "\n";
       throw CLI::Success();

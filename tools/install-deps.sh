@@ -11,7 +11,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-dev coinor-libipopt-dev libcgal-dev
   libassimp-dev
   libyaml-cpp-dev libfftw3-dev libcli11-dev libspdlog-dev libfmt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libssl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libssl-dev zlib1g-dev
   python3-vtk9 python3-numpy python3-matplotlib python3-yaml
   slurm-wlm munge
 )

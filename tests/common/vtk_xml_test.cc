@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstdio>
@@ -260,12 +261,25 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+TEST(VtkXml, PolyDataAppendedZlibByDefaultReadByVtk) {
+  TempDir tmp;
+  std::mt19937 rng(16);
+  const auto pd = random_polydata(rng);
+  const std::string f = tmp.file("leaflets_zlib.vtp");
+  hv::vtk::write_vtp(f, pd);
+  EXPECT_NE(slurp(f).find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  const Dump d = vtk_dump(tmp, f);
+  expect_no_junk(d);
+  check_polydata(d, pd);
+}
+
 TEST(VtkXml, PolyDataAppendedRawReadByVtk) {
   TempDir tmp;
   std::mt19937 rng(11);
   const auto pd = random_polydata(rng);
   const std::string f = tmp.file("leaflets.vtp");
-  hv::vtk::write_vtp(f, pd);
+  hv::vtk::write_vtp(f, pd, Encoding::kAppendedRaw);
+  EXPECT_EQ(slurp(f).find("compressor"), std::string::npos);
   const Dump d = vtk_dump(tmp, f);
   expect_no_junk(d);
   check_polydata(d, pd);
@@ -283,12 +297,24 @@ TEST(VtkXml, PolyDataAsciiReadByVtk) {
   check_polydata(d, pd);
 }
 
+TEST(VtkXml, ImageDataAppendedZlibByDefaultReadByVtk) {
+  TempDir tmp;
+  std::mt19937 rng(17);
+  const auto im = random_image(rng);
+  const std::string f = tmp.file("fields_zlib.vti");
+  hv::vtk::write_vti(f, im);
+  EXPECT_NE(slurp(f).find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  const Dump d = vtk_dump(tmp, f);
+  expect_no_junk(d);
+  check_image(d, im);
+}
+
 TEST(VtkXml, ImageDataAppendedRawReadByVtk) {
   TempDir tmp;
   std::mt19937 rng(13);
   const auto im = random_image(rng);
   const std::string f = tmp.file("fields_0000.vti");
-  hv::vtk::write_vti(f, im);
+  hv::vtk::write_vti(f, im, Encoding::kAppendedRaw);
   const Dump d = vtk_dump(tmp, f);
   expect_no_junk(d);
   check_image(d, im);
@@ -313,7 +339,7 @@ TEST(VtkXml, AppendedRawLayout) {
   im.cells = {2, 1, 1};
   im.cell_data = {DataArray{"a", 1, {1.5, -2.25}, false}, DataArray{"b", 1, {3.0, 4.0}, true}};
   const std::string f = tmp.file("layout.vti");
-  hv::vtk::write_vti(f, im);
+  hv::vtk::write_vti(f, im, Encoding::kAppendedRaw);
   const std::string s = slurp(f);
   EXPECT_NE(s.find("header_type=\"UInt64\""), std::string::npos);
   EXPECT_NE(s.find("byte_order=\"LittleEndian\""), std::string::npos);
@@ -344,6 +370,42 @@ TEST(VtkXml, AppendedRawLayout) {
   EXPECT_EQ(s.substr(us + 1 + 40), "\n  </AppendedData>\n</VTKFile>\n");
 }
 
+// The zlib block by hand: per array the UInt64 header [blocks, block size, partial last block
+// size, compressed sizes] and the zlib streams, which inflate to the raw little-endian values;
+// an array of more than one block (40000 doubles = 320000 bytes = 9 full blocks + 25408 bytes).
+TEST(VtkXml, AppendedZlibLayout) {
+  TempDir tmp;
+  hv::vtk::ImageData im;
+  im.cells = {40000, 1, 1};
+  std::vector<double> a(40000);
+  for (size_t i = 0; i < a.size(); ++i) a[i] = std::sin(0.001 * double(i));
+  im.cell_data = {DataArray{"a", 1, a, false}};
+  const std::string f = tmp.file("zlib_layout.vti");
+  hv::vtk::write_vti(f, im);
+  const std::string s = slurp(f);
+  const size_t us = s.find('_', s.find("<AppendedData encoding=\"raw\">"));
+  ASSERT_NE(us, std::string::npos);
+  const char* p = s.data() + us + 1;
+  uint64_t h[3];
+  std::memcpy(h, p, 24);
+  EXPECT_EQ(h[0], 10u);
+  EXPECT_EQ(h[1], 32768u);
+  EXPECT_EQ(h[2], 320000u - 9u * 32768u);
+  std::vector<uint64_t> csize(h[0]);
+  std::memcpy(csize.data(), p + 24, 8 * h[0]);
+  std::vector<char> out(320000);
+  const char* c = p + 24 + 8 * h[0];
+  for (uint64_t b = 0; b < h[0]; ++b) {
+    uLongf n = uLongf(b + 1 < h[0] ? h[1] : h[2]);
+    ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(out.data() + b * h[1]), &n,
+                         reinterpret_cast<const Bytef*>(c), uLong(csize[b])),
+              Z_OK);
+    c += csize[b];
+  }
+  EXPECT_EQ(std::memcmp(out.data(), a.data(), out.size()), 0);
+  EXPECT_EQ(std::string(c), "\n  </AppendedData>\n</VTKFile>\n");
+}
+
 TEST(VtkXml, CollectionListsFramesVtkCanLoad) {
   TempDir tmp;
   std::mt19937 rng(15);
@@ -355,7 +417,9 @@ TEST(VtkXml, CollectionListsFramesVtkCanLoad) {
     frames.push_back(random_polydata(rng));
     const std::string rel = "lagrangian/frame_" + std::to_string(i) + ".vtp";
     hv::vtk::write_vtp(tmp.file(rel), frames.back(),
-                       i % 2 ? Encoding::kAscii : Encoding::kAppendedRaw);
+                       i % 3 == 0   ? Encoding::kAppendedZlib
+                       : i % 3 == 1 ? Encoding::kAscii
+                                    : Encoding::kAppendedRaw);
     c.add(times[i], rel);
     c.write(tmp.file("lagrangian.pvd"));  // rewritten after every frame
   }

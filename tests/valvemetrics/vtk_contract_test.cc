@@ -1,11 +1,12 @@
-// The reader against the project's own writer (common/vtk_xml.h) in both encodings: what
-// fsirun writes is what valvemetrics reads (Float32 and Float64, cell and point data, .pvd).
-#include "common/vtk_xml.h"
-#include "tools/valvemetrics/vtk_reader.h"
-
+// The reader against the project's own writer (common/vtk_xml.h) in each encoding (zlib, raw,
+// ASCII): what fsirun writes is what valvemetrics reads (Float32 and Float64, cell and point data,
+// .pvd).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+
+#include "common/vtk_xml.h"
+#include "tools/valvemetrics/vtk_reader.h"
 
 namespace hv::metrics {
 namespace {
@@ -14,7 +15,8 @@ namespace fs = std::filesystem;
 class VtkContract : public ::testing::TestWithParam<vtk::Encoding> {};
 
 TEST_P(VtkContract, ImageDataAndPolyDataRoundTrip) {
-  fs::path d = fs::temp_directory_path() / ("valvemetrics_vtk_contract_" + std::to_string(int(GetParam())));
+  fs::path d =
+      fs::temp_directory_path() / ("valvemetrics_vtk_contract_" + std::to_string(int(GetParam())));
   fs::remove_all(d);
   fs::create_directories(d);
   vtk::ImageData im;
@@ -40,7 +42,8 @@ TEST_P(VtkContract, ImageDataAndPolyDataRoundTrip) {
   EXPECT_EQ(nc, 3);
   for (int i = 0; i < 60; ++i) {
     EXPECT_DOUBLE_EQ(pr[i], double(float(p.values[i])));
-    EXPECT_NEAR(qr[i], q.values[i], 1e-15 * q.values[i] + (GetParam() == vtk::Encoding::kAscii ? 1e-12 : 0.0));
+    EXPECT_NEAR(qr[i], q.values[i],
+                1e-15 * q.values[i] + (GetParam() == vtk::Encoding::kAscii ? 1e-12 : 0.0));
     EXPECT_DOUBLE_EQ(ur[3 * i + 2], double(float(u.values[3 * i + 2])));
   }
 
@@ -65,7 +68,8 @@ TEST_P(VtkContract, ImageDataAndPolyDataRoundTrip) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, VtkContract,
-                         ::testing::Values(vtk::Encoding::kAppendedRaw, vtk::Encoding::kAscii));
+                         ::testing::Values(vtk::Encoding::kAppendedZlib,
+                                           vtk::Encoding::kAppendedRaw, vtk::Encoding::kAscii));
 
 }  // namespace
 }  // namespace hv::metrics

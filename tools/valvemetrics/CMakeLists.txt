@@ -7,7 +7,7 @@ add_library(hv_valvemetrics_core STATIC
   series_csv.cc flow_volumes.cc frame_windows.cc vtk_reader.cc lumen_plane_slice.cc
   orifice_area.cc leaflet_morphology.cc)
 target_include_directories(hv_valvemetrics_core PUBLIC ${HV_SOURCE_ROOT})
-target_link_libraries(hv_valvemetrics_core PUBLIC Eigen3::Eigen CGAL::CGAL)
+target_link_libraries(hv_valvemetrics_core PUBLIC Eigen3::Eigen CGAL::CGAL ZLIB::ZLIB)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run_metrics.cc)
   add_library(hv_valvemetrics STATIC metrics_config.cc run_info.cc run_metrics.cc metrics_yaml.cc)

@@ -1,6 +1,6 @@
 #include "tools/valvemetrics/vtk_reader.h"
 
-#include "common/errors.h"
+#include <zlib.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "common/errors.h"
 
 namespace hv::metrics {
 namespace {
@@ -116,7 +118,8 @@ std::vector<PvdEntry> read_pvd(const std::string& path) {
     if (t.attr.count("group")) e.group = t.attr["group"];
     if (t.attr.count("part")) e.part = std::atoi(t.attr["part"].c_str());
     std::filesystem::path fp(f->second);
-    e.file = fp.is_absolute() || dir.empty() ? fp.string() : (std::filesystem::path(dir) / fp).string();
+    e.file =
+        fp.is_absolute() || dir.empty() ? fp.string() : (std::filesystem::path(dir) / fp).string();
     out.push_back(e);
   }
   if (out.empty()) throw InputError(path + ": no DataSet entries");
@@ -150,7 +153,11 @@ VtkXmlFile::VtkXmlFile(const std::string& path) : path_(path) {
     pos = t.end;
     if (t.name == "VTKFile") {
       type_ = t.attr["type"];
-      if (t.attr.count("compressor")) fail("compressed VTK XML is not supported");
+      if (t.attr.count("compressor")) {
+        if (t.attr["compressor"] != "vtkZLibDataCompressor")
+          fail("compressor '" + t.attr["compressor"] + "' not supported (zlib only)");
+        zlib_ = true;
+      }
       if (t.attr.count("byte_order") && t.attr["byte_order"] != "LittleEndian")
         fail("only LittleEndian VTK XML is supported");
       if (t.attr.count("header_type")) header_type_ = t.attr["header_type"];
@@ -171,7 +178,8 @@ VtkXmlFile::VtkXmlFile(const std::string& path) : path_(path) {
     } else if (t.name == "DataArray") {
       ArrayRef a;
       a.type = t.attr["type"];
-      a.components = t.attr.count("NumberOfComponents") ? std::atoi(t.attr["NumberOfComponents"].c_str()) : 1;
+      a.components =
+          t.attr.count("NumberOfComponents") ? std::atoi(t.attr["NumberOfComponents"].c_str()) : 1;
       a.format = t.attr["format"];
       if (type_size(a.type) == 0) fail("DataArray type '" + a.type + "' not supported");
       if (a.format == "appended") {
@@ -188,7 +196,8 @@ VtkXmlFile::VtkXmlFile(const std::string& path) : path_(path) {
       std::string name = t.attr.count("Name") ? t.attr["Name"] : "";
       arrays_[section + "/" + name] = a;
     } else if (t.name == "AppendedData") {
-      if (t.attr["encoding"] != "raw") fail("AppendedData encoding must be raw (base64 not supported)");
+      if (t.attr["encoding"] != "raw")
+        fail("AppendedData encoding must be raw (base64 not supported)");
       size_t us = buf_.find('_', pos);
       if (us == std::string::npos) fail("AppendedData without '_' marker");
       appended_begin_ = us + 1;
@@ -222,36 +231,81 @@ std::vector<double> VtkXmlFile::array(const std::string& section, const std::str
     if (appended_begin_ == std::string::npos) fail("appended array but no AppendedData");
     size_t at = appended_begin_ + a.offset;
     size_t hs = header_type_ == "UInt64" ? 8 : 4;
-    if (at + hs > file_size_) fail("array '" + name + "' lies past the end of the file (truncated?)");
+    if (at + hs > file_size_)
+      fail("array '" + name + "' lies past the end of the file (truncated?)");
     std::ifstream in(path_, std::ios::binary);
-    char head[8] = {0};
     in.seekg(std::streamoff(at));
-    if (!in.read(head, std::streamsize(hs))) fail("cannot read array '" + name + "'");
-    uint64_t nbytes = 0;
-    if (hs == 8) {
-      std::memcpy(&nbytes, head, 8);
-    } else {
-      uint32_t n32;
-      std::memcpy(&n32, head, 4);
-      nbytes = n32;
-    }
-    if (at + hs + nbytes > file_size_) fail("array '" + name + "' is truncated");
+    // One header word (UInt32 or UInt64) at the current position.
+    auto word = [&]() {
+      char head[8] = {0};
+      if (!in.read(head, std::streamsize(hs))) fail("cannot read array '" + name + "'");
+      uint64_t w = 0;
+      if (hs == 8) {
+        std::memcpy(&w, head, 8);
+      } else {
+        uint32_t w32;
+        std::memcpy(&w32, head, 4);
+        w = w32;
+      }
+      return w;
+    };
     size_t ts = type_size(a.type);
-    if (nbytes % ts) fail("array '" + name + "': byte count not a multiple of the type size");
-    std::string bytes(size_t(nbytes), '\0');
-    if (nbytes > 0 && !in.read(bytes.data(), std::streamsize(nbytes))) fail("cannot read array '" + name + "'");
+    std::string bytes;
+    if (!zlib_) {
+      const uint64_t nbytes = word();
+      if (at + hs + nbytes > file_size_) fail("array '" + name + "' is truncated");
+      if (nbytes % ts) fail("array '" + name + "': byte count not a multiple of the type size");
+      bytes.assign(size_t(nbytes), '\0');
+      if (nbytes > 0 && !in.read(bytes.data(), std::streamsize(nbytes)))
+        fail("cannot read array '" + name + "'");
+    } else {
+      // [blocks, block size, last block size if partial (0: full), compressed sizes], blocks.
+      const uint64_t nblocks = word(), block = word(), last = word();
+      if (nblocks > file_size_ || block == 0 || last > block)
+        fail("array '" + name + "': bad zlib header");
+      std::vector<uint64_t> csize(nblocks);
+      uint64_t ctotal = 0;
+      for (uint64_t& c : csize) ctotal += c = word();
+      if (at + hs * (3 + nblocks) + ctotal > file_size_) fail("array '" + name + "' is truncated");
+      const uint64_t nbytes = nblocks == 0 ? 0 : (nblocks - 1) * block + (last ? last : block);
+      if (nbytes % ts) fail("array '" + name + "': byte count not a multiple of the type size");
+      bytes.assign(size_t(nbytes), '\0');
+      std::string cbuf;
+      for (uint64_t b = 0; b < nblocks; ++b) {
+        cbuf.resize(size_t(csize[b]));
+        if (!in.read(cbuf.data(), std::streamsize(csize[b])))
+          fail("cannot read array '" + name + "'");
+        const uint64_t want = b + 1 == nblocks && last ? last : block;
+        uLongf got = uLongf(want);
+        if (uncompress(reinterpret_cast<Bytef*>(bytes.data() + b * block), &got,
+                       reinterpret_cast<const Bytef*>(cbuf.data()), uLong(cbuf.size())) != Z_OK ||
+            got != want)
+          fail("array '" + name + "': zlib block " + std::to_string(b) + " is corrupt");
+      }
+    }
+    const size_t nbytes = bytes.size();
     const char* src = bytes.data();
     size_t n = nbytes / ts;
-    if (a.type == "Float32") convert<float>(src, n, v);
-    else if (a.type == "Float64") convert<double>(src, n, v);
-    else if (a.type == "Int32") convert<int32_t>(src, n, v);
-    else if (a.type == "UInt32") convert<uint32_t>(src, n, v);
-    else if (a.type == "Int64") convert<int64_t>(src, n, v);
-    else if (a.type == "UInt64") convert<uint64_t>(src, n, v);
-    else if (a.type == "Int8") convert<int8_t>(src, n, v);
-    else if (a.type == "UInt8") convert<uint8_t>(src, n, v);
-    else if (a.type == "Int16") convert<int16_t>(src, n, v);
-    else convert<uint16_t>(src, n, v);
+    if (a.type == "Float32")
+      convert<float>(src, n, v);
+    else if (a.type == "Float64")
+      convert<double>(src, n, v);
+    else if (a.type == "Int32")
+      convert<int32_t>(src, n, v);
+    else if (a.type == "UInt32")
+      convert<uint32_t>(src, n, v);
+    else if (a.type == "Int64")
+      convert<int64_t>(src, n, v);
+    else if (a.type == "UInt64")
+      convert<uint64_t>(src, n, v);
+    else if (a.type == "Int8")
+      convert<int8_t>(src, n, v);
+    else if (a.type == "UInt8")
+      convert<uint8_t>(src, n, v);
+    else if (a.type == "Int16")
+      convert<int16_t>(src, n, v);
+    else
+      convert<uint16_t>(src, n, v);
   }
   long expect = -1;
   if (section == "CellData" && type_ == "ImageData") expect = n_cells_;

@@ -16,7 +16,7 @@ struct PvdEntry {
   double time_s = 0;
   std::string group;  // structure name (lagrangian.pvd) or empty
   int part = 0;
-  std::string file;   // resolved against the .pvd's folder
+  std::string file;  // resolved against the .pvd's folder
 };
 
 // Entries in file order. Throws if the file is missing or has no DataSet.
@@ -48,13 +48,14 @@ class VtkXmlFile {
   struct ArrayRef {
     std::string type;
     int components = 1;
-    std::string format;  // ascii | appended
-    size_t offset = 0;   // appended: byte offset after '_'
+    std::string format;                   // ascii | appended
+    size_t offset = 0;                    // appended: byte offset after '_'
     size_t text_begin = 0, text_end = 0;  // ascii: value text in buf_
   };
   std::string path_, type_, buf_;  // buf_: the XML part of the file
   size_t file_size_ = 0;
   std::string header_type_ = "UInt32";
+  bool zlib_ = false;  // compressor="vtkZLibDataCompressor": appended arrays are zlib blocks
   std::array<int, 6> extent_{0, 0, 0, 0, 0, 0};
   std::array<double, 3> origin_{0, 0, 0}, spacing_{1, 1, 1};
   long n_points_ = 0, n_cells_ = 0;
