@@ -50,7 +50,8 @@ TEST(ValvegenCeres, SameLoadedEquilibriumAsNewton) {
   std::printf(
       "N=96 1.57d: newton/%s %d its %.3f s wall %.3f s cpu; newton/umfpack %d its %.3f s wall %.3f "
       "s cpu; "
-      "ceres (dogleg, SPARSE_NORMAL_CHOLESKY) %d its %.3f s wall %.3f s cpu; max |dX| %.3e cm\n",
+      "ceres (Levenberg-Marquardt, SPARSE_NORMAL_CHOLESKY) %d its %.3f s wall %.3f s cpu; max |dX| "
+      "%.3e cm\n",
       ns.linear_solver.c_str(), rn.iterations, rn.seconds, cpu_newton, rl.iterations, rl.seconds,
       cpu_slu, rc.iterations, rc.seconds, cpu_ceres, diff);
   // The same with SPARSE_SCHUR (Ceres picks the elimination groups itself).
