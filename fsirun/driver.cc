@@ -96,7 +96,7 @@ std::string series_row(const NavierStokes& ns) {
   return r.str();
 }
 
-void write_fields(const std::string& path, const NavierStokes& ns) {
+void write_fields(const std::string& path, const NavierStokes& ns, vtk::Encoding enc) {
   const MacGrid& g = ns.grid();
   vtk::ImageData im;
   im.origin = g.lo;
@@ -104,7 +104,7 @@ void write_fields(const std::string& path, const NavierStokes& ns) {
   im.cells = g.n;
   im.cell_data.push_back({"p_dyn_per_cm2", 1, ns.pressure(), true});
   im.cell_data.push_back({"u_cm_per_s", 3, cell_centred_velocity(ns), true});
-  vtk::write_vti(path, im);
+  vtk::write_vti(path, im, enc);
 }
 
 std::string timing_table(const StageTimes& t, double output_s, double total_s, size_t cells,
@@ -205,7 +205,7 @@ int run_fsirun(const DriverOptions& opt) {
     write_file_atomic(opt.out_dir + "/series.csv", series.header + series.rows);
     char name[64];
     std::snprintf(name, sizeof name, "fields/fields_%08ld.vti", ns.state().step);
-    write_fields(opt.out_dir + "/" + name, ns);
+    write_fields(opt.out_dir + "/" + name, ns, opt.vtk_encoding());
     pvd.add(ns.time(), name);
     pvd.write(opt.out_dir + "/fields.pvd");
 #ifdef HV_HAVE_IB
@@ -215,7 +215,8 @@ int run_fsirun(const DriverOptions& opt) {
         const auto& r = ib->structures()[si];
         std::snprintf(name, sizeof name, "_%08ld.vtp", ns.state().step);
         const std::string file = "lagrangian/" + r.name + name;
-        vtk::write_vtp(opt.out_dir + "/" + file, ib::structure_polydata(*ib, si, r.spring_lines));
+        vtk::write_vtp(opt.out_dir + "/" + file, ib::structure_polydata(*ib, si, r.spring_lines),
+                       opt.vtk_encoding());
         lagrangian_pvd.add(ns.time(), file);
       }
       lagrangian_pvd.write(opt.out_dir + "/lagrangian.pvd");
