@@ -1,11 +1,11 @@
-# hv_fsirun: the fluid solver (fsirun/*.cc), the immersed-boundary method (fsirun/ib/*.cc) and
-# the aortic case (fsirun/aortic/*.cc), globbed so files added by any of the three join; the
-# executable `fsirun` is main.cc alone.
+# hv_fsirun: the fluid solver (fsirun/fluid/), the immersed-boundary method (fsirun/ib/), the
+# aortic case (fsirun/aortic/) and the run driver (fsirun/run/), globbed so files added to any
+# of them join; the executable `fsirun` is main.cc alone.
 # HV_FSIRUN_WITH_IB / HV_FSIRUN_WITH_AORTIC (default ON) let a private build folder leave a
 # part out while it is being written (e.g. cmake -DHV_FSIRUN_WITH_AORTIC=OFF).
 option(HV_FSIRUN_WITH_IB "Build fsirun/ib/ into hv_fsirun" ON)
 option(HV_FSIRUN_WITH_AORTIC "Build fsirun/aortic/ into hv_fsirun" ON)
-set(hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+set(hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/fluid/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cc)
 if(HV_FSIRUN_WITH_IB)
   list(APPEND hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/ib/*.cc)
 endif()
@@ -13,7 +13,6 @@ if(HV_FSIRUN_WITH_AORTIC)
   list(APPEND hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/aortic/*.cc)
 endif()
 file(GLOB HV_FSIRUN_SOURCES CONFIGURE_DEPENDS ${hv_fsirun_globs})
-list(FILTER HV_FSIRUN_SOURCES EXCLUDE REGEX ".*/fsirun/main\\.cc$")
 add_library(hv_fsirun STATIC ${HV_FSIRUN_SOURCES})
 target_include_directories(hv_fsirun PUBLIC ${HV_SOURCE_ROOT})
 target_link_libraries(hv_fsirun PUBLIC hv_common hv_fftw Eigen3::Eigen OpenMP::OpenMP_CXX)
@@ -30,14 +29,14 @@ target_link_libraries(fsirun PRIVATE hv_fsirun CLI11::CLI11)
 
 # Floating-point options of the hot-loop files (their functions carry target clones picked at
 # load time: AVX2 for the fluid rows, x86-64-v4 (AVX-512) and AVX2 for the IB transfer; for
-# the fluid rows the AVX-512 clones measured slower; type4_transform.cc picks its AVX2 path at
+# the fluid rows the AVX-512 clones measured slower; fluid/type4_transform.cc picks its AVX2 path at
 # run time). -ffp-contract=off: no clone contracts to
-# FMA, so every clone gives the default's numbers. viscous.cc, -fno-trapping-math: the damped
+# FMA, so every clone gives the default's numbers. fluid/viscous.cc, -fno-trapping-math: the damped
 # faces' select (two divisions, one kept) becomes a vector blend; without it GCC keeps that
 # row loop scalar. The values are unchanged (IEEE operations round the same; nothing reads
 # floating-point exception flags).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/convection.cc
-                            ${CMAKE_CURRENT_SOURCE_DIR}/type4_transform.cc ${CMAKE_CURRENT_SOURCE_DIR}/symmetric_packed.cc
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fluid/convection.cc
+                            ${CMAKE_CURRENT_SOURCE_DIR}/fluid/type4_transform.cc ${CMAKE_CURRENT_SOURCE_DIR}/fluid/symmetric_packed.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # ib/spread_interpolate.cc, -fno-math-errno: the IB_5 stencils' square roots become vsqrtpd
 # (with errno GCC keeps each one scalar, with a test and a libm call for a negative
@@ -46,7 +45,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/convection.cc
 # (stencils 33 -> 30 ns per marker, bench_fsirun_ib); floor is exact either way.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ib/spread_interpolate.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/viscous.cc
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fluid/viscous.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
 
 # CGAL::CGAL (linked PUBLIC for fsirun/aortic/side_of_mesh_mask.cc, the one file that includes

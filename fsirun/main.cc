@@ -3,7 +3,7 @@
 //   fsirun RUN.yaml -o DIR [--resume | --overwrite] [--print-config] [--threads n] [-v]
 //   fsirun RUN.yaml --export-ibamr DIR [--overwrite]   (the case as an IBAMR input deck)
 //
-// RUN.yaml is described in fsirun/run_config.h (box, faces with openings, fluid, initial
+// RUN.yaml is described in fsirun/run/run_config.h (box, faces with openings, fluid, initial
 // condition, body force, damping, time, pressure solver, optional structures). The whole input
 // is validated first: a bad file or flag gives one line naming file:line:col and key, exit 2,
 // and nothing is written. Writes DIR/config.yaml (resolved, with the version), DIR/series.csv,
@@ -17,9 +17,9 @@
 
 #include "common/cli.h"
 #include "common/errors.h"
-#include "fsirun/aortic_run.h"
-#include "fsirun/driver.h"
-#include "fsirun/ibamr_export.h"
+#include "fsirun/run/aortic_run.h"
+#include "fsirun/run/driver.h"
+#include "fsirun/run/ibamr_export.h"
 
 int main(int argc, char** argv) {
   return hv::run_guarded("fsirun", [&]() {
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     std::string ibamr_dir;
     app.add_option("--export-ibamr", ibamr_dir,
                    "aortic case: write it as an IBAMR input deck with its structure files into "
-                   "this folder, run nothing (fsirun/ibamr_export.h)")
+                   "this folder, run nothing (fsirun/run/ibamr_export.h)")
         ->excludes(res);
     app.add_flag("-v,--verbose", opt.verbose, "debug log: one solver report per step");
     app.add_flag_callback("--version", [] {

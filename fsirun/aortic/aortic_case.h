@@ -2,7 +2,7 @@
 // outlet openings, the damping field, the circulation model stepped once per step, the
 // series.csv row, the checkpoint entries and run_info.yaml (RUN DIRECTORY CONTRACT).
 //
-// What the driver calls (the fluid solver is fsirun/navier_stokes.h):
+// What the driver calls (the fluid solver is fsirun/fluid/navier_stokes.h):
 //   AorticCase ac(AorticCaseConfig::from_params(root), grid, dt, rho);
 //   BoxBoundary bc(grid, ac.face_conditions());          // inlet/outlet openings are index 0
 //   NavierStokes ns(grid, bc, ...);
@@ -26,9 +26,9 @@
 #include "fsirun/aortic/valve_mount.h"
 #include "fsirun/aortic/vessel.h"
 #include "fsirun/aortic/windkessel.h"
-#include "fsirun/boundary_conditions.h"
-#include "fsirun/damping.h"
-#include "fsirun/mac_grid.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/damping.h"
+#include "fsirun/fluid/mac_grid.h"
 
 #include <array>
 #include <optional>

@@ -9,9 +9,9 @@
 // +x, +y, +z, the wall moved half a cell into the vessel on the lower sides.)
 #pragma once
 
-#include "fsirun/aortic/surface_mesh.h"
+#include "common/surface_mesh.h"
 #include "fsirun/aortic/vessel.h"
-#include "fsirun/mac_grid.h"
+#include "fsirun/fluid/mac_grid.h"
 
 namespace hv::fsi::aortic {
 

@@ -23,72 +23,7 @@ std::string resolve(const std::string& dir, const std::string& f) {
   return (fs::path(dir) / f).lexically_normal().string();
 }
 
-Vector3d vec3(hv::ParamMap& m, const std::string& key) {
-  const auto v = m.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
-
-PlaneSpec plane(hv::ParamMap& parent, const std::string& key) {
-  auto m = parent.map(key);
-  PlaneSpec p;
-  p.origin = vec3(m, "origin_cm");
-  p.normal = vec3(m, "normal");
-  if (p.normal.norm() == 0) m.fail("normal", "must not be zero");
-  p.normal.normalize();
-  m.done();
-  return p;
-}
-
 }  // namespace
-
-VesselManifest read_vessel_manifest(const std::string& path) {
-  auto m = hv::ParamMap::load_file(path);
-  VesselManifest v;
-  v.dir = m.file_dir();
-  m.integer("format_version", Range::closed(1, 1));
-  v.units = m.choice("units", "cm", {"cm", "mm"});
-  v.surface = resolve(v.dir, m.string("surface"));
-  v.capped_surface = resolve(v.dir, m.string("capped_surface", ""));
-  v.inlet_ring = resolve(v.dir, m.string("inlet_ring"));
-  v.outlet_ring = resolve(v.dir, m.string("outlet_ring"));
-  const std::vector<std::string> faces = {"+x", "-x", "+y", "-y", "+z", "-z", "none"};
-  v.inlet_face = m.choice("inlet_face", "none", faces);
-  v.outlet_face = m.choice("outlet_face", "none", faces);
-  v.annulus_diameter_cm = m.number("annulus_diameter_cm", 2.5, Range::positive());
-  if (m.has("annulus_frame")) {
-    auto f = m.map("annulus_frame");
-    v.annulus_frame.origin = vec3(f, "centre_cm");
-    v.annulus_frame.normal = vec3(f, "normal").normalized();
-    v.annulus_reference = vec3(f, "reference").normalized();
-    f.done();
-  }
-  v.lvot_plane = plane(m, "lvot_plane");
-  v.stj_plane = plane(m, "stj_plane");
-  // informational blocks written by aortagen
-  for (const char* k : {"inlet_plane", "outlet_plane"})
-    if (m.has(k)) plane(m, k);
-  if (auto b = m.optional_map("bounds_cm")) {
-    b->numbers("lo", 3);
-    b->numbers("hi", 3);
-    b->done();
-  }
-  if (auto me = m.optional_map("mesh")) {
-    me->integer("vertices", Range::non_negative());
-    me->integer("triangles", Range::non_negative());
-    me->integer("ring_points", Range::non_negative());
-    me->number("spacing_cm", Range::positive());
-    me->number("centreline_length_cm", Range::positive());
-    me->done();
-  }
-  if (auto pr = m.optional_map("provenance")) {
-    pr->string("program", "");
-    pr->string("parameter_file", "");
-    pr->string("parameter_sha256", "");
-    pr->done();
-  }
-  m.done();
-  return v;
-}
 
 VesselParams VesselParams::from_params(hv::ParamMap& m) {
   VesselParams p;

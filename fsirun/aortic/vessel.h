@@ -23,8 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "fsirun/aortic/surface_mesh.h"
-#include "fsirun/mac_grid.h"
+#include "common/surface_mesh.h"
+#include "common/vessel_manifest.h"
+#include "fsirun/fluid/mac_grid.h"
 
 namespace hv {
 class ParamMap;
@@ -34,24 +35,6 @@ struct Structure;
 namespace hv::fsi::aortic {
 
 using Eigen::Vector3d;
-
-struct PlaneSpec {
-  Vector3d origin = Vector3d::Zero();
-  Vector3d normal = Vector3d::UnitZ();
-};
-
-// vessel.yaml written by tools/aortagen (or by hand for a patient surface).
-struct VesselManifest {
-  std::string dir;           // folder of vessel.yaml; file names are relative to it
-  std::string units = "cm";  // of the surface (rings are always cm)
-  std::string surface, capped_surface, inlet_ring, outlet_ring;
-  std::string inlet_face, outlet_face;  // "+x", ... or "none"
-  double annulus_diameter_cm = 2.5;
-  PlaneSpec annulus_frame;  // centre + axis (ventricle -> aorta)
-  Vector3d annulus_reference = Vector3d::UnitX();
-  PlaneSpec lvot_plane, stj_plane;
-};
-VesselManifest read_vessel_manifest(const std::string& path);
 
 // The `vessel:` section of a run file.
 struct VesselParams {
@@ -63,7 +46,7 @@ struct VesselParams {
   bool damp_outside = true;
   std::string wall = "damping";  // damping (mask only) | targets (+ layered targets)
   // Damping outside the vessel, in units of the reference's kappa0 = 0.25 rho/dt. With the
-  // pressure-consistent damping (fsirun/viscous.h) a steady damped region obeys Darcy's
+  // pressure-consistent damping (fsirun/fluid/viscous.h) a steady damped region obeys Darcy's
   // kappa u = -grad p, so the outside mask is a wall whose leak falls like 1/kappa. Default:
   // 1 (the reference) with wall: targets, 1000 with wall: damping (the mask is the wall).
   double outside_kappa_factor = 1.0;

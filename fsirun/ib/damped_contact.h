@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "common/manifest.h"
-#include "fsirun/damping.h"
+#include "fsirun/fluid/damping.h"
 #include "fsirun/ib/kernels.h"
 #include "fsirun/ib/spread_interpolate.h"
 

@@ -38,8 +38,8 @@
 #include <vector>
 
 #include "common/geometry.h"
-#include "fsirun/damping.h"
-#include "fsirun/fluid_interface.h"
+#include "fsirun/fluid/damping.h"
+#include "fsirun/fluid/fluid_interface.h"
 #include "fsirun/ib/kernels.h"
 #include "fsirun/ib/lagrangian_forces.h"
 #include "fsirun/ib/spread_interpolate.h"
@@ -74,7 +74,7 @@ struct StructureRange {
 // A rigid structure held by the fluid's damping instead of markers (`hold: damping` in the
 // structures list; performance.md: "no marker work where nothing moves"). Every vertex of such
 // a structure is a target point; the caller raises the damping to kappa_factor x 0.25 rho/dt
-// on every face DOF within radius_cm of a placed vertex (hold_near_points, fsirun/damping.h).
+// on every face DOF within radius_cm of a placed vertex (hold_near_points, fsirun/fluid/damping.h).
 struct HeldStructure {
   std::string name;
   std::vector<Vec3> vertices;  // placed (the structure's transform applied)

@@ -11,7 +11,7 @@
 // `orient_along` flips it so that a positive flux is along that direction.
 #pragma once
 
-#include "fsirun/fluid_interface.h"
+#include "fsirun/fluid/fluid_interface.h"
 #include "fsirun/ib/spread_interpolate.h"
 
 #include <Eigen/Core>

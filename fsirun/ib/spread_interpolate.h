@@ -3,7 +3,7 @@
 //     f_d(x_ijk) += sum_k F_k,d delta_h(x_ijk - X_k)                (dyn -> dyn/cm^3)
 //     U_k,d       = sum_ijk u_d(x_ijk) delta_h(x_ijk - X_k) h^3
 // each component d on its own face positions (face coordinate along d, cell centres along
-// the other axes; fsirun/mac_grid.h), delta_h(x) = prod_e phi(x_e/h)/h^3.
+// the other axes; fsirun/fluid/mac_grid.h), delta_h(x) = prod_e phi(x_e/h)/h^3.
 //
 // Physical boundaries: kernel weight that lands beyond a box face is folded back by the ghost
 // rule of that component and face (FluidInterface::ghost_rule):
@@ -34,9 +34,9 @@
 // given marker count and thread count.
 #pragma once
 
-#include "fsirun/fluid_interface.h"
+#include "fsirun/fluid/fluid_interface.h"
 #include "fsirun/ib/kernels.h"
-#include "fsirun/mac_grid.h"
+#include "fsirun/fluid/mac_grid.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

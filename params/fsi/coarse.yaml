@@ -7,14 +7,14 @@
 #   valvegen params/valves/bicuspid_1.57d.yaml --N 192 -o out/valves/bicuspid_1.57d_N192
 #   fsirun params/fsi/coarse.yaml -o out/runs/coarse_1.57d
 #
-# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h; `structures` the IB
+# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run/run_config.h; `structures` the IB
 # method (fsirun/ib/ib_method.h); `lagrangian_every_steps`, `checkpoint`, `guards`
-# fsirun/aortic_run.h; `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated,
+# fsirun/run/aortic_run.h; `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated,
 # unknown keys are errors naming file:line:col and key). Make target:
 #   make fsi CASE=bicuspid_1.57d RES=coarse      (out/runs/bicuspid_1.57d-coarse)
 # Fields and structures every 500 steps (0.01 s): 160 frames of ~23 MB for two cycles.
 
-box:                               # fsirun/run_config.h
+box:                               # fsirun/run/run_config.h
   lo_cm: [0.0, 0.0, 0.0]
   cells: [96, 48, 128]
   h_cm: 0.1
@@ -40,7 +40,7 @@ faces:                             # fsi-spec.md §2.1; the openings are the ves
 fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3, damped_momentum: darcy}
 # damped_momentum: darcy (default) | whole. darcy: H = -rho N + mu L u is dropped deep inside the
 # damped outside of the vessel (kappa dt / rho >= darcy_kappa_dt_min: 100, darcy_margin_cells: 3
-# from any other DOF; fsirun/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
+# from any other DOF; fsirun/fluid/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
 
 pressure_solver:
   fftw_planner: measure            # 38 vs 87 ns/cell-step for the pressure (measured); the plans
@@ -108,7 +108,7 @@ vessel:                            # fsirun/aortic/vessel.h
   wall: damping                    # damping | targets (layered target points, the reference).
                                    # damping: the outside mask at outside_kappa_factor (default
                                    # 1000) x 0.25 rho/dt is the wall (Darcy: leak ~ 1/kappa,
-                                   # fsirun/viscous.h); the target wall is 206 k markers here
+                                   # fsirun/fluid/viscous.h); the target wall is 206 k markers here
                                    # (325 ms/step against 82 ms/step, measured on one thread).
   targets:                         # used when wall: targets
     layers: 3

@@ -11,14 +11,14 @@
 #   valvegen params/valves/bicuspid_1.57d.yaml --N 96 -o out/valves/bicuspid_1.57d_N96
 #   fsirun params/fsi/demo.yaml -o out/runs/demo            # --resume continues a stopped run
 #
-# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h (the faces' openings are
+# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run/run_config.h (the faces' openings are
 # replaced by the vessel's rings, fsirun/aortic/aortic_case.h); `structures` the IB method
 # (fsirun/ib/ib_method.h: the valve mount of `valve:` is the transform of every structure
-# without its own); `lagrangian_every_steps`, `checkpoint`, `guards` fsirun/aortic_run.h;
+# without its own); `lagrangian_every_steps`, `checkpoint`, `guards` fsirun/run/aortic_run.h;
 # `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated, unknown keys are
 # errors naming file:line:col and key).
 
-box:                               # fsirun/run_config.h
+box:                               # fsirun/run/run_config.h
   lo_cm: [0.0, 0.0, 0.0]
   cells: [32, 32, 64]
   h_cm: 0.2
@@ -44,7 +44,7 @@ faces:                             # fsi-spec.md §2.1; the openings are the ves
 fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3, damped_momentum: darcy}
 # damped_momentum: darcy (default) | whole. darcy: H = -rho N + mu L u is dropped deep inside the
 # damped outside of the vessel (kappa dt / rho >= darcy_kappa_dt_min: 100, darcy_margin_cells: 3
-# from any other DOF; fsirun/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
+# from any other DOF; fsirun/fluid/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
 
 time:
   dt_s: 5.0e-5                  # 1e-4 trips the CFL guard at step 4 with the N = 96 valve (measured)
@@ -102,7 +102,7 @@ vessel:                            # fsirun/aortic/vessel.h
   wall: damping                    # damping | targets (layered target points, the reference).
                                    # damping: the outside mask at outside_kappa_factor (default
                                    # 1000) x 0.25 rho/dt is the wall (Darcy, leak ~ 1/kappa;
-                                   # fsirun/viscous.h). Measured over t < 0.05 s: Q_inlet,
+                                   # fsirun/fluid/viscous.h). Measured over t < 0.05 s: Q_inlet,
                                    # Q_valve, Q_outlet agree to < 1 ml/s at 14.8 ms/step; the
                                    # 3-layer target wall (43 k more markers) let 75 ml/s leave
                                    # through the zero-traction faces at 64.7 ms/step.

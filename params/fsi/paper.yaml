@@ -8,14 +8,14 @@
 #   valvegen params/valves/bicuspid_1.57d.yaml -o out/valves/bicuspid_1.57d_N384
 #   fsirun params/fsi/paper.yaml -o out/runs/paper_1.57d
 #
-# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run_config.h; `structures` the IB
+# Sections `box`, `faces`, `fluid`, `time` follow fsirun/run/run_config.h; `structures` the IB
 # method (fsirun/ib/ib_method.h). `checkpoint`, `guards` and `lagrangian_every_steps` are the
 # aortic case's proposal for the driver (not read yet). `circulation`, `vessel` and `valve`
 # are read by fsirun/aortic/ (AorticCaseConfig::from_params), which validates every key
 # (unknown keys are errors, messages name file:line:col and key). The driver does not yet
 # call the aortic case, so these files do not run yet (see fsirun/aortic/aortic_case.h).
 
-box:                               # fsirun/run_config.h
+box:                               # fsirun/run/run_config.h
   lo_cm: [0.0, 0.0, 0.0]
   cells: [192, 96, 256]
   h_cm: 0.05
@@ -41,7 +41,7 @@ faces:                             # fsi-spec.md §2.1; the openings are the ves
 fluid: {rho_g_per_cm3: 1.0, mu_poise: 0.04, convection: upwind_biased3, damped_momentum: darcy}
 # damped_momentum: darcy (default) | whole. darcy: H = -rho N + mu L u is dropped deep inside the
 # damped outside of the vessel (kappa dt / rho >= darcy_kappa_dt_min: 100, darcy_margin_cells: 3
-# from any other DOF; fsirun/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
+# from any other DOF; fsirun/fluid/darcy_region.h): a whole demo cycle's metrics within 2.4e-8 of whole.
 
 time:
   dt_s: 6.0e-6

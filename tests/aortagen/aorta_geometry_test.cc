@@ -5,7 +5,7 @@
 
 #include "common/geometry.h"
 #include "common/units.h"
-#include "fsirun/aortic/surface_mesh.h"
+#include "common/surface_mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ namespace hv::aortagen {
 namespace {
 
 using Eigen::Vector3d;
-using fsi::aortic::analyse_edges;
+using hv::analyse_edges;
 
 AortaParams coarse() {
   AortaParams p;
@@ -166,8 +166,8 @@ TEST(AortaGeometry, StlReimportThroughAssimp) {
   const auto dir = std::filesystem::temp_directory_path() / ("hv_aortagen_stl" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = (dir / "aorta.stl").string();
-  fsi::aortic::write_stl(path, a.capped);
-  const auto m = fsi::aortic::read_surface(path);
+  write_stl(path, a.capped);
+  const auto m = read_surface(path);
   EXPECT_EQ(m.triangles.size(), a.capped.triangles.size());
   EXPECT_EQ(m.vertices.size(), a.capped.vertices.size());  // joined again
   const auto e = analyse_edges(m);

@@ -3,7 +3,7 @@
 # are compiled into hv_fsirun_aortic here.
 if(TARGET hv_fsirun)
   set(HV_AORTIC_LIB hv_fsirun)
-  # fsirun/aortic/vessel.cc and surface_mesh.cc read and write surfaces through assimp;
+  # fsirun/aortic/vessel.cc reads surfaces through assimp (common/surface_mesh.h);
   # fsirun/CMakeLists.txt (not ours) does not link it, so add it to hv_fsirun here.
   # side_of_mesh_mask.cc uses CGAL (header-only plus gmp/mpfr).
   target_link_libraries(hv_fsirun PUBLIC ${HV_ASSIMP_TARGET} CGAL::CGAL)

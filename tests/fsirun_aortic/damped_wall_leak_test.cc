@@ -8,10 +8,10 @@
 // false) the leak does not fall like 1/kappa: the correction u -= (dt/rho) grad(phi) is
 // undamped, so a damped region under a pressure gradient G passes about (dt/rho) G per step,
 // first order in dt and independent of kappa once kappa >> rho/dt. With grad p^n carried
-// through the damping (the default, fsirun/viscous.h) a steady damped region obeys Darcy's
+// through the damping (the default, fsirun/fluid/viscous.h) a steady damped region obeys Darcy's
 // kappa u = -grad p: the leak falls like 1/kappa, so a strong mask holds pressure.
 #include "fsirun/aortic/aortic_case.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 #include "common/params.h"
 #include "common/structure_io.h"

@@ -1,4 +1,4 @@
-# End-to-end tests of the aortic run (fsirun/aortic_run.cc): restart bit-identity, SIGKILL
+# End-to-end tests of the aortic run (fsirun/run/aortic_run.cc): restart bit-identity, SIGKILL
 # resume, damaged checkpoints refused, run guards. They run the fsirun executable on a tiny
 # aortic case (16 x 16 x 32 cells, the straight vessel made by aortagen into a temp folder).
 if(TARGET fsirun AND TARGET aortagen AND TARGET valvegen)
@@ -17,7 +17,7 @@ if(TARGET fsirun AND TARGET aortagen AND TARGET valvegen)
   hv_add_gtest(fsirun_case_valve_regression_test SOURCES valve_regression_test.cc LIBS hv_fsirun LABELS slow fsirun_case TIMEOUT 1800)
   add_dependencies(fsirun_case_valve_regression_test fsirun aortagen valvegen valvemetrics)
 endif()
-# fsirun --export-ibamr (fsirun/ibamr_export.h): the deck read back key by key.
+# fsirun --export-ibamr (fsirun/run/ibamr_export.h): the deck read back key by key.
 if(TARGET fsirun AND TARGET aortagen)
   hv_add_gtest(fsirun_case_ibamr_export_test SOURCES ibamr_export_test.cc LIBS hv_fsirun LABELS unit fsirun_case TIMEOUT 300)
   add_dependencies(fsirun_case_ibamr_export_test fsirun aortagen)

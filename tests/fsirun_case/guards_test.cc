@@ -72,7 +72,7 @@ TEST(FsirunCaseGuards, NonFiniteStateExits4) {
 
 // The leak through the vessel wall at the start (P_LV = P_Ao, no valve: every ml/s at the
 // inlet is a leak to the zero-traction faces; h = 4 mm, dt = 1e-4 s). The outside mask damped
-// at the default 1000 x 0.25 rho/dt with the pressure-consistent damping (fsirun/viscous.h)
+// at the default 1000 x 0.25 rho/dt with the pressure-consistent damping (fsirun/fluid/viscous.h)
 // holds the vessel better than the reference's 0.25 rho/dt and better than layered target
 // points at this resolution.
 TEST(FsirunCaseGuards, DampingWallHoldsTheVessel) {

@@ -1,4 +1,4 @@
-// One writer per run folder (fsirun/run_folder.h): a second fsirun on a folder that a running
+// One writer per run folder (fsirun/run/run_folder.h): a second fsirun on a folder that a running
 // one holds is refused (exit 2, the holder named) and writes nothing there; a folder with an
 // earlier run needs --resume or --overwrite; --overwrite replaces only fsirun's own outputs;
 // --resume on a folder without a run is refused.

@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "common/units.h"
-#include "fsirun/boundary_conditions.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 namespace hv::fsi {
 namespace {

@@ -1,4 +1,4 @@
-// Crank-Nicolson viscosity on a periodic box (fsirun/periodic_helmholtz.h):
+// Crank-Nicolson viscosity on a periodic box (fsirun/fluid/periodic_helmholtz.h):
 // - a single divergence-free Fourier mode in Stokes flow decays per step by exactly the discrete
 //   Crank-Nicolson factor (1 - nu dt lambda / 2) / (1 + nu dt lambda / 2), lambda the 7-point
 //   Laplacian's eigenvalue, at nu dt / h^2 = 0.5 where the explicit scheme is refused;
@@ -11,7 +11,7 @@
 #include "common/errors.h"
 #include "common/params.h"
 #include "fluid_test_util.h"
-#include "fsirun/run_config.h"
+#include "fsirun/run/run_config.h"
 
 namespace hv::fsi {
 namespace {

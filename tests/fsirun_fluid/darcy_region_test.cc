@@ -1,7 +1,7 @@
-// The Darcy region (fsirun/darcy_region.h): its rows against a brute-force search of the
+// The Darcy region (fsirun/fluid/darcy_region.h): its rows against a brute-force search of the
 // definition; a damped pipe stepped with and without it (the same flow to within the
 // estimate of the dropped terms); the history stored where DOFs leave the region.
-#include "fsirun/darcy_region.h"
+#include "fsirun/fluid/darcy_region.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <cstring>
 
 #include "fluid_test_util.h"
-#include "fsirun/damping.h"
+#include "fsirun/fluid/damping.h"
 
 namespace hv::fsi {
 namespace {

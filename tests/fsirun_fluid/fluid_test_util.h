@@ -6,9 +6,9 @@
 #include <memory>
 #include <random>
 
-#include "fsirun/boundary_conditions.h"
-#include "fsirun/mac_grid.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/mac_grid.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 namespace hv::fsi::test {
 

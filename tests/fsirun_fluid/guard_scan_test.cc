@@ -1,8 +1,8 @@
-// The run guards' scan (fsirun/guard_scan.h): max |a| and finiteness in one pass, NaN and
+// The run guards' scan (fsirun/fluid/guard_scan.h): max |a| and finiteness in one pass, NaN and
 // infinities caught anywhere (in the four-lane blocks and in the tail), the AVX2 and scalar
 // rows alike; and NavierStokes' per-step values (taken inside the projection) equal a full
 // scan of the fields after the step.
-#include "fsirun/guard_scan.h"
+#include "fsirun/fluid/guard_scan.h"
 
 #include <gtest/gtest.h>
 

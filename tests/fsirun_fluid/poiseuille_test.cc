@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "fluid_test_util.h"
-#include "fsirun/damping.h"
+#include "fsirun/fluid/damping.h"
 
 namespace hv::fsi {
 namespace {

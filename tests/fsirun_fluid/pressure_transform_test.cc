@@ -1,6 +1,6 @@
 // The transform solve inverts the 7-point operator exactly (to round-off) for every per-axis
 // condition, checked against an independent stencil application (PressureSolver::apply).
-#include "fsirun/pressure_transform.h"
+#include "fsirun/fluid/pressure_transform.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <random>
 
 #include "fluid_test_util.h"
-#include "fsirun/deterministic_sum.h"
-#include "fsirun/pressure_solver.h"
+#include "fsirun/fluid/deterministic_sum.h"
+#include "fsirun/fluid/pressure_solver.h"
 
 namespace hv::fsi {
 namespace {

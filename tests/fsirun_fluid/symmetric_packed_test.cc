@@ -1,7 +1,7 @@
 // SymmetricPacked (the capacitance solve's C^{-1}): y = A x from the packed lower triangle
 // equals the dense product to round-off, for sizes around the four-lane blocks, and the AVX2
 // and scalar paths give the same bits.
-#include "fsirun/symmetric_packed.h"
+#include "fsirun/fluid/symmetric_packed.h"
 
 #include <gtest/gtest.h>
 

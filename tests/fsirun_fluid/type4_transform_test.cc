@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "fsirun/type4_transform.h"
+#include "fsirun/fluid/type4_transform.h"
 
 namespace hv::fsi {
 namespace {

@@ -17,9 +17,9 @@
 #include <memory>
 
 #include "common/units.h"
-#include "fsirun/boundary_conditions.h"
+#include "fsirun/fluid/boundary_conditions.h"
 #include "fsirun/ib/ib_method.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/navier_stokes.h"
 #include "tests/fsirun_ib/synthetic_valve.h"
 
 namespace hv::fsi::ib {
@@ -141,7 +141,7 @@ void BM_CoarseFullStep(benchmark::State& st) {
   const double cells = double(c.g.n_cells()), markers = double(c.ib->n_markers());
   const double pc = 1e9 / (cells * steps), pm = 1e9 / (markers * steps);
   st.counters["markers"] = markers;
-  st.counters["darcy_fraction"] =  // face DOFs in the Darcy region (fsirun/darcy_region.h)
+  st.counters["darcy_fraction"] =  // face DOFs in the Darcy region (fsirun/fluid/darcy_region.h)
       double(c.ns->darcy_region().darcy_dofs) / double(c.ns->darcy_region().total_dofs);
   st.counters["ns_cell_fluid"] = (f.total() - f0.total()) * pc;
   st.counters["ns_cell_pressure"] = (f.pressure - f0.pressure) * pc;

@@ -4,9 +4,9 @@
 //    L = 1, mu = 0.01, rho = 1, K = 1, N = 64, R = 0.25, IB_4: jump 4);
 //  - ellipse relaxation: an ellipse with a b = R^2 oscillates toward the circle of radius R;
 //    the enclosed area drifts, and the drift per unit time shrinks as h is refined.
-#include "fsirun/boundary_conditions.h"
+#include "fsirun/fluid/boundary_conditions.h"
 #include "fsirun/ib/ib_method.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 #include "common/geometry.h"
 #include "common/structure_io.h"

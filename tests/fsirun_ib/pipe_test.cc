@@ -3,9 +3,9 @@
 // G = dp/L (equivalent to a pressure drop dp over the period L), no-slip box walls in x, y.
 // At steady state Q = pi R^4 G / (8 mu). The IB wall smears the radius by O(h): the
 // effective radius R_eff = (8 mu Q / (pi G))^(1/4) and the flux error converge at first order.
-#include "fsirun/boundary_conditions.h"
+#include "fsirun/fluid/boundary_conditions.h"
 #include "fsirun/ib/ib_method.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 #include "common/structure_io.h"
 

@@ -7,9 +7,9 @@
 //   fsirun_ib_shell params/fsi/ib_tests/shell_32.yaml RUN_DIR [--steps N]
 //
 // Structure directories are relative to RUN_DIR. Bad input: one line, exit 2, nothing written.
-#include "fsirun/boundary_conditions.h"
+#include "fsirun/fluid/boundary_conditions.h"
 #include "fsirun/ib/ib_method.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 #include "common/cli.h"
 #include "common/errors.h"

@@ -20,7 +20,7 @@
 //          so the commissure at theta = 0 lies along the valve's reference direction)
 #pragma once
 
-#include "fsirun/aortic/surface_mesh.h"
+#include "common/surface_mesh.h"
 
 #include <Eigen/Core>
 
@@ -65,8 +65,8 @@ struct Plane {
 };
 
 struct Aorta {
-  fsi::aortic::TriangleMesh wall;    // open tube: boundary = the two rings
-  fsi::aortic::TriangleMesh capped;  // closed, outward oriented (lumen for inside tests)
+  TriangleMesh wall;    // open tube: boundary = the two rings
+  TriangleMesh capped;  // closed, outward oriented (lumen for inside tests)
   std::vector<Eigen::Vector3d> inlet_ring, outlet_ring;  // in order, box coordinates
   std::vector<double> s_of_row;      // arc length of each ring of vertices
   int n_theta = 0;                   // vertices per ring (vertex = row * n_theta + j)

@@ -1,7 +1,8 @@
 // Writes the outputs of aortagen into a folder: the wall STL, the capped STL, the inlet and
-// outlet rings (.vertex) and vessel.yaml (read back by fsirun/aortic/vessel.h).
+// outlet rings (.vertex) and vessel.yaml (common/vessel_manifest.h).
 #pragma once
 
+#include "common/vessel_manifest.h"
 #include "tools/aortagen/aorta_geometry.h"
 
 #include <string>
@@ -12,9 +13,10 @@ struct OutputNames {
   std::string base = "aorta";  // <base>.stl, <base>_capped.stl, <base>_inlet.vertex, ...
 };
 
-// vessel.yaml text (format_version 1; units cm; see params/vessels/README.md).
-std::string vessel_yaml(const Aorta& a, const AortaParams& p, const OutputNames& n,
-                        const std::string& parameter_file, const std::string& parameter_sha256);
+// The vessel.yaml of the aorta a made from p (units cm; see params/vessels/README.md).
+VesselManifest vessel_manifest(const Aorta& a, const AortaParams& p, const OutputNames& n,
+                               const std::string& parameter_file,
+                               const std::string& parameter_sha256);
 
 // Writes every file (each atomically) into dir (created).
 void write_outputs(const std::string& dir, const Aorta& a, const AortaParams& p,

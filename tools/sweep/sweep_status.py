@@ -8,7 +8,7 @@ A case's state comes from its run folder out/runs/<case>-<res>/ (the files fsiru
 Makefile write; nothing is asked of a running process):
   done      fsirun.done exists (written by make when fsirun exited 0); "metrics" when
             metrics.yaml exists too
-  running   .fsirun.lock names a live fsirun process (fsirun/run_folder.h)
+  running   .fsirun.lock names a live fsirun process (fsirun/run/run_folder.h)
   failed    the run stopped with an error line in run.log (guard, bad input, ...): the line
   stopped   it stopped without one (killed, or the sitting ended): the next `make sweep`
             continues it from its last checkpoint
