@@ -41,8 +41,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fluid/convection.cc
 # ib/spread_interpolate.cc, -fno-math-errno: the IB_5 stencils' square roots become vsqrtpd
 # (with errno GCC keeps each one scalar, with a test and a libm call for a negative
 # argument); a square root rounds the same either way, and nothing reads errno.
-# -fno-trapping-math: the batched floor() becomes one vrndscalepd instead of one per lane
-# (stencils 33 -> 30 ns per marker, bench_fsirun_ib); floor is exact either way.
+# -fno-trapping-math: the batched floor() becomes one vrndscalepd instead of one per lane;
+# floor is exact either way.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ib/spread_interpolate.cc
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fluid/viscous.cc

@@ -13,8 +13,8 @@ namespace hv::fsi {
 inline constexpr int kMaxThreads = 256;
 
 // Loops over fewer items than this run on one thread: on small grids an OpenMP fork/join
-// costs more than the loop (measured: 3 ms/step with 2 threads vs 0.12 ms with 1 on a
-// 128-cell box on a loaded 2-core machine). Depends only on the size, so results stay
+// costs more than the loop (on a 128-cell box 25 times more). Depends only on the size, so
+// results stay
 // reproducible for a given thread count.
 inline constexpr size_t kMinItemsForThreads = 32768;
 inline bool use_threads(size_t items) { return items >= kMinItemsForThreads; }

@@ -2,8 +2,8 @@
 // the pressure solve's transform when every axis is Neumann-Dirichlet or Dirichlet-Neumann
 // (the aortic box: traction on the lower faces, walls or openings on the upper ones).
 //
-// FFTW's own r2r plans for these kinds run 3-4x slower than a real FFT of the same size (4.85
-// vs 1.36 ms for 96 x 48 x 128 here). This builds each 1-D transform of even length n = 2M from
+// FFTW's own r2r plans for these kinds run 3-4x slower than a real FFT of the same size. This
+// builds each 1-D transform of even length n = 2M from
 // one complex FFT of length M with pre- and post-twiddles:
 //   DCT-IV  C_k = sum_j x_j cos(pi (j + 1/2)(k + 1/2) / n):
 //     z_m = (x_{2m} - i x_{n-1-2m}) e^{i pi m / n},  Z_p = sum_m z_m e^{2 pi i m p / M},

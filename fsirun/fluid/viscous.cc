@@ -143,9 +143,8 @@ template <bool kG>
 }
 
 // One k plane of component d: every row j. An AVX2 clone is picked at load time where the
-// CPU has it (the row loops run 4 wide; 22 -> 14.6 ns per cell-step measured for this pass
-// on the coarse grid); neither clone contracts to FMA, so both give the same numbers. An
-// x86-64-v4 (AVX-512) clone measured slower (14.5 against 12.8 ns per cell-step, coupled).
+// CPU has it (the row loops run 4 wide); neither clone contracts to FMA, so both give the
+// same numbers. There is no x86-64-v4 (AVX-512) clone: this pass ran slower with it.
 // The damped rows (kG) vectorise only with -fno-trapping-math (fsirun/CMakeLists.txt).
 struct PlaneArgs {
   const MacGrid* g = nullptr;

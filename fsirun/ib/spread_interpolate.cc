@@ -103,8 +103,6 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     // locals (a store into tile_of_, uint32_t, may alias its ints). Inside the box
     // (x - lo) / h >= 0, so the truncation is the floor; a marker outside gets a clamped tile
     // and sets `bad` (NaN fails both tests), and the rescan below names the first one.
-    // 169 -> 67 instructions per marker (callgrind, bench_fsirun_ib BM_Stencils/192 at aa6d3f7,
-    // the tile pass of what is now BM_Prepare).
     const auto hi = grid_.hi();
     const double lo0 = grid_.lo[0], lo1 = grid_.lo[1], lo2 = grid_.lo[2];
     const double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];
@@ -216,9 +214,8 @@ void SpreadInterpolate::check_inside(const std::vector<Eigen::Vector3d>& X) cons
 }
 
 // Per block of kBlock markers in the sorted order: their stencils at X into the thread's
-// buffer (72 KB, in L2), then the interpolation with them. Stored stencils (288 bytes per
-// marker, 11 MB on the coarse case) were written and read back through memory: stencils and
-// this interpolation 7.2 -> 6.8 ms per coarse step.
+// buffer (72 KB, in L2), then the interpolation with them: stencils stored for all markers
+// (288 bytes each, 11 MB on the coarse case) would be written and read back through memory.
 void SpreadInterpolate::interpolate_at(const std::vector<Eigen::Vector3d>& X,
                                        const std::vector<Kernel>& kernel, const FaceField& u,
                                        std::vector<Eigen::Vector3d>& U) {
@@ -263,9 +260,8 @@ void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, siz
 }
 
 // x86-64-v4 (AVX-512) and AVX2 clones are picked at load time where the CPU has them (the
-// batched square roots and polynomials run 8 or 4 wide; 33 instead of 49 ns per marker on
-// the coarse case): the same numbers, since no clone contracts to FMA (-ffp-contract=off for
-// this file, fsirun/CMakeLists.txt).
+// batched square roots and polynomials run 8 or 4 wide): the same numbers, since no clone
+// contracts to FMA (-ffp-contract=off for this file, fsirun/CMakeLists.txt).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
 SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
                                   const std::vector<Kernel>& kernel, const uint32_t* order,
@@ -442,7 +438,7 @@ template <int W>
 
 // interpolate_block<5> with each x row as one 8-wide vector (lanes 5-7 never summed): per lane
 // the same operations in the same order, so the same value. The caller checks that every row
-// has 8 faces from sx.first on (wide_rows). BM_Interpolate/192: 59-61 -> 57-58 ns per marker.
+// has 8 faces from sx.first on (wide_rows).
 [[gnu::always_inline]] inline double interpolate_block5_wide(const double* u, size_t mx, size_t my,
                                                              const Stencil1D& sx,
                                                              const Stencil1D& sy,
@@ -475,9 +471,9 @@ template <int W>
 
 // Every one of the marker's six stencils is W wide and no component's block needs a ghost:
 // the face blocks of all three components lie inside (their DOF counts are those of the
-// cells, plus one along a bounded axis that is the component's own). Taking the three blocks
-// unrolled on this test measured interpolation 54 -> 45 and spreading 70 -> 58 ns per marker
-// for IB_5 (bench_fsirun_ib, /192); the same block functions, so the same numbers.
+// cells, plus one along a bounded axis that is the component's own). The three blocks are
+// then taken unrolled, without the ghost folding; the same block functions, so the same
+// numbers.
 template <int W>
 [[gnu::always_inline]] inline bool SpreadInterpolate::interior(const MarkerStencils& ms) const {
   bool ok = true;
@@ -609,8 +605,7 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
 }
 
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
-// them (x86-64-v4: interpolation 56 -> 49 ns per marker, bench_fsirun_ib); none contracts to
-// FMA, so all give the same numbers.
+// them; none contracts to FMA, so all give the same numbers.
 // Sorted markers [p0, p1), the blocks of width W taken unrolled (the others component by
 // component, folded where they reach a ghost).
 template <int W>
@@ -682,9 +677,8 @@ SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vect
 }
 
 // Every marker IB_4 (the aortic run's valve-ring meter, 4,992 samples per step on the coarse
-// case): its 4-wide blocks unrolled, 117 -> 45 ns per sample (0.58 -> 0.22 ms per step). A
-// function of its own: with the second fast path inside interpolate_range() the IB_5
-// interpolation and spreading ran about 3% slower (two runs of the coarse case).
+// case): its 4-wide blocks unrolled. A function of its own, so that interpolate_range()
+// keeps one fast path (a second one there slows the IB_5 interpolation and spreading).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
 SpreadInterpolate::interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U,
                                          const MarkerStencils* st, const uint32_t* order, size_t p0,

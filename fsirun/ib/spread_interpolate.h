@@ -27,11 +27,9 @@
 // prepare() keeps a copy of the positions and kernels in the sorted order; spread() and
 // interpolate() make the weights (two 1-D stencils per axis: the cell-centred and the face
 // positions) from it a block of kBlock markers at a time, into a per-thread buffer that stays
-// in cache, and use them there (stored for all markers, 288 bytes each, they went through
-// memory: 11 MB written and read twice per coarse step; stencils, spreading and
-// interpolation took 0.650 of the fluid's time in the same run, now 0.622, 3 runs each:
-// about 0.4 ms of the coarse step). Nothing is allocated after the first prepare() for a
-// given marker count and thread count.
+// in cache, and use them there (stored for all markers, 288 bytes each, they would go
+// through memory: 11 MB written and read twice per coarse step). Nothing is allocated after
+// the first prepare() for a given marker count and thread count.
 #pragma once
 
 #include "fsirun/fluid/fluid_interface.h"

@@ -1,4 +1,4 @@
-// The aortic time loop (issue 6): a run file with a `circulation:` section is an aortic case.
+// The aortic time loop: a run file with a `circulation:` section is an aortic case.
 // The driver (driver.cc) dispatches here. Per step n (t_n = n dt), fsi-spec.md §2.1:
 //   P_LV(t_n) at the inlet opening, P_Ao (Windkessel, after step n-1) at the outlet opening,
 //   backflow damping from the previous fluxes, IB step (valve + scaffold mounted by

@@ -10,7 +10,7 @@ if(TARGET fsirun AND TARGET aortagen AND TARGET valvegen)
   add_dependencies(fsirun_case_run_folder_test fsirun aortagen)
   hv_add_gtest(fsirun_case_random_kill_test SOURCES random_kill_test.cc LIBS hv_fsirun LABELS unit fsirun_case TIMEOUT 600)
   add_dependencies(fsirun_case_random_kill_test fsirun aortagen)
-  # The longest valve closes on the demo grid (about 2 minutes on two cores): issue 20.
+  # The longest valve closes on the demo grid (about 2 minutes on two cores).
   hv_add_gtest(fsirun_case_valve_closure_test SOURCES valve_closure_test.cc LIBS hv_fsirun LABELS unit fsirun_case TIMEOUT 900)
   add_dependencies(fsirun_case_valve_closure_test fsirun aortagen valvegen)
   # 1.1d and 1.57d through one demo cycle against recorded metrics (about 6 minutes): slow.

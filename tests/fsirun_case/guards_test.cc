@@ -1,4 +1,4 @@
-// Run guards of the aortic run (issue 6): CFL above guards.cfl_max and a marker leaving the
+// Run guards of the aortic run: CFL above guards.cfl_max and a marker leaving the
 // box stop the run with a clear message and exit 4, leaving the last checkpoint valid and
 // series.csv complete up to the last good step.
 #include <algorithm>
@@ -104,7 +104,7 @@ TEST(FsirunCaseGuards, DampingWallHoldsTheVessel) {
   fs::remove_all(dir);
 }
 
-// The closed-valve test of issue 6: no leaflets, a damped disc (0.8 cm = 2 cells at h = 4 mm)
+// The closed-valve test: no leaflets, a damped disc (0.8 cm = 2 cells at h = 4 mm)
 // across the annulus. After the Windkessel start-up (0.25 s) P_Ao - P_LV is tens of mmHg;
 // the flow through the vessel is the leak of the disc and the damped vessel wall together.
 TEST(FsirunCaseGuards, ClosedValveWallHoldsTheDiastolicPressure) {

@@ -1,4 +1,4 @@
-// Checkpoint/restart of the aortic run (issue 6): a run stopped and resumed equals the
+// Checkpoint/restart of the aortic run: a run stopped and resumed equals the
 // uninterrupted run bit for bit (the final checkpoint files - u, AB2 history, p, t, step,
 // Windkessel state, pvd lists, series row count - and series.csv are byte-identical); a run
 // killed with SIGKILL resumes from its last checkpoint; a damaged checkpoint is refused.

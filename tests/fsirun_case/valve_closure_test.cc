@@ -1,4 +1,4 @@
-// The longest paper valve closes (issue 20): the 1.8d valve at N = 96 in the demo setup
+// The longest paper valve closes: the 1.8d valve at N = 96 in the demo setup
 // (params/fsi/demo.yaml: 32 x 32 x 64 cells, h = 2 mm, the straight vessel of
 // params/vessels/idealized_straight.yaml), run to t = 0.4 s. After the Windkessel switch-on
 // (0.2 s) the aorta holds about 80 mmHg over the closed valve: the mean Q_valve over

@@ -1,4 +1,4 @@
-// Whole-cycle regression of the short and the basic valve (issue 20: the long valves' fix must
+// Whole-cycle regression of the short and the basic valve (the fix that closes the long valves must
 // not make these worse): 1.1d and 1.57d at N = 96, one cycle of the demo setup
 // (params/fsi/demo.yaml), metrics by valvemetrics with params/metrics/demo.yaml. Each must run
 // without a guard, stay closed in diastole (mean Q_valve over (0.3, 0.5] s within 2 ml/s of

@@ -1,4 +1,4 @@
-# Fluid-solver tests (issue 5): known answers from validation.md.
+# Fluid-solver tests: known answers from validation.md.
 set(HV_FLUID_TEST_LIBS hv_fsirun)
 hv_add_gtest(fsirun_fluid_pressure SOURCES pressure_transform_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
 hv_add_gtest(fsirun_fluid_symmetric_packed SOURCES symmetric_packed_test.cc LIBS ${HV_FLUID_TEST_LIBS} LABELS unit TIMEOUT 120)
