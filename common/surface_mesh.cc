@@ -1,16 +1,16 @@
 #include "common/surface_mesh.h"
 
-#include "common/atomic_file.h"
-#include "common/errors.h"
-
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 #include <map>
 #include <stdexcept>
+
+#include "common/atomic_file.h"
+#include "common/errors.h"
 
 namespace hv {
 
@@ -18,7 +18,8 @@ TriangleMesh read_surface(const std::string& path) {
   Assimp::Importer imp;
   // Drop normals etc. first: STL carries one normal per facet, and JoinIdenticalVertices
   // would keep a corner per facet normal.
-  imp.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+  imp.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS |
+                                                     aiComponent_TANGENTS_AND_BITANGENTS |
                                                      aiComponent_COLORS | aiComponent_TEXCOORDS);
   const aiScene* sc =
       imp.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate |
@@ -49,9 +50,9 @@ void write_stl(const std::string& path, const TriangleMesh& mesh) {
   // A one-mesh scene; aiScene's destructor frees what is allocated here.
   aiScene scene;
   scene.mRootNode = new aiNode();
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMaterials = 1;
-  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mMeshes = new aiMesh* [1] { new aiMesh() };
   scene.mNumMeshes = 1;
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mRootNode->mNumMeshes = 1;
@@ -73,7 +74,8 @@ void write_stl(const std::string& path, const TriangleMesh& mesh) {
   }
   Assimp::Exporter ex;
   const aiExportDataBlob* blob = ex.ExportToBlob(&scene, "stlb");
-  if (!blob) throw std::runtime_error("cannot export STL " + path + " (" + ex.GetErrorString() + ")");
+  if (!blob)
+    throw std::runtime_error("cannot export STL " + path + " (" + ex.GetErrorString() + ")");
   write_file_atomic(path, std::string(static_cast<const char*>(blob->data), blob->size));
 }
 

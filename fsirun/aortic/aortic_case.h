@@ -20,6 +20,11 @@
 // the P_Ao computed after the previous step.
 #pragma once
 
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "fsirun/aortic/checkpoint.h"
 #include "fsirun/aortic/circulation_params.h"
 #include "fsirun/aortic/lv_waveform.h"
@@ -29,11 +34,6 @@
 #include "fsirun/fluid/boundary_conditions.h"
 #include "fsirun/fluid/damping.h"
 #include "fsirun/fluid/mac_grid.h"
-
-#include <array>
-#include <optional>
-#include <string>
-#include <vector>
 
 namespace hv {
 class ParamMap;
@@ -81,8 +81,8 @@ class AorticCase {
   // Per component the face DOFs whose kappa update_backflow_damping() sets.
   std::array<std::vector<size_t>, 3> backflow_dof_indices() const;
 
-  double inlet_pressure() const { return lv_pressure_cgs_; }      // dyn/cm^2, P_LV(t_n)
-  double outlet_pressure() const { return windkessel_.P_Ao(); }   // dyn/cm^2
+  double inlet_pressure() const { return lv_pressure_cgs_; }     // dyn/cm^2, P_LV(t_n)
+  double outlet_pressure() const { return windkessel_.P_Ao(); }  // dyn/cm^2
   // Sets P_LV for the step starting at t_n (the table value, §2.2 step 4).
   void begin_step(double t_n);
   // After step n -> n+1: fluxes in ml/s (Q_inlet into the domain, Q_outlet out of it).
@@ -95,7 +95,8 @@ class AorticCase {
   void load(const Checkpoint& c);
 
   // run_info.yaml of the contract (valve frame only when a valve is mounted).
-  std::string run_info_yaml(long output_interval_steps, double cycles, const std::string& valve_name) const;
+  std::string run_info_yaml(long output_interval_steps, double cycles,
+                            const std::string& valve_name) const;
 
   const Vessel& vessel() const { return vessel_; }
   const LvWaveform& lv() const { return lv_; }
@@ -115,9 +116,9 @@ class AorticCase {
   double t_ = 0.0;  // t_{n+1} after after_step
   double q_inlet_ = 0, q_outlet_ = 0, q_valve_ = 0;
   struct BackflowDof {
-    size_t index;     // face DOF of the opening's normal component
-    double weight;    // 0.5 (1 + cos(pi d / L))
-    bool inlet;       // which opening
+    size_t index;   // face DOF of the opening's normal component
+    double weight;  // 0.5 (1 + cos(pi d / L))
+    bool inlet;     // which opening
   };
   std::vector<BackflowDof> backflow_;
   void build_backflow_dofs();

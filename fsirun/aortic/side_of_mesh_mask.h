@@ -16,6 +16,7 @@
 namespace hv::fsi::aortic {
 
 // Throws hv::InputError (label = the surface file) if the surface is not closed.
-LatticeMask side_of_mesh_mask(const TriangleMesh& closed_cm, const MacGrid& g, const std::string& label);
+LatticeMask side_of_mesh_mask(const TriangleMesh& closed_cm, const MacGrid& g,
+                              const std::string& label);
 
 }  // namespace hv::fsi::aortic

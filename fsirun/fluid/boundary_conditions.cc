@@ -6,12 +6,14 @@
 
 namespace hv::fsi {
 
-BoxBoundary::BoxBoundary(const MacGrid& g, std::array<FaceCondition, 6> faces) : faces_(std::move(faces)) {
+BoxBoundary::BoxBoundary(const MacGrid& g, std::array<FaceCondition, 6> faces)
+    : faces_(std::move(faces)) {
   for (int axis = 0; axis < 3; ++axis) {
     const bool p0 = faces_[face_id(axis, 0)].kind == FaceKind::kPeriodic;
     const bool p1 = faces_[face_id(axis, 1)].kind == FaceKind::kPeriodic;
     if (p0 != p1) throw std::invalid_argument("periodic must be set on both faces of an axis");
-    if (p0 != g.periodic[axis]) throw std::invalid_argument("grid periodicity disagrees with the face kinds");
+    if (p0 != g.periodic[axis])
+      throw std::invalid_argument("grid periodicity disagrees with the face kinds");
   }
   for (int f = 0; f < 6; ++f) {
     const int axis = f / 2;
@@ -24,7 +26,8 @@ BoxBoundary::BoxBoundary(const MacGrid& g, std::array<FaceCondition, 6> faces) :
     if (fc.kind == FaceKind::kTraction) {
       std::fill(cell_class_[f].begin(), cell_class_[f].end(), 0);
     } else if (fc.kind == FaceKind::kMixed) {
-      if (fc.openings.empty()) throw std::invalid_argument("a mixed face needs at least one opening");
+      if (fc.openings.empty())
+        throw std::invalid_argument("a mixed face needs at least one opening");
       for (int b = 0; b < nb; ++b)
         for (int a = 0; a < na; ++a) {
           const double xa = g.lo[ta[0]] + (a + 0.5) * g.h, xb = g.lo[ta[1]] + (b + 0.5) * g.h;
@@ -36,7 +39,8 @@ BoxBoundary::BoxBoundary(const MacGrid& g, std::array<FaceCondition, 6> faces) :
         }
       for (size_t o = 0; o < fc.openings.size(); ++o)
         if (opening_cells(f, int(o)) == 0)
-          throw std::invalid_argument("opening '" + fc.openings[o].name + "' holds no boundary cell centre");
+          throw std::invalid_argument("opening '" + fc.openings[o].name +
+                                      "' holds no boundary cell centre");
     }
   }
 }

@@ -29,14 +29,16 @@ struct Opening {
 
 struct FaceCondition {
   FaceKind kind = FaceKind::kVelocity;
-  double normal_velocity = 0.0;  // kVelocity: g (cm/s, along +e_axis)
-  double pressure = 0.0;         // kTraction: p_b (dyn/cm^2)
-  std::vector<Opening> openings; // kMixed
+  double normal_velocity = 0.0;   // kVelocity: g (cm/s, along +e_axis)
+  double pressure = 0.0;          // kTraction: p_b (dyn/cm^2)
+  std::vector<Opening> openings;  // kMixed
 };
 
 // The two tangential axes of a face normal to `axis`, in increasing order.
 inline std::array<int, 2> tangential_axes(int axis) {
-  return axis == 0 ? std::array<int, 2>{1, 2} : axis == 1 ? std::array<int, 2>{0, 2} : std::array<int, 2>{0, 1};
+  return axis == 0   ? std::array<int, 2>{1, 2}
+         : axis == 1 ? std::array<int, 2>{0, 2}
+                     : std::array<int, 2>{0, 1};
 }
 
 class BoxBoundary {
@@ -51,7 +53,9 @@ class BoxBoundary {
   FaceKind kind(int f) const { return faces_[f].kind; }
   // Settable every step (the aortic case sets P_LV and P_Ao).
   void set_face_pressure(int f, double p) { faces_[f].pressure = p; }
-  void set_opening_pressure(int f, int opening, double p) { faces_[f].openings.at(opening).pressure = p; }
+  void set_opening_pressure(int f, int opening, double p) {
+    faces_[f].openings.at(opening).pressure = p;
+  }
   void set_normal_velocity(int f, double g) { faces_[f].normal_velocity = g; }
 
   // Per boundary cell of face f: -1 wall, otherwise the opening index (kMixed faces), or 0 for

@@ -1,8 +1,9 @@
-#include "fsirun/fluid/deterministic_sum.h"
 #include "fsirun/fluid/boundary_ghosts.h"
 
 #include <algorithm>
 #include <cstring>
+
+#include "fsirun/fluid/deterministic_sum.h"
 
 namespace hv::fsi {
 
@@ -34,27 +35,30 @@ void PaddedField::resize(const MacGrid& g) {
   }
 }
 
-GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a, int b) {
+GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a,
+                        int b) {
   if (g.periodic[axis]) return GhostRule::kPeriodic;
   if (d != axis) return GhostRule::kOdd;
   const int f = face_id(axis, side);
   switch (bc.kind(f)) {
-    case FaceKind::kTraction: return GhostRule::kEven;
+    case FaceKind::kTraction:
+      return GhostRule::kEven;
     case FaceKind::kMixed: {
       const auto ta = tangential_axes(axis);
       a = std::clamp(a, 0, g.n[ta[0]] - 1);
       b = std::clamp(b, 0, g.n[ta[1]] - 1);
       return bc.cell_class(f)[a + bc.stride(f) * b] >= 0 ? GhostRule::kEven : GhostRule::kOdd;
     }
-    default: return GhostRule::kOdd;
+    default:
+      return GhostRule::kOdd;
   }
 }
 
 namespace {
 
 // Fills the ghosts of one line q[-G..m+G-1] (stride s) along `axis` of component d.
-inline void fill_line(double* q, long s, int m, bool periodic, bool normal, GhostRule lo, GhostRule hi,
-                      double g_lo, double g_hi) {
+inline void fill_line(double* q, long s, int m, bool periodic, bool normal, GhostRule lo,
+                      GhostRule hi, double g_lo, double g_hi) {
   if (periodic) {
     for (int gg = 1; gg <= kGhost; ++gg) {
       q[-gg * s] = q[(m - gg) * s];
@@ -88,7 +92,8 @@ void fill_ghosts(const MacGrid& g, const BoxBoundary& bc, const FaceField& u, Pa
 #pragma omp parallel for schedule(static) if (par)
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j)
-        std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0], sizeof(double) * m[0]);
+        std::memcpy(base + pc.at(0, j, k), src.data() + (size_t(k) * m[1] + j) * m[0],
+                    sizeof(double) * m[0]);
     const long stride[3] = {1, pc.sy(), pc.sz()};
     for (int axis = 0; axis < 3; ++axis) {
       // The two other axes: earlier ones over the padded range, later ones over the interior.

@@ -28,7 +28,9 @@ struct PaddedComponent {
   long sy() const { return p[0]; }
   long sz() const { return long(p[0]) * p[1]; }
   // Flat index of the unpadded (i, j, k); valid for -kGhost <= i < m + kGhost.
-  long at(int i, int j, int k) const { return (long(k + kGhost) * p[1] + (j + kGhost)) * p[0] + (i + kGhost); }
+  long at(int i, int j, int k) const {
+    return (long(k + kGhost) * p[1] + (j + kGhost)) * p[0] + (i + kGhost);
+  }
 };
 
 struct PaddedField {
@@ -38,7 +40,8 @@ struct PaddedField {
 
 // Ghost rule of component d beyond face (axis, side) at the boundary line whose tangential
 // cell indices are (a, b) (clamped into range), for mixed faces: kEven inside an opening.
-GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a, int b);
+GhostRule ghost_rule_at(const MacGrid& g, const BoxBoundary& bc, int d, int axis, int side, int a,
+                        int b);
 
 // Copies u into the interior of pad and fills all ghosts, line by line (the reference form;
 // GhostFill below gives the same values faster).

@@ -13,8 +13,10 @@ std::vector<double> cell_centred_velocity(const NavierStokes& ns) {
         const int idx[3] = {i, j, k};
         for (int d = 0; d < 3; ++d) {
           int hi[3] = {i, j, k};
-          hi[d] = (g.periodic[d] && idx[d] + 1 == g.n[d]) ? 0 : idx[d] + 1;  // upper face of the cell
-          out[3 * c + d] = 0.5 * (u.c[d][g.face_index(d, i, j, k)] + u.c[d][g.face_index(d, hi[0], hi[1], hi[2])]);
+          hi[d] =
+              (g.periodic[d] && idx[d] + 1 == g.n[d]) ? 0 : idx[d] + 1;  // upper face of the cell
+          out[3 * c + d] = 0.5 * (u.c[d][g.face_index(d, i, j, k)] +
+                                  u.c[d][g.face_index(d, hi[0], hi[1], hi[2])]);
         }
       }
   return out;

@@ -1,7 +1,8 @@
-#include "fsirun/fluid/deterministic_sum.h"
 #include "fsirun/fluid/convection.h"
 
 #include <algorithm>
+
+#include "fsirun/fluid/deterministic_sum.h"
 
 namespace hv::fsi {
 

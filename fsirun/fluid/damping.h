@@ -16,12 +16,13 @@ using DampingField = std::array<std::vector<double>, 3>;
 inline double reference_kappa(double rho, double dt) { return 0.25 * rho / dt; }
 
 // kappa * mask(x) at every face DOF position x of every component (mask(x) in [0, 1]).
-DampingField damping_from_mask(const MacGrid& g, double kappa, const std::function<double(const Eigen::Vector3d&)>& mask);
+DampingField damping_from_mask(const MacGrid& g, double kappa,
+                               const std::function<double(const Eigen::Vector3d&)>& mask);
 
 // kappa outside the infinite cylinder of radius R about the line through `centre` along
 // `axis` (a rigid pipe wall for a fluid-only Hagen-Poiseuille problem).
-DampingField damping_outside_cylinder(const MacGrid& g, int axis, const Eigen::Vector3d& centre, double radius,
-                                      double kappa);
+DampingField damping_outside_cylinder(const MacGrid& g, int axis, const Eigen::Vector3d& centre,
+                                      double radius, double kappa);
 
 // Raises kappa to at least `kappa` at every face DOF within `radius` of one of the points
 // (periodic axes wrap): a rigid structure held by the fluid's damping instead of target

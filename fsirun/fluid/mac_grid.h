@@ -8,7 +8,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -27,12 +26,14 @@ enum class FaceKind {
 inline int face_id(int axis, int side) { return 2 * axis + side; }  // side 0 = lower, 1 = upper
 
 struct MacGrid {
-  std::array<int, 3> n{1, 1, 1};          // cells per direction
-  std::array<double, 3> lo{0, 0, 0};      // lower corner, cm
-  double h = 1.0;                         // uniform spacing, cm
+  std::array<int, 3> n{1, 1, 1};      // cells per direction
+  std::array<double, 3> lo{0, 0, 0};  // lower corner, cm
+  double h = 1.0;                     // uniform spacing, cm
   std::array<bool, 3> periodic{false, false, false};
 
-  std::array<double, 3> hi() const { return {lo[0] + n[0] * h, lo[1] + n[1] * h, lo[2] + n[2] * h}; }
+  std::array<double, 3> hi() const {
+    return {lo[0] + n[0] * h, lo[1] + n[1] * h, lo[2] + n[2] * h};
+  }
   size_t n_cells() const { return size_t(n[0]) * n[1] * n[2]; }
   size_t cell_index(int i, int j, int k) const { return (size_t(k) * n[1] + j) * n[0] + i; }
 

@@ -21,7 +21,9 @@ namespace hv::fsi {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 }  // namespace
 
@@ -40,7 +42,8 @@ NavierStokes::NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidPropert
 
 void NavierStokes::set_damping(int d, std::vector<double> kappa) {
   if (!kappa.empty() && kappa.size() != g_.n_faces(d))
-    throw std::invalid_argument("damping array of component " + std::to_string(d) + " has the wrong size");
+    throw std::invalid_argument("damping array of component " + std::to_string(d) +
+                                " has the wrong size");
   if (props_.crank_nicolson)
     for (double k : kappa)
       if (k != 0.0)
@@ -113,8 +116,9 @@ void NavierStokes::advance(double dt) {
 void NavierStokes::advance(const FaceField& body_force, double dt) {
   const double nu_dt_h2 = props_.mu / props_.rho * dt / (g_.h * g_.h);
   if (!(dt > 0.0) || (!props_.crank_nicolson && nu_dt_h2 > kMaxViscousNumber))
-    throw hv::GuardError("explicit (AB2) viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
-                         " > 1/12 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
+    throw hv::GuardError(
+        "explicit (AB2) viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
+        " > 1/12 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
   std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
 
   auto t0 = Clock::now();
@@ -140,7 +144,9 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   ma.dt = dt;
   ma.first_step = s_.step == 0;
   ma.f_const = const_force_;
-  ma.p_prev = props_.pressure_consistent_damping ? s_.p.data() : nullptr;  // p^n: pressure-consistent damping (viscous.h)
+  ma.p_prev = props_.pressure_consistent_damping
+                  ? s_.p.data()
+                  : nullptr;  // p^n: pressure-consistent damping (viscous.h)
   ma.fused_convection = fused;
   ma.convection = props_.convection;
   if (fused && props_.darcy_kappa_dt_min > 0.0) {
@@ -351,7 +357,8 @@ double NavierStokes::max_divergence() const {
 
 double NavierStokes::kinetic_energy() const {
   double e = 0.0;
-  for (int d = 0; d < 3; ++d) e += deterministic_dot(s_.u.c[d].data(), s_.u.c[d].data(), s_.u.c[d].size());
+  for (int d = 0; d < 3; ++d)
+    e += deterministic_dot(s_.u.c[d].data(), s_.u.c[d].data(), s_.u.c[d].size());
   return 0.5 * props_.rho * e * g_.h * g_.h * g_.h;
 }
 

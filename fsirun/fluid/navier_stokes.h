@@ -34,8 +34,8 @@ namespace hv::fsi {
 inline constexpr double kMaxViscousNumber = 1.0 / 12.0;
 
 struct FluidProperties {
-  double rho = 1.0;   // g/cm^3
-  double mu = 0.04;   // P = dyn s / cm^2
+  double rho = 1.0;     // g/cm^3
+  double mu = 0.04;     // P = dyn s / cm^2
   bool stokes = false;  // drop the convective term
   ConvectionScheme convection = ConvectionScheme::kUpwindBiased3;
   // Carry grad p^n through the implicit damping (viscous.h); false = damping on the predictor
@@ -68,7 +68,9 @@ struct StageTimes {
   double ghosts = 0, convection = 0, viscous = 0, divergence = 0, pressure = 0, projection = 0;
   long steps = 0;
   long pressure_iterations = 0;
-  double total() const { return ghosts + convection + viscous + divergence + pressure + projection; }
+  double total() const {
+    return ghosts + convection + viscous + divergence + pressure + projection;
+  }
 };
 
 // The explicit step state.
@@ -82,7 +84,8 @@ struct FluidState {
 
 class NavierStokes : public FluidInterface {
  public:
-  NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props, PressureSolverOptions popt = {});
+  NavierStokes(const MacGrid& g, const BoxBoundary& bc, FluidProperties props,
+               PressureSolverOptions popt = {});
 
   // FluidInterface
   const MacGrid& grid() const override { return g_; }
@@ -158,7 +161,7 @@ class NavierStokes : public FluidInterface {
   FaceField zero_force_;
   PaddedField pad_;
   GhostFill ghost_fill_;
-  bool pad_current_ = false;  // pad_'s interior holds s_.u (written by the projection)
+  bool pad_current_ = false;     // pad_'s interior holds s_.u (written by the projection)
   bool ghosts_current_ = false;  // and its ghosts too, filled with the wall velocities below
   std::array<double, 6> ghost_wall_velocity_{};
   GuardScan u_scan_, p_scan_;  // the projection's scans of u^{n+1} and p (valid while pad_current_)

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -125,12 +125,15 @@ PressureSolver::PressureSolver(const MacGrid& g, const BoxBoundary& bc, Pressure
       walls[axis] = axis_bc(dir[0], dir[1]);
       a0_singular = a0_singular && !dir[0] && !dir[1];
     }
-    want_cap = !a0_singular && (opt.method == MixedFaceMethod::kCapacitance || int(k) <= opt.max_capacitance_cells);
+    want_cap = !a0_singular &&
+               (opt.method == MixedFaceMethod::kCapacitance || int(k) <= opt.max_capacitance_cells);
     if (opt.method == MixedFaceMethod::kCapacitance && a0_singular)
-      throw std::invalid_argument("capacitance pressure solve needs a traction face (A0 is singular)");
+      throw std::invalid_argument(
+          "capacitance pressure solve needs a traction face (A0 is singular)");
     if (want_cap) pre = walls;
   }
-  precond_ = std::make_unique<TransformPoisson>(g.n, g.h, pre, /*regularize_zero_mode=*/iterative_ && !want_cap,
+  precond_ = std::make_unique<TransformPoisson>(g.n, g.h, pre,
+                                                /*regularize_zero_mode=*/iterative_ && !want_cap,
                                                 opt.planner_measure, opt.type4_transform);
   const size_t n = g.n_cells();
   b_.resize(n);
@@ -156,8 +159,9 @@ void PressureSolver::build_capacitance() {
     if (precond_->bc()[f / 2] == AxisBc::kPeriodic) continue;
     // Only mixed faces differ from A0 (traction faces are Dirichlet in A0 already).
     const AxisBc ab = precond_->bc()[f / 2];
-    const bool a0_dirichlet = (f % 2 == 0) ? (ab == AxisBc::kDirichletDirichlet || ab == AxisBc::kDirichletNeumann)
-                                           : (ab == AxisBc::kDirichletDirichlet || ab == AxisBc::kNeumannDirichlet);
+    const bool a0_dirichlet =
+        (f % 2 == 0) ? (ab == AxisBc::kDirichletDirichlet || ab == AxisBc::kDirichletNeumann)
+                     : (ab == AxisBc::kDirichletDirichlet || ab == AxisBc::kNeumannDirichlet);
     if (a0_dirichlet) continue;
     const auto ta = tangential_axes(f / 2);
     const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
@@ -183,7 +187,7 @@ void PressureSolver::build_capacitance() {
   } else {
     capacitance_by_eigenvectors(C);
   }
-  C = 0.5 * (C + C.transpose());  // symmetric to round-off; make it exact
+  C = 0.5 * (C + C.transpose());           // symmetric to round-off; make it exact
   const double d_inv = 0.5 * g_.h * g_.h;  // D^{-1}, D = 2/h^2
   for (size_t i = 0; i < k; ++i) C(i, i) += d_inv;
   {
@@ -204,7 +208,8 @@ void PressureSolver::build_capacitance() {
 // lambda_m: for a column cell j and the cells q of one boundary plane (normal axis a at
 // index i_a, tangential axes b < c),
 //   G_qj = sum_{kb,kc} psi_kb(q_b) psi_kc(q_c) P_j(kb, kc),
-//   P_j(kb, kc) = psi_kb(j_b) psi_kc(j_c) sum_ka psi_ka(i_a) psi_ka(j_a) / (lambda_ka + lambda_kb + lambda_kc),
+//   P_j(kb, kc) = psi_kb(j_b) psi_kc(j_c) sum_ka psi_ka(i_a) psi_ka(j_a) / (lambda_ka + lambda_kb +
+//   lambda_kc),
 // about n + n_b n_c (n_c + ...) operations per column instead of a 3-D transform solve.
 void PressureSolver::capacitance_by_eigenvectors(Eigen::MatrixXd& C) const {
   const auto& n = g_.n;
@@ -214,7 +219,8 @@ void PressureSolver::capacitance_by_eigenvectors(Eigen::MatrixXd& C) const {
   std::vector<double> inv(g_.n_cells());
   for (int kz = 0; kz < n[2]; ++kz)
     for (int ky = 0; ky < n[1]; ++ky)
-      for (int kx = 0; kx < n[0]; ++kx) inv[g_.cell_index(kx, ky, kz)] = 1.0 / (lam[0][kx] + lam[1][ky] + lam[2][kz]);
+      for (int kx = 0; kx < n[0]; ++kx)
+        inv[g_.cell_index(kx, ky, kz)] = 1.0 / (lam[0][kx] + lam[1][ky] + lam[2][kz]);
   auto cell_of = [&](size_t c) {
     const int i = int(c % n[0]), j = int((c / n[0]) % n[1]), kk = int(c / (size_t(n[0]) * n[1]));
     return std::array<int, 3>{i, j, kk};
@@ -225,7 +231,8 @@ void PressureSolver::capacitance_by_eigenvectors(Eigen::MatrixXd& C) const {
     std::vector<size_t> rows;  // positions in cap_cells_
   };
   std::vector<Plane> planes;
-  for (const auto& [f, rows] : cap_face_rows_) planes.push_back({f / 2, f % 2 ? n[f / 2] - 1 : 0, rows});
+  for (const auto& [f, rows] : cap_face_rows_)
+    planes.push_back({f / 2, f % 2 ? n[f / 2] - 1 : 0, rows});
   const bool par = use_threads(cap_cells_.size() * g_.n_cells());
   for (const Plane& pl : planes) {
     const int a = pl.axis;
@@ -245,7 +252,8 @@ void PressureSolver::capacitance_by_eigenvectors(Eigen::MatrixXd& C) const {
     for (size_t j = 0; j < cap_cells_.size(); ++j) {
       const auto q = cell_of(cap_cells_[j]);
       std::vector<double> w(na), P(size_t(nb) * nc, 0.0), R(size_t(nb) * cs.size(), 0.0);
-      for (int ka = 0; ka < na; ++ka) w[ka] = pa[size_t(ka) * na + pl.index] * pa[size_t(ka) * na + q[a]];
+      for (int ka = 0; ka < na; ++ka)
+        w[ka] = pa[size_t(ka) * na + pl.index] * pa[size_t(ka) * na + q[a]];
       for (int kz = 0; kz < n[2]; ++kz)
         for (int ky = 0; ky < n[1]; ++ky) {
           const double* row = inv.data() + g_.cell_index(0, ky, kz);
@@ -296,7 +304,8 @@ void PressureSolver::setup_spectral_correction() {
     std::vector<std::array<int, 2>> q;
     for (size_t r : rows) {
       const size_t cell = cap_cells_[r];
-      const std::array<int, 3> ijk{int(cell % n[0]), int((cell / n[0]) % n[1]), int(cell / (size_t(n[0]) * n[1]))};
+      const std::array<int, 3> ijk{int(cell % n[0]), int((cell / n[0]) % n[1]),
+                                   int(cell / (size_t(n[0]) * n[1]))};
       q.push_back({ijk[pl.b], ijk[pl.c]});
       b_lo = std::min(b_lo, ijk[pl.b]);
       b_hi = std::max(b_hi, ijk[pl.b]);
@@ -335,7 +344,8 @@ void PressureSolver::setup_spectral_correction() {
     cap_planes_.push_back(std::move(pl));
   }
   if (cap_planes_.size() > 6) throw std::logic_error("capacitance: more than six planes");
-  cap_work_.resize(size_t(std::max(n[0], std::max(n[1], n[2]))) * std::max(n[0], std::max(n[1], n[2])));
+  cap_work_.resize(size_t(std::max(n[0], std::max(n[1], n[2]))) *
+                   std::max(n[0], std::max(n[1], n[2])));
 }
 
 // phi = A0^{-1} (b_ - P z), z = C^{-1} P^T A0^{-1} b_ with one forward and one backward transform
@@ -404,7 +414,8 @@ void PressureSolver::solve_capacitance(double* phi) {
     double* T = cap_work_.data();
     small_gemm(pl.R.data(), nb, nc, pl.Bc.data(), pl.mc, 1, pl.mc, T);  // B(kc, j) = Bc(j, kc)
     small_gemm(pl.Bb.data(), pl.mb, nb, T, 1, nb, pl.mc, pl.Y.data());
-    for (size_t t = 0; t < pl.rows.size(); ++t) cap_rhs_[long(pl.rows[t])] = pl.Y(pl.cell[t][0], pl.cell[t][1]);
+    for (size_t t = 0; t < pl.rows.size(); ++t)
+      cap_rhs_[long(pl.rows[t])] = pl.Y(pl.cell[t][0], pl.cell[t][1]);
   }
   // 3. z = C^{-1} P^T y.
   cap_inv_.multiply(cap_rhs_.data(), cap_z_.data());
@@ -510,7 +521,8 @@ void PressureSolver::apply(const double* x, double* y) const {
   }
 }
 
-PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi, const BoxBoundary& bc) {
+PressureSolveReport PressureSolver::solve(const CellField& r, CellField& phi,
+                                          const BoxBoundary& bc) {
   const size_t n = g_.n_cells();
 #pragma omp parallel for schedule(static) if (use_threads(n))
   for (size_t c = 0; c < n; ++c) b_[c] = -r[c];
@@ -530,7 +542,8 @@ PressureSolveReport PressureSolver::solve_negated(CellField& phi, const BoxBound
     const int na = g_.n[ta[0]], nb = g_.n[ta[1]];
     for (int bb = 0; bb < nb; ++bb)
       for (int a = 0; a < na; ++a)
-        if (dirichlet_[f][a + na * bb]) b_[boundary_cell(g_, f, a, bb)] += 2.0 * ih2 * bc.boundary_pressure(f, a, bb);
+        if (dirichlet_[f][a + na * bb])
+          b_[boundary_cell(g_, f, a, bb)] += 2.0 * ih2 * bc.boundary_pressure(f, a, bb);
   }
   if (singular_) {
     // Compatibility: remove the mean (round-off of sum(div u*) = net boundary inflow = 0).
@@ -582,9 +595,9 @@ PressureSolveReport PressureSolver::solve_negated(CellField& phi, const BoxBound
   rep.rel_residual = bnorm > 0 ? rnorm / bnorm : 0.0;
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (rnorm > target)
-    throw hv::ConvergenceError("pressure PCG: relative residual " + std::to_string(rep.rel_residual) + " after " +
-                               std::to_string(it) + " iterations (tolerance " +
-                               std::to_string(opt_.rel_tolerance) + ")");
+    throw hv::ConvergenceError(
+        "pressure PCG: relative residual " + std::to_string(rep.rel_residual) + " after " +
+        std::to_string(it) + " iterations (tolerance " + std::to_string(opt_.rel_tolerance) + ")");
   return rep;
 }
 

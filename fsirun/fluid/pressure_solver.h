@@ -24,7 +24,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-
 #include <map>
 #include <memory>
 #include <string>
@@ -41,23 +40,23 @@ enum class MixedFaceMethod { kAuto, kCapacitance, kPcg };
 
 struct PressureSolverOptions {
   MixedFaceMethod method = MixedFaceMethod::kAuto;  // auto: capacitance if A0 is nonsingular
-  int max_capacitance_cells = 8000;  // auto: above this many opening cells use PCG
-  bool mixed_as_wall = true;     // PCG preconditioner treats a mixed face as wall (else as traction)
+  int max_capacitance_cells = 8000;                 // auto: above this many opening cells use PCG
+  bool mixed_as_wall = true;  // PCG preconditioner treats a mixed face as wall (else as traction)
   double rel_tolerance = 1e-14;  // ||b - A phi||_2 <= tol ||b||_2
   int max_iterations = 200;
-  bool planner_measure = false;  // FFTW_MEASURE instead of FFTW_ESTIMATE
+  bool planner_measure = false;            // FFTW_MEASURE instead of FFTW_ESTIMATE
   bool capacitance_by_transforms = false;  // build C by k 3-D solves (reference, slow) instead
                                            // of the separable eigenvector sums
-  bool type4_transform = true;             // Type4Transform3D where it applies (else FFTW r2r plans)
-  bool capacitance_two_solves = false;     // reference path (tests): the correction by a second
-                                           // transform solve instead of in the spectrum
-  bool capacitance_unfused = false;        // tests: the spectral correction in a sweep of its own
-                                           // instead of fused into the type-IV backward transform
+  bool type4_transform = true;          // Type4Transform3D where it applies (else FFTW r2r plans)
+  bool capacitance_two_solves = false;  // reference path (tests): the correction by a second
+                                        // transform solve instead of in the spectrum
+  bool capacitance_unfused = false;     // tests: the spectral correction in a sweep of its own
+                                        // instead of fused into the type-IV backward transform
 };
 
 struct PressureSolveReport {
-  int iterations = 0;        // PCG iterations; 0 = direct (transform or capacitance) solve
-  double rel_residual = 0.0; // final ||r|| / ||b|| (PCG only)
+  int iterations = 0;         // PCG iterations; 0 = direct (transform or capacitance) solve
+  double rel_residual = 0.0;  // final ||r|| / ||b|| (PCG only)
   double seconds = 0.0;
 };
 
@@ -86,8 +85,8 @@ class PressureSolver {
   bool iterative_ = false;
   bool capacitance_ = false;
   double setup_seconds_ = 0.0;
-  std::vector<size_t> cap_cells_;  // the k opening cells (P)
-  SymmetricPacked cap_inv_;        // C^{-1}
+  std::vector<size_t> cap_cells_;                     // the k opening cells (P)
+  SymmetricPacked cap_inv_;                           // C^{-1}
   Eigen::VectorXd cap_rhs_, cap_z_;                   // P^T y and z = C^{-1} P^T y
   std::map<int, std::vector<size_t>> cap_face_rows_;  // their rows in cap_cells_
   // One mixed face's plane (normal axis a at index I, tangential axes b < c) with the dense

@@ -1,4 +1,3 @@
-#include "fsirun/fluid/deterministic_sum.h"
 #include "fsirun/fluid/pressure_transform.h"
 
 #include <fftw3.h>
@@ -10,6 +9,8 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+
+#include "fsirun/fluid/deterministic_sum.h"
 
 namespace hv::fsi {
 
@@ -30,22 +31,32 @@ namespace {
 
 fftw_r2r_kind forward_kind(AxisBc b) {
   switch (b) {
-    case AxisBc::kPeriodic: return FFTW_R2HC;
-    case AxisBc::kNeumannNeumann: return FFTW_REDFT10;
-    case AxisBc::kDirichletDirichlet: return FFTW_RODFT10;
-    case AxisBc::kNeumannDirichlet: return FFTW_REDFT11;
-    case AxisBc::kDirichletNeumann: return FFTW_RODFT11;
+    case AxisBc::kPeriodic:
+      return FFTW_R2HC;
+    case AxisBc::kNeumannNeumann:
+      return FFTW_REDFT10;
+    case AxisBc::kDirichletDirichlet:
+      return FFTW_RODFT10;
+    case AxisBc::kNeumannDirichlet:
+      return FFTW_REDFT11;
+    case AxisBc::kDirichletNeumann:
+      return FFTW_RODFT11;
   }
   return FFTW_R2HC;
 }
 
 fftw_r2r_kind backward_kind(AxisBc b) {
   switch (b) {
-    case AxisBc::kPeriodic: return FFTW_HC2R;
-    case AxisBc::kNeumannNeumann: return FFTW_REDFT01;
-    case AxisBc::kDirichletDirichlet: return FFTW_RODFT01;
-    case AxisBc::kNeumannDirichlet: return FFTW_REDFT11;
-    case AxisBc::kDirichletNeumann: return FFTW_RODFT11;
+    case AxisBc::kPeriodic:
+      return FFTW_HC2R;
+    case AxisBc::kNeumannNeumann:
+      return FFTW_REDFT01;
+    case AxisBc::kDirichletDirichlet:
+      return FFTW_RODFT01;
+    case AxisBc::kNeumannDirichlet:
+      return FFTW_REDFT11;
+    case AxisBc::kDirichletNeumann:
+      return FFTW_RODFT11;
   }
   return FFTW_HC2R;
 }
@@ -58,28 +69,33 @@ double theta(AxisBc b, int k, int n) {
       const int f = k <= n / 2 ? k : n - k;
       return 2.0 * pi * f / n;
     }
-    case AxisBc::kNeumannNeumann: return pi * k / n;
-    case AxisBc::kDirichletDirichlet: return pi * (k + 1) / n;
-    default: return pi * (k + 0.5) / n;
+    case AxisBc::kNeumannNeumann:
+      return pi * k / n;
+    case AxisBc::kDirichletDirichlet:
+      return pi * (k + 1) / n;
+    default:
+      return pi * (k + 0.5) / n;
   }
 }
 
 }  // namespace
 
-TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc, bool regularize_zero_mode,
-                                   bool planner_measure, bool type4)
+TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc,
+                                   bool regularize_zero_mode, bool planner_measure, bool type4)
     : n_(n), bc_(bc) {
   double norm = 1.0;
   bool any_zero = true;
   double lmin = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     lambda_[a].resize(n[a]);
-    for (int k = 0; k < n[a]; ++k) lambda_[a][k] = (2.0 - 2.0 * std::cos(theta(bc[a], k, n[a]))) / (h * h);
+    for (int k = 0; k < n[a]; ++k)
+      lambda_[a][k] = (2.0 - 2.0 * std::cos(theta(bc[a], k, n[a]))) / (h * h);
     norm *= bc[a] == AxisBc::kPeriodic ? n[a] : 2.0 * n[a];
     const bool zero_here = bc[a] == AxisBc::kPeriodic || bc[a] == AxisBc::kNeumannNeumann;
     any_zero = any_zero && zero_here;
     // The smallest nonzero 3-D eigenvalue is the smallest nonzero 1-D one (others at their 0).
-    if (n[a] > 1 || !zero_here) lmin = std::min(lmin, zero_here ? lambda_[a][n[a] > 1 ? 1 : 0] : lambda_[a][0]);
+    if (n[a] > 1 || !zero_here)
+      lmin = std::min(lmin, zero_here ? lambda_[a][n[a] > 1 ? 1 : 0] : lambda_[a][0]);
   }
   scale_ = 1.0 / norm;
   // s / lambda per mode, evaluated as the solves did (lambda_x + (lambda_y + lambda_z)).
@@ -91,7 +107,8 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
       for (int i = 0; i < n[0]; ++i) row[i] = scale_ / (lambda_[0][i] + lyz);
     }
   singular_ = any_zero;
-  zero_mode_inverse_ = (singular_ && regularize_zero_mode && std::isfinite(lmin)) ? 1.0 / lmin : 0.0;
+  zero_mode_inverse_ =
+      (singular_ && regularize_zero_mode && std::isfinite(lmin)) ? 1.0 / lmin : 0.0;
 
   const size_t total = size_t(n[0]) * n[1] * n[2];
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
@@ -102,21 +119,24 @@ TransformPoisson::TransformPoisson(std::array<int, 3> n, double h, std::array<Ax
   const unsigned flags = planner_measure ? FFTW_MEASURE : FFTW_ESTIMATE;
   bool all_type4 = type4 && Type4Transform3D::supported(n);
   for (int a = 0; a < 3; ++a)
-    all_type4 = all_type4 && (bc[a] == AxisBc::kNeumannDirichlet || bc[a] == AxisBc::kDirichletNeumann);
+    all_type4 =
+        all_type4 && (bc[a] == AxisBc::kNeumannDirichlet || bc[a] == AxisBc::kDirichletNeumann);
   if (all_type4) {
     fftw_plan_with_nthreads(1);  // the line plans run inside the transform's own threads
     type4_ = std::make_unique<Type4Transform3D>(
-        n, std::array<bool, 3>{bc[0] == AxisBc::kDirichletNeumann, bc[1] == AxisBc::kDirichletNeumann,
-                               bc[2] == AxisBc::kDirichletNeumann},
+        n,
+        std::array<bool, 3>{bc[0] == AxisBc::kDirichletNeumann, bc[1] == AxisBc::kDirichletNeumann,
+                            bc[2] == AxisBc::kDirichletNeumann},
         planner_measure);
     return;
   }
   // FFTW is row-major: the last dimension is the fastest, so (nz, ny, nx) with kinds (z, y, x).
-  forward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, forward_kind(bc[2]), forward_kind(bc[1]),
-                              forward_kind(bc[0]), flags);
-  backward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, backward_kind(bc[2]), backward_kind(bc[1]),
-                               backward_kind(bc[0]), flags);
-  if (!forward_ || !backward_) throw std::runtime_error("FFTW could not plan the Poisson transforms");
+  forward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, forward_kind(bc[2]),
+                              forward_kind(bc[1]), forward_kind(bc[0]), flags);
+  backward_ = fftw_plan_r2r_3d(n[2], n[1], n[0], buf_, buf_, backward_kind(bc[2]),
+                               backward_kind(bc[1]), backward_kind(bc[0]), flags);
+  if (!forward_ || !backward_)
+    throw std::runtime_error("FFTW could not plan the Poisson transforms");
 }
 
 bool import_fftw_wisdom(const std::string& path) {
@@ -150,8 +170,12 @@ std::vector<double> TransformPoisson::eigenvectors(int a) const {
           break;
         }
         case AxisBc::kNeumannNeumann:
-        case AxisBc::kNeumannDirichlet: v = std::cos(th * (i + 0.5)); break;
-        default: v = std::sin(th * (i + 0.5)); break;
+        case AxisBc::kNeumannDirichlet:
+          v = std::cos(th * (i + 0.5));
+          break;
+        default:
+          v = std::sin(th * (i + 0.5));
+          break;
       }
       psi[size_t(k) * n + i] = v;
       norm2 += v * v;
@@ -228,7 +252,8 @@ std::vector<double> TransformPoisson::transform_matrix(int a, bool forward) cons
   {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     fftw_plan_with_nthreads(1);
-    p = fftw_plan_r2r_1d(n, v, v, forward ? forward_kind(bc_[a]) : backward_kind(bc_[a]), FFTW_ESTIMATE);
+    p = fftw_plan_r2r_1d(n, v, v, forward ? forward_kind(bc_[a]) : backward_kind(bc_[a]),
+                         FFTW_ESTIMATE);
   }
   if (!p) {
     fftw_free(v);

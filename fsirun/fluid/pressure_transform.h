@@ -25,7 +25,13 @@
 
 namespace hv::fsi {
 
-enum class AxisBc { kPeriodic, kNeumannNeumann, kDirichletDirichlet, kNeumannDirichlet, kDirichletNeumann };
+enum class AxisBc {
+  kPeriodic,
+  kNeumannNeumann,
+  kDirichletDirichlet,
+  kNeumannDirichlet,
+  kDirichletNeumann
+};
 
 // FFTW wisdom (the plans FFTW_MEASURE chose), so a resumed run plans exactly as the run it
 // continues (bit-identical restart with fftw_planner: measure). import: false when the
@@ -43,8 +49,9 @@ class TransformPoisson {
   // from run to run) instead of FFTW_ESTIMATE (deterministic).
   // type4: where every axis is Neumann-Dirichlet or Dirichlet-Neumann with an even length,
   // transform with Type4Transform3D (type4_transform.h, 3-4x faster than FFTW's r2r plans).
-  TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc, bool regularize_zero_mode = false,
-                   bool planner_measure = false, bool type4 = true);
+  TransformPoisson(std::array<int, 3> n, double h, std::array<AxisBc, 3> bc,
+                   bool regularize_zero_mode = false, bool planner_measure = false,
+                   bool type4 = true);
   ~TransformPoisson();
   TransformPoisson(const TransformPoisson&) = delete;
   TransformPoisson& operator=(const TransformPoisson&) = delete;

@@ -20,8 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 // z[m * zs + i] (complex, i < width) from the two real lines 2m and n-1-2m (line stride ls,
 // i contiguous), for m < M.
-inline void pre_twiddle(const double* x, long ls, int n, bool sine, int width, const double* pc, const double* ps,
-                        double* z, long zs) {
+inline void pre_twiddle(const double* x, long ls, int n, bool sine, int width, const double* pc,
+                        const double* ps, double* z, long zs) {
   const int M = n / 2;
   for (int m = 0; m < M; ++m) {
     const double* lo = x + long(2 * m) * ls;
@@ -39,8 +39,8 @@ inline void pre_twiddle(const double* x, long ls, int n, bool sine, int width, c
 }
 
 // The real lines 2p and n-1-2p from W_p = post_p Z_p.
-inline void post_twiddle(const double* z, long zs, int n, bool sine, int width, const double* pc, const double* ps,
-                         double* x, long ls) {
+inline void post_twiddle(const double* z, long zs, int n, bool sine, int width, const double* pc,
+                         const double* ps, double* x, long ls) {
   const int M = n / 2;
   const double sign = sine ? -1.0 : 1.0;
   for (int p = 0; p < M; ++p) {
@@ -143,9 +143,11 @@ bool Type4Transform3D::supported(std::array<int, 3> n) {
   return true;
 }
 
-Type4Transform3D::Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sine, bool planner_measure)
+Type4Transform3D::Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sine,
+                                   bool planner_measure)
     : n_(n), sine_(sine) {
-  if (!supported(n)) throw std::invalid_argument("type-IV transform: every axis needs an even length >= 2");
+  if (!supported(n))
+    throw std::invalid_argument("type-IV transform: every axis needs an even length >= 2");
   for (int a = 0; a < 3; ++a) {
     const int M = n[a] / 2;
     Twiddles& t = tw_[a];
@@ -158,7 +160,8 @@ Type4Transform3D::Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sin
     }
   }
   const int nx = n[0], ny = n[1], nz = n[2];
-  const size_t len = std::max(size_t(nx) * ny, size_t(nz) * nx);  // doubles: M_y nx or M_z nx complex
+  const size_t len =
+      std::max(size_t(nx) * ny, size_t(nz) * nx);  // doubles: M_y nx or M_z nx complex
   threads_ = std::max(1, omp_get_max_threads());
   buf_.assign(threads_, nullptr);
   for (auto& b : buf_) {
@@ -168,10 +171,14 @@ Type4Transform3D::Type4Transform3D(std::array<int, 3> n, std::array<bool, 3> sin
   const unsigned flags = planner_measure ? FFTW_MEASURE : FFTW_ESTIMATE;
   auto* c = reinterpret_cast<fftw_complex*>(buf_[0]);
   const int mx = nx / 2, my = ny / 2, mz = nz / 2;
-  plan_x_ = fftw_plan_many_dft(1, &mx, ny, c, nullptr, 1, mx, c, nullptr, 1, mx, FFTW_BACKWARD, flags);
-  plan_y_ = fftw_plan_many_dft(1, &my, nx, c, nullptr, nx, 1, c, nullptr, nx, 1, FFTW_BACKWARD, flags);
-  plan_z_ = fftw_plan_many_dft(1, &mz, nx, c, nullptr, nx, 1, c, nullptr, nx, 1, FFTW_BACKWARD, flags);
-  if (!plan_x_ || !plan_y_ || !plan_z_) throw std::runtime_error("FFTW could not plan the type-IV line transforms");
+  plan_x_ =
+      fftw_plan_many_dft(1, &mx, ny, c, nullptr, 1, mx, c, nullptr, 1, mx, FFTW_BACKWARD, flags);
+  plan_y_ =
+      fftw_plan_many_dft(1, &my, nx, c, nullptr, nx, 1, c, nullptr, nx, 1, FFTW_BACKWARD, flags);
+  plan_z_ =
+      fftw_plan_many_dft(1, &mz, nx, c, nullptr, nx, 1, c, nullptr, nx, 1, FFTW_BACKWARD, flags);
+  if (!plan_x_ || !plan_y_ || !plan_z_)
+    throw std::runtime_error("FFTW could not plan the type-IV line transforms");
 }
 
 Type4Transform3D::~Type4Transform3D() {

@@ -67,8 +67,8 @@ class Type4Transform3D {
   void plane_pass_avx2(const double* in, double* out, double* buf) const;
   template <bool kVec>
   void plane_pass_t(const double* in, double* out, double* buf) const;
-  bool parallel() const;   // threads worth starting for this size
-  double* buffer() const;  // the calling thread's buffer
+  bool parallel() const;                               // threads worth starting for this size
+  double* buffer() const;                              // the calling thread's buffer
   void row_pass(double* a, int j, double* buf) const;  // dispatches:
   void row_pass_avx2(double* a, int j, double* buf) const;
   template <bool kVec>

@@ -54,7 +54,8 @@ template <bool kG, bool kF, bool kK>
   double* ho = r.ho;
 #pragma GCC ivdep
   for (long i = i0; i < i1; ++i) {  // the outputs alias none of the inputs
-    const double lap = c[i - 1] + c[i + 1] + c[i - r.sy] + c[i + r.sy] + c[i - r.sz] + c[i + r.sz] - 6.0 * c[i];
+    const double lap =
+        c[i - 1] + c[i + 1] + c[i - r.sy] + c[i + r.sy] + c[i - r.sz] + c[i + r.sz] - 6.0 * c[i];
     const double hn = o[i] + r.mu_h2 * lap;  // H^n
     double f = 0.0;
     if constexpr (kF) f = r.f[i];

@@ -357,7 +357,8 @@ void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out)
       const GhostRule rule = lower ? a.lo : a.hi;
       // Mirror about the boundary face: node DOFs reflect about DOF 0 (or m-1), cell DOFs
       // about the face half a cell outside the first (last) centre.
-      const int mirror = a.node ? (lower ? -i : 2 * (a.m - 1) - i) : (lower ? -1 - i : 2 * a.m - 1 - i);
+      const int mirror =
+          a.node ? (lower ? -i : 2 * (a.m - 1) - i) : (lower ? -1 - i : 2 * a.m - 1 - i);
       const double sign = rule == GhostRule::kEven ? 1.0 : -1.0;
       out.idx[out.n] = mirror;
       out.w[out.n++] = sign * w;

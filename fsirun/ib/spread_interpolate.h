@@ -32,16 +32,15 @@
 // the first prepare() for a given marker count and thread count.
 #pragma once
 
-#include "fsirun/fluid/fluid_interface.h"
-#include "fsirun/ib/kernels.h"
-#include "fsirun/fluid/mac_grid.h"
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "fsirun/fluid/fluid_interface.h"
+#include "fsirun/fluid/mac_grid.h"
+#include "fsirun/ib/kernels.h"
 
 namespace hv::fsi::ib {
 
@@ -101,7 +100,7 @@ class SpreadInterpolate {
   };
   // Folding data of component d along axis e.
   struct AxisRule {
-    int m = 0;          // DOFs along the axis
+    int m = 0;  // DOFs along the axis
     bool periodic = false;
     bool node = false;  // e == d: DOFs on the faces (boundary faces are DOFs)
     GhostRule lo = GhostRule::kOdd, hi = GhostRule::kOdd;
@@ -166,26 +165,26 @@ class SpreadInterpolate {
   bool all_ib4_ = false;  // every prepared marker IB_4 (interpolate_range_ib4)
 
   MacGrid grid_;
-  AxisRule rule_[3][3];  // [component d][axis e]
+  AxisRule rule_[3][3];                 // [component d][axis e]
   static constexpr int kSlabWidth = 5;  // z cells per slab (the last takes the rest)
   int n_slabs_ = 1;
-  std::vector<int> slab_of_z_;            // cell z index -> slab
+  std::vector<int> slab_of_z_;  // cell z index -> slab
   // The prepared markers' x and y cells: min, max.
   int cell_lo_[2] = {0, 0};
   int cell_hi_[2] = {-1, -1};
   mutable Reach spread_reach_;  // where the spread() calls since the last clear_last_spread() wrote
-  FaceField combination_;                           // interpolate_combination's a u + b v
-  std::vector<Eigen::Vector3d> X_sorted_;           // the prepared positions in the sorted order
-  std::vector<Kernel> kernel_sorted_;               // and their kernels
-  std::vector<uint32_t> identity_;  // 0, 1, ..., n - 1 (stencils_range of the sorted copy)
+  FaceField combination_;       // interpolate_combination's a u + b v
+  std::vector<Eigen::Vector3d> X_sorted_;  // the prepared positions in the sorted order
+  std::vector<Kernel> kernel_sorted_;      // and their kernels
+  std::vector<uint32_t> identity_;         // 0, 1, ..., n - 1 (stencils_range of the sorted copy)
   mutable std::vector<MarkerStencils> block_stencils_;  // kBlock per thread, made and used in cache
-  static constexpr size_t kBlock = 256;   // markers per call of an interpolation clone
-  static constexpr int kTile = 4;         // y and x cells per tile
+  static constexpr size_t kBlock = 256;  // markers per call of an interpolation clone
+  static constexpr int kTile = 4;        // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;
-  std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)
-  std::vector<uint32_t> slab_begin_;      // order_ range of slab s: [slab_begin_[s], slab_begin_[s+1])
-  std::vector<uint32_t> tile_count_;      // counting-sort workspace, tiles + 1
-  std::vector<uint32_t> tile_of_;         // per marker
+  std::vector<uint32_t> order_;       // markers sorted by tile (slab, y tile, x tile)
+  std::vector<uint32_t> slab_begin_;  // order_ range of slab s: [slab_begin_[s], slab_begin_[s+1])
+  std::vector<uint32_t> tile_count_;  // counting-sort workspace, tiles + 1
+  std::vector<uint32_t> tile_of_;     // per marker
 };
 
 }  // namespace hv::fsi::ib

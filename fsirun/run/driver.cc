@@ -18,10 +18,10 @@
 #include "common/params.h"
 #include "common/progress.h"
 #include "common/vtk_xml.h"
-#include "fsirun/run/aortic_run.h"
 #include "fsirun/fluid/cell_velocity.h"
 #include "fsirun/fluid/damping.h"
 #include "fsirun/fluid/navier_stokes.h"
+#include "fsirun/run/aortic_run.h"
 #include "fsirun/run/run_config.h"
 #include "fsirun/run/run_folder.h"
 

@@ -3,15 +3,15 @@
 // placement, and the STL read back through assimp.
 #include "tools/aortagen/aorta_geometry.h"
 
-#include "common/geometry.h"
-#include "common/units.h"
-#include "common/surface_mesh.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <set>
+
+#include "common/geometry.h"
+#include "common/surface_mesh.h"
+#include "common/units.h"
 
 namespace hv::aortagen {
 namespace {
@@ -74,7 +74,8 @@ TEST(AortaGeometry, WallOpenOnlyAtTheTwoRings) {
     EXPECT_TRUE(c.consistently_oriented);
     double vol = 0;
     for (const auto& t : a.capped.triangles)
-      vol += a.capped.vertices[t[0]].dot(a.capped.vertices[t[1]].cross(a.capped.vertices[t[2]])) / 6;
+      vol +=
+          a.capped.vertices[t[0]].dot(a.capped.vertices[t[1]].cross(a.capped.vertices[t[2]])) / 6;
     // A straight tube of radius 1.25 over the length is a lower bound (bulges, widening add)
     EXPECT_GT(vol, 0.95 * units::kPi * 1.25 * 1.25 * a.length_cm);
     EXPECT_LT(vol, units::kPi * 1.75 * 1.75 * a.length_cm);
@@ -163,7 +164,8 @@ TEST(AortaGeometry, PlacementPutsRingsOnBoxFaces) {
 
 TEST(AortaGeometry, StlReimportThroughAssimp) {
   const Aorta a = build_aorta(coarse());
-  const auto dir = std::filesystem::temp_directory_path() / ("hv_aortagen_stl" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("hv_aortagen_stl" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = (dir / "aorta.stl").string();
   write_stl(path, a.capped);

@@ -14,7 +14,8 @@ TEST(FsirunCaseGuards, CflAboveBoundExits4WithOutputsIntact) {
   // flow (measured); checkpoints every 2 steps.
   const std::string yaml = write_case(dir, 600, 2, 2e-3);
   const std::string r = dir + "/r";
-  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
+  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"),
+            4);
   const std::string log = slurp(dir + "/r.log");
   EXPECT_NE(log.find("run guard: CFL"), std::string::npos) << log;
   std::vector<std::string> skipped;
@@ -40,10 +41,11 @@ TEST(FsirunCaseGuards, MarkerLeavingTheBoxExits4) {
   // vessel carries one of them out of the box.
   fs::create_directories(dir + "/probe");
   std::ofstream(dir + "/probe/probe.vertex") << "2\n3.2 3.2 0.02\n3.2 3.2 12.78\n";
-  const std::string yaml = write_case(dir, 3000, 500, 0.5,
-                                      "structures:\n  - {name: probe, dir: probe, kernel: IB_4}\n");
+  const std::string yaml =
+      write_case(dir, 3000, 500, 0.5, "structures:\n  - {name: probe, dir: probe, kernel: IB_4}\n");
   const std::string r = dir + "/r";
-  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
+  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"),
+            4);
   const std::string log = slurp(dir + "/r.log");
   EXPECT_NE(log.find("probe"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(r + "/series.csv"));
@@ -60,7 +62,8 @@ TEST(FsirunCaseGuards, NonFiniteStateExits4) {
   text.replace(text.find(from), from.size(), to);
   std::ofstream(yaml) << text;
   const std::string r = dir + "/r";
-  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"), 4);
+  EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/r.log 2>&1"),
+            4);
   const std::string log = slurp(dir + "/r.log");
   EXPECT_NE(log.find("run guard: non-finite"), std::string::npos) << log;
   // every series row written is finite (the guard runs before the row is appended)
@@ -84,7 +87,9 @@ TEST(FsirunCaseGuards, DampingWallHoldsTheVessel) {
     text.replace(text.find(from), from.size(), "mask: flood_fill" + vessel_extra + "}");
     std::ofstream(yaml) << text;
     const std::string r = dir + "/" + name;
-    EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/" + name + ".log 2>&1"), 0)
+    EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/" + name +
+                  ".log 2>&1"),
+              0)
         << slurp(dir + "/" + name + ".log");
     std::ifstream f(r + "/series.csv");
     std::string line, last;
@@ -96,9 +101,12 @@ TEST(FsirunCaseGuards, DampingWallHoldsTheVessel) {
   };
   const double q_strong = q_inlet_at("strong", "");
   const double q_weak = q_inlet_at("weak", ", outside_kappa_factor: 1");
-  const double q_targets = q_inlet_at("targets", ", wall: targets, targets: {layers: 2, layer_spacing_cm: 0.2}");
-  std::printf("wall leak at the inlet, t = 5 ms: damping x1000 %.3f ml/s, damping x1 %.3f ml/s, targets %.3f ml/s\n",
-              q_strong, q_weak, q_targets);
+  const double q_targets =
+      q_inlet_at("targets", ", wall: targets, targets: {layers: 2, layer_spacing_cm: 0.2}");
+  std::printf(
+      "wall leak at the inlet, t = 5 ms: damping x1000 %.3f ml/s, damping x1 %.3f ml/s, targets "
+      "%.3f ml/s\n",
+      q_strong, q_weak, q_targets);
   EXPECT_LT(std::abs(q_strong), 0.1 * std::abs(q_weak));
   EXPECT_LT(std::abs(q_strong), std::abs(q_targets));
   fs::remove_all(dir);
@@ -112,7 +120,9 @@ TEST(FsirunCaseGuards, ClosedValveWallHoldsTheDiastolicPressure) {
   auto last_row = [&](const std::string& name, const std::string& extra) {
     const std::string yaml = write_case(dir + "/" + name, 2500, 0, 0.5, extra);
     const std::string r = dir + "/" + name + "/r";
-    EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/" + name + ".log 2>&1"), 0)
+    EXPECT_EQ(run(fsirun_exe() + " " + yaml + " -o " + r + " --threads 2 > " + dir + "/" + name +
+                  ".log 2>&1"),
+              0)
         << slurp(dir + "/" + name + ".log");
     std::ifstream f(r + "/series.csv");
     std::string line, last;
@@ -126,9 +136,12 @@ TEST(FsirunCaseGuards, ClosedValveWallHoldsTheDiastolicPressure) {
   const auto open = last_row("open", "");
   ASSERT_GE(closed.size(), 7u);
   ASSERT_GE(open.size(), 7u);
-  std::printf("closed valve at t = %.3f s: P_Ao - P_LV = %.1f mmHg, Q_inlet %.3f, Q_valve %.3f, Q_outlet %.3f ml/s; "
-              "open vessel: P_Ao - P_LV %.1f mmHg, Q_inlet %.1f ml/s\n",
-              closed[0], closed[2] - closed[1], closed[4], closed[6], closed[5], open[2] - open[1], open[4]);
+  std::printf(
+      "closed valve at t = %.3f s: P_Ao - P_LV = %.1f mmHg, Q_inlet %.3f, Q_valve %.3f, Q_outlet "
+      "%.3f ml/s; "
+      "open vessel: P_Ao - P_LV %.1f mmHg, Q_inlet %.1f ml/s\n",
+      closed[0], closed[2] - closed[1], closed[4], closed[6], closed[5], open[2] - open[1],
+      open[4]);
   EXPECT_GT(closed[2] - closed[1], 30.0);  // a diastolic pressure difference
   EXPECT_LT(std::abs(closed[6]), 1.0);     // ml/s through the annulus
   EXPECT_LT(std::abs(closed[4]), 1.0);     // and into the vessel

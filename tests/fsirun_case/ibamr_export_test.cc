@@ -1,5 +1,5 @@
-// fsirun RUN.yaml --export-ibamr DIR (fsirun/run/ibamr_export.h), run as a process on an aortic case
-// with the bent vessel (aortagen, inlet on +x, outlet on +z as main_aorta.cpp wants them) in a
+// fsirun RUN.yaml --export-ibamr DIR (fsirun/run/ibamr_export.h), run as a process on an aortic
+// case with the bent vessel (aortagen, inlet on +x, outlet on +z as main_aorta.cpp wants them) in a
 // 48 x 24 x 64 box at h = 2 mm, a small synthetic valve and scaffold written here, and values
 // away from the reference's defaults. IBAMR is not installed here, so the deck is read back
 // with a small reader of SAMRAI's input syntax (key = value lines, Name { ... } blocks, //

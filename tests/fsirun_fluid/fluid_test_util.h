@@ -36,7 +36,9 @@ inline Opening circle_opening(double c0, double c1, double r, double p, int k = 
   }
   return o;
 }
-inline FaceCondition mixed(std::vector<Opening> o) { return {FaceKind::kMixed, 0, 0, std::move(o)}; }
+inline FaceCondition mixed(std::vector<Opening> o) {
+  return {FaceKind::kMixed, 0, 0, std::move(o)};
+}
 
 // Fills u with deterministic pseudo-random values in [-1, 1].
 inline void randomize(FaceField& u, unsigned seed) {

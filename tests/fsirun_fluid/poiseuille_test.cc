@@ -32,7 +32,8 @@ TEST(FluidPoiseuille, PlaneChannelFlux) {
   const double H = 0.2, dp = 1.0, mu = 0.04;
   for (int ny : {8, 16}) {
     const double h = H / ny;
-    std::array<FaceCondition, 6> faces{traction(dp), traction(0), wall(), wall(), periodic(), periodic()};
+    std::array<FaceCondition, 6> faces{traction(dp), traction(0), wall(),
+                                       wall(),       periodic(),  periodic()};
     const MacGrid g = make_grid({4, ny, 2}, h, {0, 0, 0}, faces);
     BoxBoundary bc(g, faces);
     NavierStokes ns(g, bc, FluidProperties{1.0, mu});
@@ -52,8 +53,8 @@ TEST(FluidPoiseuille, PlaneChannelFlux) {
     const double q_exact = H * H * H * dp / (12 * mu * L);
     const double rel = q / q_exact - 1;
     const double predicted = 2.0 * (h / H) * (h / H);  // discrete excess, see the header
-    std::cout << "channel ny=" << ny << ": Q/width " << q << " vs H^3 dp/(12 mu L) " << q_exact << ", rel. error "
-              << rel << " (predicted 2 (h/H)^2 = " << predicted << ")\n";
+    std::cout << "channel ny=" << ny << ": Q/width " << q << " vs H^3 dp/(12 mu L) " << q_exact
+              << ", rel. error " << rel << " (predicted 2 (h/H)^2 = " << predicted << ")\n";
     EXPECT_NEAR(rel, predicted, 1e-6);
     EXPECT_LT(ns.max_divergence() * h / ns.max_velocity(), 1e-12);
   }
@@ -68,7 +69,8 @@ double pipe_effective_radius(int n, double* rel_flux_error) {
   BoxBoundary bc(g, faces);
   NavierStokes ns(g, bc, FluidProperties{1.0, mu});
   const double dt = 0.08 * h * h / mu;
-  const DampingField k = damping_outside_cylinder(g, 0, Eigen::Vector3d::Zero(), R, reference_kappa(1.0, dt));
+  const DampingField k =
+      damping_outside_cylinder(g, 0, Eigen::Vector3d::Zero(), R, reference_kappa(1.0, dt));
   for (int d = 0; d < 3; ++d) ns.set_damping(d, k[d]);
   const double L = 4 * h;
   // Start from the exact profile G (R^2 - r^2) / (4 mu) inside R; the slowest pipe mode
@@ -92,10 +94,10 @@ TEST(FluidPoiseuille, PipeWithBrinkmanWall) {
   double e16, e32;
   const double r16 = pipe_effective_radius(16, &e16), r32 = pipe_effective_radius(32, &e32);
   const double h16 = 0.25 / 16, h32 = 0.25 / 32;
-  std::cout << "pipe n=16 (h=" << h16 << "): R_eff " << r16 << " (R_eff-R)/h " << (r16 - R) / h16 << ", Q rel. error "
-            << e16 << "\n";
-  std::cout << "pipe n=32 (h=" << h32 << "): R_eff " << r32 << " (R_eff-R)/h " << (r32 - R) / h32 << ", Q rel. error "
-            << e32 << "\n";
+  std::cout << "pipe n=16 (h=" << h16 << "): R_eff " << r16 << " (R_eff-R)/h " << (r16 - R) / h16
+            << ", Q rel. error " << e16 << "\n";
+  std::cout << "pipe n=32 (h=" << h32 << "): R_eff " << r32 << " (R_eff-R)/h " << (r32 - R) / h32
+            << ", Q rel. error " << e32 << "\n";
   // The masked staircase and the damping layer put the wall within O(h) of R; the error in
   // R must shrink under refinement.
   EXPECT_LT(std::abs(r16 - R), h16);

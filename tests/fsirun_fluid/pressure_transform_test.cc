@@ -49,7 +49,8 @@ double residual_for(const std::string& spec) {  // e.g. "PPNNDN": (-x,+x,-y,+y,-
 }
 
 TEST(FluidPressureTransform, InvertsEveryAxisCondition) {
-  for (const char* spec : {"PPPPPP", "NNNNNN", "DDDDDD", "NDNDND", "DNDNDN", "PPNNDD", "DDPPNN", "NDPPDN"}) {
+  for (const char* spec :
+       {"PPPPPP", "NNNNNN", "DDDDDD", "NDNDND", "DNDNDN", "PPNNDD", "DDPPNN", "NDPPDN"}) {
     const double r = residual_for(spec);
     EXPECT_LT(r, 1e-12) << spec;
     std::cout << "transform residual " << spec << ": " << r << "\n";
@@ -67,8 +68,10 @@ TEST(FluidPressureTransform, MixedFaceSolversAreExact) {
   for (const Variant v : {Variant{"capacitance", MixedFaceMethod::kCapacitance, true},
                           Variant{"PCG, wall preconditioner", MixedFaceMethod::kPcg, true},
                           Variant{"PCG, traction preconditioner", MixedFaceMethod::kPcg, false}}) {
-    std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 0)}),
-                                       test::wall(), test::wall(), test::wall(), test::wall()};
+    std::array<FaceCondition, 6> faces{
+        test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 0)}),
+        test::wall(),      test::wall(),
+        test::wall(),      test::wall()};
     const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
     BoxBoundary bc(g, faces);
     PressureSolverOptions opt;
@@ -86,14 +89,16 @@ TEST(FluidPressureTransform, MixedFaceSolversAreExact) {
     const auto rep = ps.solve(r, phi, bc);
     ps.apply(phi.data(), ax.data());
     double err = 0, rmax = 0;
-    for (size_t c = 0; c < n; ++c) err = std::max(err, std::abs(ax[c] + r[c])), rmax = std::max(rmax, std::abs(r[c]));
+    for (size_t c = 0; c < n; ++c)
+      err = std::max(err, std::abs(ax[c] + r[c])), rmax = std::max(rmax, std::abs(r[c]));
     EXPECT_LT(err / rmax, 1e-11) << v.name;
     if (v.method == MixedFaceMethod::kPcg) {
       EXPECT_GT(rep.iterations, 0);
       EXPECT_LT(rep.iterations, 60);
     }
-    std::cout << "mixed face, " << v.name << ": max |A phi - b| / max |b| = " << err / rmax << ", " << rep.iterations
-              << " iterations, capacitance size " << ps.capacitance_size() << "\n";
+    std::cout << "mixed face, " << v.name << ": max |A phi - b| / max |b| = " << err / rmax << ", "
+              << rep.iterations << " iterations, capacitance size " << ps.capacitance_size()
+              << "\n";
   }
 }
 
@@ -123,9 +128,10 @@ TEST(FluidPressureTransform, UnscaledForwardThenDivisionEqualsScaledForward) {
 }
 
 TEST(FluidPressureTransform, SeparableCapacitanceMatchesTransformBuilt) {
-  std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
-                                     test::traction(0), test::wall(), test::traction(0),
-                                     test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
+  std::array<FaceCondition, 6> faces{
+      test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
+      test::traction(0), test::wall(),
+      test::traction(0), test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
   const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   PressureSolverOptions fast, ref;
@@ -141,9 +147,10 @@ TEST(FluidPressureTransform, SeparableCapacitanceMatchesTransformBuilt) {
   a.solve(r, pa, bc);
   b.solve(r, pb, bc);
   double d = 0, m = 0;
-  for (size_t c = 0; c < n; ++c) d = std::max(d, std::abs(pa[c] - pb[c])), m = std::max(m, std::abs(pb[c]));
-  std::cout << "separable vs transform-built capacitance: max |dphi| / max |phi| = " << d / m << " (k = "
-            << a.capacitance_size() << ")\n";
+  for (size_t c = 0; c < n; ++c)
+    d = std::max(d, std::abs(pa[c] - pb[c])), m = std::max(m, std::abs(pb[c]));
+  std::cout << "separable vs transform-built capacitance: max |dphi| / max |phi| = " << d / m
+            << " (k = " << a.capacitance_size() << ")\n";
   EXPECT_LT(d / m, 1e-12);
   std::vector<double> ax(n);
   a.apply(pa.data(), ax.data());
@@ -153,9 +160,12 @@ TEST(FluidPressureTransform, SeparableCapacitanceMatchesTransformBuilt) {
 // equals the two-solve form and inverts the true operator, with openings on three faces of
 // three axes (+x, the lower y face, +z) and nonzero opening pressures.
 TEST(FluidPressureTransform, SpectralCapacitanceCorrectionEqualsTwoSolves) {
-  std::array<FaceCondition, 6> faces{test::traction(0), test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
-                                     test::mixed({test::circle_opening(0.7, 0.4, 0.3, -2)}), test::wall(),
-                                     test::traction(0), test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
+  std::array<FaceCondition, 6> faces{test::traction(0),
+                                     test::mixed({test::circle_opening(0.5, 0.4, 0.25, 3)}),
+                                     test::mixed({test::circle_opening(0.7, 0.4, 0.3, -2)}),
+                                     test::wall(),
+                                     test::traction(0),
+                                     test::mixed({test::circle_opening(0.8, 0.5, 0.3, 1)})};
   const MacGrid g = test::make_grid({16, 10, 8}, 0.1, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   PressureSolverOptions one, two;
@@ -171,9 +181,10 @@ TEST(FluidPressureTransform, SpectralCapacitanceCorrectionEqualsTwoSolves) {
   a.solve(r, pa, bc);
   b.solve(r, pb, bc);
   double d = 0, m = 0;
-  for (size_t c = 0; c < n; ++c) d = std::max(d, std::abs(pa[c] - pb[c])), m = std::max(m, std::abs(pb[c]));
-  std::cout << "spectral vs two-solve capacitance correction: max |dphi| / max |phi| = " << d / m << " (k = "
-            << a.capacitance_size() << ")\n";
+  for (size_t c = 0; c < n; ++c)
+    d = std::max(d, std::abs(pa[c] - pb[c])), m = std::max(m, std::abs(pb[c]));
+  std::cout << "spectral vs two-solve capacitance correction: max |dphi| / max |phi| = " << d / m
+            << " (k = " << a.capacitance_size() << ")\n";
   EXPECT_LT(d / m, 1e-13);
   // A phi = b = -r + b_0, where b_0 = A phi_0 carries the opening pressures (phi_0 solves the
   // problem with r = 0); relative to max |b|.
@@ -183,8 +194,10 @@ TEST(FluidPressureTransform, SpectralCapacitanceCorrectionEqualsTwoSolves) {
   a.apply(p0.data(), b0.data());
   double err = 0, bmax = 0;
   for (size_t c = 0; c < n; ++c)
-    err = std::max(err, std::abs(ax[c] - (b0[c] - r[c]))), bmax = std::max(bmax, std::abs(b0[c] - r[c]));
-  std::cout << "spectral capacitance correction: max |A phi - b| / max |b| = " << err / bmax << "\n";
+    err = std::max(err, std::abs(ax[c] - (b0[c] - r[c]))),
+    bmax = std::max(bmax, std::abs(b0[c] - r[c]));
+  std::cout << "spectral capacitance correction: max |A phi - b| / max |b| = " << err / bmax
+            << "\n";
   EXPECT_LT(err / bmax, 1e-13);
   double p0max = 0;
   for (double v : p0) p0max = std::max(p0max, std::abs(v));

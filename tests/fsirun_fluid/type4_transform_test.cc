@@ -1,6 +1,8 @@
 // The type-IV transform built from half-length complex FFTs equals FFTW's REDFT11 / RODFT11
 // 3-D r2r transform for every combination of kinds, several even sizes, 1 and 2 threads, and
 // is bit-identical for any thread count.
+#include "fsirun/fluid/type4_transform.h"
+
 #include <fftw3.h>
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -9,15 +11,15 @@
 #include <random>
 #include <vector>
 
-#include "fsirun/fluid/type4_transform.h"
-
 namespace hv::fsi {
 namespace {
 
-std::vector<double> fftw_reference(std::array<int, 3> n, std::array<bool, 3> sine, const std::vector<double>& x) {
+std::vector<double> fftw_reference(std::array<int, 3> n, std::array<bool, 3> sine,
+                                   const std::vector<double>& x) {
   std::vector<double> y = x;
   auto kind = [&](int a) { return sine[a] ? FFTW_RODFT11 : FFTW_REDFT11; };
-  fftw_plan p = fftw_plan_r2r_3d(n[2], n[1], n[0], y.data(), y.data(), kind(2), kind(1), kind(0), FFTW_ESTIMATE);
+  fftw_plan p = fftw_plan_r2r_3d(n[2], n[1], n[0], y.data(), y.data(), kind(2), kind(1), kind(0),
+                                 FFTW_ESTIMATE);
   fftw_execute(p);
   fftw_destroy_plan(p);
   return y;
@@ -26,7 +28,8 @@ std::vector<double> fftw_reference(std::array<int, 3> n, std::array<bool, 3> sin
 TEST(Type4Transform, EqualsFftwR2rForEveryKindAndSize) {
   std::mt19937_64 gen(13);
   std::uniform_real_distribution<double> dist(-1, 1);
-  for (const std::array<int, 3> n : {std::array<int, 3>{8, 6, 10}, {16, 4, 12}, {2, 2, 2}, {96, 48, 128}}) {
+  for (const std::array<int, 3> n :
+       {std::array<int, 3>{8, 6, 10}, {16, 4, 12}, {2, 2, 2}, {96, 48, 128}}) {
     const size_t total = size_t(n[0]) * n[1] * n[2];
     std::vector<double> x(total);
     for (auto& v : x) v = dist(gen);
@@ -49,7 +52,8 @@ TEST(Type4Transform, EqualsFftwR2rForEveryKindAndSize) {
         else
           EXPECT_EQ(y, first) << "thread count changed the result";
         if (combo == 7 && threads == 1 && n[0] == 96)
-          std::cout << "96x48x128 sine-sine-sine vs FFTW RODFT11: max |diff| / max |y| = " << err / rmax << "\n";
+          std::cout << "96x48x128 sine-sine-sine vs FFTW RODFT11: max |diff| / max |y| = "
+                    << err / rmax << "\n";
       }
     }
   }

@@ -18,8 +18,8 @@
 
 #include "common/units.h"
 #include "fsirun/fluid/boundary_conditions.h"
-#include "fsirun/ib/ib_method.h"
 #include "fsirun/fluid/navier_stokes.h"
+#include "fsirun/ib/ib_method.h"
 #include "tests/fsirun_ib/synthetic_valve.h"
 
 namespace hv::fsi::ib {

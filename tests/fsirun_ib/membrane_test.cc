@@ -4,17 +4,16 @@
 //    L = 1, mu = 0.01, rho = 1, K = 1, N = 64, R = 0.25, IB_4: jump 4);
 //  - ellipse relaxation: an ellipse with a b = R^2 oscillates toward the circle of radius R;
 //    the enclosed area drifts, and the drift per unit time shrinks as h is refined.
-#include "fsirun/fluid/boundary_conditions.h"
-#include "fsirun/ib/ib_method.h"
-#include "fsirun/fluid/navier_stokes.h"
-
-#include "common/geometry.h"
-#include "common/structure_io.h"
-
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
+
+#include "common/geometry.h"
+#include "common/structure_io.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/navier_stokes.h"
+#include "fsirun/ib/ib_method.h"
 
 namespace hv::fsi::ib {
 namespace {
@@ -43,7 +42,8 @@ Slab periodic_slab(int N, double mu) {
 // Closed rings of M markers (semi-axes a, b about the box centre) on layers spaced h/2 in z,
 // neighbours joined by zero-rest-length springs of stiffness kappa_s (dyn/cm): the tension is
 // T = kappa_s |D|, a line tension T/dz (dyn/cm).
-hv::Structure elliptic_cylinder(const MacGrid& g, int M, double a, double b, double kappa_s, int& layers) {
+hv::Structure elliptic_cylinder(const MacGrid& g, int M, double a, double b, double kappa_s,
+                                int& layers) {
   hv::Structure s;
   s.name = "membrane";
   const double Lz = g.n[2] * g.h;
@@ -51,7 +51,8 @@ hv::Structure elliptic_cylinder(const MacGrid& g, int M, double a, double b, dou
   for (int l = 0; l < layers; ++l)
     for (int m = 0; m < M; ++m) {
       const double t = 2.0 * M_PI * m / M;
-      s.vertices.push_back(Vec3(0.5 + a * std::cos(t), 0.5 + b * std::sin(t), (l + 0.5) * Lz / layers));
+      s.vertices.push_back(
+          Vec3(0.5 + a * std::cos(t), 0.5 + b * std::sin(t), (l + 0.5) * Lz / layers));
     }
   for (int l = 0; l < layers; ++l)
     for (int m = 0; m < M; ++m) {
@@ -110,9 +111,10 @@ TEST(Membrane, PressureJumpEqualsTensionOverRadius) {
       }
   const double jump = pin / nin - pout / nout;
   const double Rnow = std::sqrt(mean_ring_area(ib.positions(), M, layers) / M_PI);
-  std::printf("membrane N=%d M=%d IB_4: pressure jump %.5f, K/R = %.5f (R %.5f now), rel err %.3e; "
-              "max |u| %.2e\n",
-              N, M, jump, K / R, Rnow, std::fabs(jump - K / R) / (K / R), s.fluid->max_velocity());
+  std::printf(
+      "membrane N=%d M=%d IB_4: pressure jump %.5f, K/R = %.5f (R %.5f now), rel err %.3e; "
+      "max |u| %.2e\n",
+      N, M, jump, K / R, Rnow, std::fabs(jump - K / R) / (K / R), s.fluid->max_velocity());
   std::printf("%s", ib.timing_table().c_str());
   // A polygon of M chords has a slightly smaller perimeter than the circle: the discrete
   // Laplace law for the polygon is jump = T M sin(pi/M)... = K/R to O(1/M^2); the remaining
@@ -147,9 +149,10 @@ double ellipse_area_drift(int N, double t_end, double* area_ratio_out) {
   }
   const double A1 = mean_ring_area(ib.positions(), M, layers);
   if (area_ratio_out) *area_ratio_out = A1 / A0;
-  std::printf("ellipse N=%d M=%d: %d steps dt %.2e, x semi-axis range [%.4f, %.4f] (R = %.4f), "
-              "area %.6e -> %.6e, drift %.3e per unit time\n",
-              N, M, steps, dt, xmax_min, xmax_max, R, A0, A1, (A1 - A0) / A0 / t_end);
+  std::printf(
+      "ellipse N=%d M=%d: %d steps dt %.2e, x semi-axis range [%.4f, %.4f] (R = %.4f), "
+      "area %.6e -> %.6e, drift %.3e per unit time\n",
+      N, M, steps, dt, xmax_min, xmax_max, R, A0, A1, (A1 - A0) / A0 / t_end);
   return (A1 - A0) / A0 / t_end;
 }
 
@@ -158,8 +161,8 @@ void check_drift_shrinks(int N) {
   double r1 = 0, r2 = 0;
   const double d1 = ellipse_area_drift(N, t_end, &r1);
   const double d2 = ellipse_area_drift(2 * N, t_end, &r2);
-  std::printf("area drift per unit time: h=1/%d %.3e, h=1/%d %.3e, ratio %.2f (order %.2f)\n", N, d1,
-              2 * N, d2, d1 / d2, std::log2(std::fabs(d1 / d2)));
+  std::printf("area drift per unit time: h=1/%d %.3e, h=1/%d %.3e, ratio %.2f (order %.2f)\n", N,
+              d1, 2 * N, d2, d1 / d2, std::log2(std::fabs(d1 / d2)));
   EXPECT_LT(std::fabs(d2), std::fabs(d1));
   EXPECT_LT(std::fabs(d2), 0.05);  // a few percent per unit time at most on the finer grid
 }
@@ -196,8 +199,10 @@ TEST(Determinism, CoupledStepSameThreadsBitIdenticalOneVsTwoRoundOff) {
   }
   const auto x0 = ellipse_positions_after(1, 0);
   for (size_t k = 0; k < a.size(); ++k) moved = std::max(moved, (a[k] - x0[k]).norm());
-  std::printf("coupled step, 30 steps: max |X(2 threads) - X(1 thread)| = %.2e cm (markers moved up to %.2e cm)\n",
-              d12, moved);
+  std::printf(
+      "coupled step, 30 steps: max |X(2 threads) - X(1 thread)| = %.2e cm (markers moved up to "
+      "%.2e cm)\n",
+      d12, moved);
   EXPECT_LT(d12, 1e-13);
 }
 
@@ -232,9 +237,11 @@ TEST(TargetPoint, TetheredPointSettlesInNavierStokesFlow) {
   for (int n = 0; n < 400; ++n) ib.step(*s.fluid, 0.003);
   const Vec3 disp = ib.positions()[0] - anchor;
   const double err = (kappa * disp - load).norm() / load.norm();
-  std::printf("NS tethered point: kappa*disp = (%.4e, %.4e, %.4e), load (%.1e, %.1e, %.1e), rel err %.2e, "
-              "|U| %.2e\n", kappa * disp[0], kappa * disp[1], kappa * disp[2], load[0], load[1], load[2], err,
-              ib.velocities()[0].norm());
+  std::printf(
+      "NS tethered point: kappa*disp = (%.4e, %.4e, %.4e), load (%.1e, %.1e, %.1e), rel err %.2e, "
+      "|U| %.2e\n",
+      kappa * disp[0], kappa * disp[1], kappa * disp[2], load[0], load[1], load[2], err,
+      ib.velocities()[0].norm());
   EXPECT_LT(err, 1e-6);
 }
 

@@ -3,15 +3,14 @@
 // G = dp/L (equivalent to a pressure drop dp over the period L), no-slip box walls in x, y.
 // At steady state Q = pi R^4 G / (8 mu). The IB wall smears the radius by O(h): the
 // effective radius R_eff = (8 mu Q / (pi G))^(1/4) and the flux error converge at first order.
-#include "fsirun/fluid/boundary_conditions.h"
-#include "fsirun/ib/ib_method.h"
-#include "fsirun/fluid/navier_stokes.h"
-
-#include "common/structure_io.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "common/structure_io.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/navier_stokes.h"
+#include "fsirun/ib/ib_method.h"
 
 namespace hv::fsi::ib {
 namespace {
@@ -78,20 +77,22 @@ PipeResult run_pipe(int m) {
   r.Q = Q;
   r.Q_exact = M_PI * std::pow(R, 4) * G / (8 * mu);
   r.R_eff = std::pow(8 * mu * Q / (M_PI * G), 0.25);
-  std::printf("pipe R/h=%d: %d markers, %d steps: Q %.6e, pi R^4 G/(8 mu) %.6e, rel err %.3e, "
-              "R_eff %.5f (R %.3f, (R_eff - R)/h %.3f), max wall motion %.2e h\n",
-              m, int(s.vertices.size()), steps, Q, r.Q_exact, (Q - r.Q_exact) / r.Q_exact, r.R_eff, R,
-              (r.R_eff - R) / h, wall_motion / h);
+  std::printf(
+      "pipe R/h=%d: %d markers, %d steps: Q %.6e, pi R^4 G/(8 mu) %.6e, rel err %.3e, "
+      "R_eff %.5f (R %.3f, (R_eff - R)/h %.3f), max wall motion %.2e h\n",
+      m, int(s.vertices.size()), steps, Q, r.Q_exact, (Q - r.Q_exact) / r.Q_exact, r.R_eff, R,
+      (r.R_eff - R) / h, wall_motion / h);
   return r;
 }
 
 void check_convergence(int m) {
   const PipeResult a = run_pipe(m), b = run_pipe(2 * m);
-  const double ea = std::fabs(a.Q - a.Q_exact) / a.Q_exact, eb = std::fabs(b.Q - b.Q_exact) / b.Q_exact;
-  std::printf("pipe flux error R/h=%d %.3e, R/h=%d %.3e: observed order %.2f; R_eff %.5f -> %.5f\n", m, ea,
-              2 * m, eb, std::log2(ea / eb), a.R_eff, b.R_eff);
+  const double ea = std::fabs(a.Q - a.Q_exact) / a.Q_exact,
+               eb = std::fabs(b.Q - b.Q_exact) / b.Q_exact;
+  std::printf("pipe flux error R/h=%d %.3e, R/h=%d %.3e: observed order %.2f; R_eff %.5f -> %.5f\n",
+              m, ea, 2 * m, eb, std::log2(ea / eb), a.R_eff, b.R_eff);
   EXPECT_LT(eb, ea);
-  EXPECT_GT(std::log2(ea / eb), 0.8);  // at least first order (O(h) smeared wall)
+  EXPECT_GT(std::log2(ea / eb), 0.8);             // at least first order (O(h) smeared wall)
   EXPECT_LT(std::fabs(b.R_eff - 0.25), 2 * b.h);  // the wall sits within the kernel width
 }
 

@@ -7,18 +7,17 @@
 //   fsirun_ib_shell params/fsi/ib_tests/shell_32.yaml RUN_DIR [--steps N]
 //
 // Structure directories are relative to RUN_DIR. Bad input: one line, exit 2, nothing written.
-#include "fsirun/fluid/boundary_conditions.h"
-#include "fsirun/ib/ib_method.h"
-#include "fsirun/fluid/navier_stokes.h"
-
-#include "common/cli.h"
-#include "common/errors.h"
-#include "common/params.h"
-
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+
+#include "common/cli.h"
+#include "common/errors.h"
+#include "common/params.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/navier_stokes.h"
+#include "fsirun/ib/ib_method.h"
 
 int main(int argc, char** argv) {
   return hv::run_guarded("fsirun_ib_shell", [&]() -> int {
@@ -69,18 +68,20 @@ int main(int argc, char** argv) {
 
     std::printf("# %s\n# resolved configuration (%s):\n", hv::version_string(), yaml.c_str());
     std::printf("%s\n", root.resolved_yaml().c_str());
-    std::printf("# %zu markers, %d x %d x %d cells, h %.6g cm, dt %.6g s, %ld steps\n", ib->n_markers(),
-                g.n[0], g.n[1], g.n[2], g.h, dt, steps);
+    std::printf("# %zu markers, %d x %d x %d cells, h %.6g cm, dt %.6g s, %ld steps\n",
+                ib->n_markers(), g.n[0], g.n[1], g.n[2], g.h, dt, steps);
     std::printf("step,t_s,max_u_cm_per_s,lagrangian_energy_erg,kinetic_energy_erg\n");
-    std::printf("%d,%.6e,%.6e,%.6e,%.6e\n", 0, 0.0, fluid.max_velocity(), ib->energy(), fluid.kinetic_energy());
+    std::printf("%d,%.6e,%.6e,%.6e,%.6e\n", 0, 0.0, fluid.max_velocity(), ib->energy(),
+                fluid.kinetic_energy());
     const auto t0 = std::chrono::steady_clock::now();
     for (long n = 1; n <= steps; ++n) {
       ib->step(fluid, dt);
       if (n % every == 0 || n == steps)
-        std::printf("%ld,%.6e,%.6e,%.6e,%.6e\n", n, fluid.time(), fluid.max_velocity(), ib->energy(),
-                    fluid.kinetic_energy());
+        std::printf("%ld,%.6e,%.6e,%.6e,%.6e\n", n, fluid.time(), fluid.max_velocity(),
+                    ib->energy(), fluid.kinetic_energy());
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("# %.4f s per step (%.1f ns per cell-step), %ld steps, wall %.2f s\n", wall / steps,
                 wall / steps / double(g.n_cells()) * 1e9, steps, wall);
     std::printf("%s", ib->timing_table().c_str());

@@ -20,12 +20,11 @@
 //          so the commissure at theta = 0 lies along the valve's reference direction)
 #pragma once
 
-#include "common/surface_mesh.h"
-
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
+
+#include "common/surface_mesh.h"
 
 namespace hv {
 class ParamMap;
@@ -47,8 +46,8 @@ struct AortaParams {
   double inlet_taper_cm = 1.5;
   double inlet_widening_cm = 0.5;
   double outlet_extender_cm = 1.0;
-  double lvot_offset_cm = -0.5;      // LVOT metric plane at this s (below the annulus)
-  double spacing_cm = 0.05;          // target edge length
+  double lvot_offset_cm = -0.5;  // LVOT metric plane at this s (below the annulus)
+  double spacing_cm = 0.05;      // target edge length
   // Placement in box coordinates: annulus centre, axis (own +z), reference (own +x).
   Eigen::Vector3d centre{0, 0, 0}, axis{0, 0, 1}, reference{1, 0, 0};
 
@@ -68,10 +67,10 @@ struct Aorta {
   TriangleMesh wall;    // open tube: boundary = the two rings
   TriangleMesh capped;  // closed, outward oriented (lumen for inside tests)
   std::vector<Eigen::Vector3d> inlet_ring, outlet_ring;  // in order, box coordinates
-  std::vector<double> s_of_row;      // arc length of each ring of vertices
-  int n_theta = 0;                   // vertices per ring (vertex = row * n_theta + j)
+  std::vector<double> s_of_row;                          // arc length of each ring of vertices
+  int n_theta = 0;                          // vertices per ring (vertex = row * n_theta + j)
   Plane lvot, stj, annulus, inlet, outlet;  // normals along the flow
-  double length_cm = 0;              // centreline length s_out - s_in
+  double length_cm = 0;                     // centreline length s_out - s_in
 };
 
 // Centreline point, unit tangent and in-plane normal at arc length s (own frame).

@@ -1,11 +1,11 @@
 #include "tools/aortagen/vessel_manifest_writer.h"
 
+#include <cmath>
+#include <filesystem>
+
 #include "common/atomic_file.h"
 #include "common/cli.h"
 #include "common/structure_io.h"
-
-#include <cmath>
-#include <filesystem>
 
 namespace hv::aortagen {
 
@@ -74,8 +74,8 @@ void write_outputs(const std::string& dir, const Aorta& a, const AortaParams& p,
   write_vertex_file(at(n.base + "_outlet.vertex"), a.outlet_ring);
   write_file_atomic(at("config.yaml"), resolved_config);
   // vessel.yaml last: its presence means the folder is complete
-  write_file_atomic(at("vessel.yaml"),
-                    vessel_manifest_yaml(vessel_manifest(a, p, n, parameter_file, parameter_sha256)));
+  write_file_atomic(at("vessel.yaml"), vessel_manifest_yaml(vessel_manifest(a, p, n, parameter_file,
+                                                                            parameter_sha256)));
 }
 
 }  // namespace hv::aortagen

@@ -2,10 +2,10 @@
 // outlet rings (.vertex) and vessel.yaml (common/vessel_manifest.h).
 #pragma once
 
+#include <string>
+
 #include "common/vessel_manifest.h"
 #include "tools/aortagen/aorta_geometry.h"
-
-#include <string>
 
 namespace hv::aortagen {
 
