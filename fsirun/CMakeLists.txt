@@ -1,28 +1,14 @@
 # hv_fsirun: the fluid solver (fsirun/fluid/), the immersed-boundary method (fsirun/ib/), the
 # aortic case (fsirun/aortic/) and the run driver (fsirun/run/), globbed so files added to any
 # of them join; the executable `fsirun` is main.cc alone.
-# HV_FSIRUN_WITH_IB / HV_FSIRUN_WITH_AORTIC (default ON) let a private build folder leave a
-# part out while it is being written (e.g. cmake -DHV_FSIRUN_WITH_AORTIC=OFF).
-option(HV_FSIRUN_WITH_IB "Build fsirun/ib/ into hv_fsirun" ON)
-option(HV_FSIRUN_WITH_AORTIC "Build fsirun/aortic/ into hv_fsirun" ON)
-set(hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/fluid/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cc)
-if(HV_FSIRUN_WITH_IB)
-  list(APPEND hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/ib/*.cc)
-endif()
-if(HV_FSIRUN_WITH_AORTIC)
-  list(APPEND hv_fsirun_globs ${CMAKE_CURRENT_SOURCE_DIR}/aortic/*.cc)
-endif()
-file(GLOB HV_FSIRUN_SOURCES CONFIGURE_DEPENDS ${hv_fsirun_globs})
+file(GLOB HV_FSIRUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/ib/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/aortic/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cc)
 add_library(hv_fsirun STATIC ${HV_FSIRUN_SOURCES})
 target_include_directories(hv_fsirun PUBLIC ${HV_SOURCE_ROOT})
-target_link_libraries(hv_fsirun PUBLIC hv_common hv_fftw Eigen3::Eigen OpenMP::OpenMP_CXX)
-if(HV_FSIRUN_WITH_AORTIC)
-  # fsirun/aortic/: surfaces through assimp, side-of-mesh mask through CGAL
-  target_link_libraries(hv_fsirun PUBLIC ${HV_ASSIMP_TARGET} CGAL::CGAL)
-endif()
-if(HV_FSIRUN_WITH_IB)
-  target_compile_definitions(hv_fsirun PUBLIC HV_FSIRUN_WITH_IB=1)
-endif()
+# fsirun/aortic/: surfaces through assimp (common/surface_mesh.h), side-of-mesh mask through CGAL
+target_link_libraries(hv_fsirun PUBLIC hv_common hv_fftw Eigen3::Eigen OpenMP::OpenMP_CXX
+  ${HV_ASSIMP_TARGET} CGAL::CGAL)
 
 add_executable(fsirun ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 target_link_libraries(fsirun PRIVATE hv_fsirun CLI11::CLI11)

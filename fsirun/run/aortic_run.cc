@@ -32,13 +32,10 @@
 #include "fsirun/run/run_config.h"
 #include "fsirun/run/run_folder.h"
 
-#if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
 #include "fsirun/ib/damped_contact.h"
 #include "fsirun/ib/ib_method.h"
 #include "fsirun/ib/ring_meter.h"
 #include "fsirun/ib/structure_polydata.h"
-#define HV_AORTIC_HAVE_IB 1
-#endif
 
 namespace hv::fsi {
 
@@ -186,7 +183,6 @@ void unflatten(const aortic::Checkpoint& c, const std::string& name, FaceField& 
   }
 }
 
-#ifdef HV_AORTIC_HAVE_IB
 // The valve's leaflets at their current positions against the damped outside of the vessel
 // (fsirun/ib/damped_contact.h): one line per leaflet, and a warning where the upper halves of
 // the leaflets put more than 1 % of their kernel weight on damped DOFs.
@@ -214,7 +210,6 @@ void log_valve_damped_contact(const ib::IBMethod& ib, const std::string& valve,
     }
   }
 }
-#endif
 
 std::string step_name(long step) {
   char b[32];
@@ -272,7 +267,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     valve_dir = acfg.valve->dir;
   }
   std::vector<std::string> held_log;
-#ifdef HV_AORTIC_HAVE_IB
   std::unique_ptr<ib::IBMethod> ib;
   if (cfg.has_structures) {
     const auto mount = ac.valve_mount();
@@ -311,10 +305,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     held_log = ib::apply_held_damping(*ib, cfg.fluid.rho, cfg.dt, kappa);
     for (int d = 0; d < 3; ++d) ns.set_damping(d, kappa[d]);
   }
-#else
-  if (cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
-  if (acfg.vessel.wall == "targets") throw InputError("vessel.wall: targets needs the IB method");
-#endif
   root.done();
   const std::string resolved = root.resolved_yaml();
   if (opt.print_config) {
@@ -380,7 +370,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
   // reference's IBInstrumentPanel, fsi-spec.md §2.4) when the valve has one; the face-plane flux
   // at the annulus is then kept as the extra column Q_annulus_plane_ml_per_s.
   std::vector<size_t> ring_loop;
-#ifdef HV_AORTIC_HAVE_IB
   std::optional<ib::RingMeter> ring_meter;
   if (ib && !valve_dir.empty()) {
     const std::string inst = valve_dir + "/" + valve_name + ".inst";
@@ -398,7 +387,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     log_valve_damped_contact(*ib, valve_name, acfg.valve->read_manifest(), kappa, cfg.fluid.rho,
                              cfg.dt);
   }
-#endif
   if (!ring_loop.empty()) extra.push_back("Q_annulus_plane_ml_per_s");
   spdlog::info("Q_valve meter: {}; annulus-plane flux: {} face DOFs (r = {} cm){}",
                ring_loop.empty()
@@ -409,7 +397,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
 
   // Lagrangian output: points in .vertex order, springs as lines (valve structures).
   std::vector<std::vector<std::array<long, 2>>> lines;
-#ifdef HV_AORTIC_HAVE_IB
   if (ib)
     for (const auto& r : ib->structures()) {
       std::vector<std::array<long, 2>> l;
@@ -418,7 +405,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         for (const auto& s : read_spring_file(sp, long(r.size()))) l.push_back({s.i, s.j});
       lines.push_back(std::move(l));
     }
-#endif
 
   // 3. State: fresh or from the checkpoint.
   Frames fields, lagr;
@@ -433,7 +419,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     ac.load(*ck);
     fields.deserialize(ck->get_string("out/fields"));
     lagr.deserialize(ck->get_string("out/lagrangian"));
-#ifdef HV_AORTIC_HAVE_IB
     if (ib) {
       const std::vector<double> X = ck->get_doubles("ib/X");
       auto& P = ib->positions();
@@ -443,7 +428,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         P[i] = Eigen::Vector3d(X[3 * i], X[3 * i + 1], X[3 * i + 2]);
       ib->initialize(ns);
     }
-#endif
     series.emplace(aortic::SeriesCsv::resume(opt.out_dir + "/series.csv", extra,
                                              acfg.circulation.series_interval_steps, s.t));
     const long rows = long(ck->get_int("out/series_rows"));
@@ -466,7 +450,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     output_s += std::chrono::duration<double>(Clock::now() - t0).count();
   };
   auto output_lagrangian = [&]() {
-#ifdef HV_AORTIC_HAVE_IB
     if (!ib) return;
     const auto t0 = Clock::now();
     for (size_t si = 0; si < ib->structures().size(); ++si) {
@@ -478,7 +461,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     }
     lagr.write(opt.out_dir + "/lagrangian.pvd");
     output_s += std::chrono::duration<double>(Clock::now() - t0).count();
-#endif
   };
   auto write_checkpoint = [&]() {
     aortic::Checkpoint c;
@@ -491,7 +473,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     c.put_int("fluid/step", s.step);
     // The damping field's backflow part is rebuilt from u and the stored fluxes every step.
     ac.save(c);
-#ifdef HV_AORTIC_HAVE_IB
     if (ib) {
       std::vector<double> X, U;
       for (const auto& x : ib->positions()) X.insert(X.end(), {x[0], x[1], x[2]});
@@ -499,7 +480,6 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
       c.put_doubles("ib/X", X);
       c.put_doubles("ib/U", U);
     }
-#endif
     c.put_string("out/fields", fields.serialize());
     c.put_string("out/lagrangian", lagr.serialize());
     series->sync();
@@ -547,14 +527,10 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
       ac.update_backflow_damping(ns.velocity(), ns.damping_in_place());  // a few DOFs, in place
     }
     try {
-#ifdef HV_AORTIC_HAVE_IB
       if (ib)
         ib->step(ns, cfg.dt);  // GuardError when a marker leaves the box
       else
         ns.advance(cfg.dt);
-#else
-      ns.advance(cfg.dt);
-#endif
     } catch (const GuardError& e) {
       spdlog::error("run guard at step {}: {}", n + 1, e.what());  // run.log too
       throw;
@@ -582,11 +558,9 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
     const double q_plane = meter.flux(ns.velocity(), h);
     double q_valve = q_plane;
     const long m = n + 1;
-#ifdef HV_AORTIC_HAVE_IB
     if (ring_meter)
       q_valve =
           ring_meter->flux(ns.velocity(), ib->positions(), ring_loop, vm.annulus_frame.normal);
-#endif
     ac.after_step(t_n, q_in, q_out, q_valve);
     if (series->due(m)) {
       std::vector<double> row = ac.series_row();
@@ -646,9 +620,7 @@ int run_aortic(const DriverOptions& opt, ParamMap& root, bool resume) {
         t.pressure * per, t.projection * per, t.total() * per,
         1e9 * total_s / (double(cells) * double(std::max(1L, steps))));
   }
-#ifdef HV_AORTIC_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());
-#endif
   return rc;
 }
 

@@ -25,11 +25,8 @@
 #include "fsirun/run/run_config.h"
 #include "fsirun/run/run_folder.h"
 
-#if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
 #include "fsirun/ib/ib_method.h"
 #include "fsirun/ib/structure_polydata.h"
-#define HV_HAVE_IB 1
-#endif
 
 namespace hv::fsi {
 
@@ -155,7 +152,6 @@ int run_fsirun(const DriverOptions& opt) {
     for (int c = 0; c < 3; ++c) ns.set_damping(c, k[c]);
   }
   set_initial_condition(cfg, ns);
-#ifdef HV_HAVE_IB
   std::unique_ptr<ib::IBMethod> ib;
   std::vector<std::string> held_log;
   if (cfg.has_structures) ib = ib::IBMethod::from_params(root, ns, cfg.base_dir);
@@ -164,9 +160,6 @@ int run_fsirun(const DriverOptions& opt) {
     held_log = ib::apply_held_damping(*ib, cfg.fluid.rho, cfg.dt, k);
     for (int c = 0; c < 3; ++c) ns.set_damping(c, k[c]);
   }
-#else
-  if (cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
-#endif
   root.done();
   const std::string resolved = root.resolved_yaml();
   if (opt.print_config) {
@@ -181,9 +174,7 @@ int run_fsirun(const DriverOptions& opt) {
   setup_logging(opt.out_dir + "/run.log", opt.verbose);
   spdlog::info("{} - fsirun {}", version_string(), opt.config_path);
   spdlog::info("resolved configuration:\n{}", resolved);
-#ifdef HV_HAVE_IB
   for (const auto& l : held_log) spdlog::info("{}", l);
-#endif
   write_file_atomic(opt.out_dir + "/config.yaml",
                     "# " + std::string(version_string()) + "\n" + resolved + "\n");
   const size_t cells = cfg.grid.n_cells();
@@ -195,9 +186,7 @@ int run_fsirun(const DriverOptions& opt) {
   // 3-4. Time stepping.
   Series series{series_header(ns), ""};
   vtk::Collection pvd, lagrangian_pvd;
-#ifdef HV_HAVE_IB
   if (ib) make_directories(opt.out_dir + "/lagrangian");
-#endif
   double output_s = 0.0;
   auto output = [&]() {
     const auto t0 = Clock::now();
@@ -208,7 +197,6 @@ int run_fsirun(const DriverOptions& opt) {
     write_fields(opt.out_dir + "/" + name, ns);
     pvd.add(ns.time(), name);
     pvd.write(opt.out_dir + "/fields.pvd");
-#ifdef HV_HAVE_IB
     // The structures' markers at the same steps: lagrangian/<name>_<step>.vtp (springs as lines).
     if (ib) {
       for (size_t si = 0; si < ib->structures().size(); ++si) {
@@ -220,21 +208,16 @@ int run_fsirun(const DriverOptions& opt) {
       }
       lagrangian_pvd.write(opt.out_dir + "/lagrangian.pvd");
     }
-#endif
     output_s += std::chrono::duration<double>(Clock::now() - t0).count();
   };
   const auto t_start = Clock::now();
   output();
   Progress progress("fsirun", double(cfg.steps), "steps");
   for (long s = 0; s < cfg.steps; ++s) {
-#ifdef HV_HAVE_IB
     if (ib)
       ib->step(ns, cfg.dt);
     else
       ns.advance(cfg.dt);
-#else
-    ns.advance(cfg.dt);
-#endif
     const auto& rep = ns.last_pressure_report();
     spdlog::debug("step {} t {:.6e} s: pressure {} iterations, rel. residual {:.2e}, {:.3f} ms",
                   ns.state().step, ns.time(), rep.iterations, rep.rel_residual, 1e3 * rep.seconds);
@@ -266,9 +249,7 @@ int run_fsirun(const DriverOptions& opt) {
                double(t.pressure_iterations) / std::max(1L, t.steps),
                1e3 * t.pressure / std::max(1L, t.steps));
   spdlog::info("{}", timing_table(t, output_s, total_s, cells, t.steps));
-#ifdef HV_HAVE_IB
   if (ib) spdlog::info("{}", ib->timing_table());
-#endif
   return kExitOk;
 }
 

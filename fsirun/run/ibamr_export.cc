@@ -23,10 +23,7 @@
 #include "fsirun/fluid/fluid_interface.h"
 #include "fsirun/run/run_config.h"
 
-#if defined(HV_FSIRUN_WITH_IB) && __has_include("fsirun/ib/ib_method.h")
 #include "fsirun/ib/ib_method.h"
-#define HV_EXPORT_HAVE_IB 1
-#endif
 
 namespace hv::fsi {
 
@@ -167,15 +164,11 @@ Case read_case(const std::string& config_path) {
   c.ac = std::make_unique<aortic::AorticCase>(c.acfg, c.cfg.grid, c.cfg.dt, c.cfg.fluid.rho);
   const auto faces = c.ac->face_conditions();
   const std::vector<ListedStructure> listed = list_structures(config_path);
-#ifdef HV_EXPORT_HAVE_IB
   GridOnly grid_only(c.cfg.grid, faces);
   const auto mount = c.ac->valve_mount();
   std::unique_ptr<ib::IBMethod> ib;
   if (c.cfg.has_structures)
     ib = ib::IBMethod::from_params(root, grid_only, c.cfg.base_dir, mount ? &mount->T : nullptr);
-#else
-  if (c.cfg.has_structures) root.fail("structures", "this fsirun was built without the IB method");
-#endif
   root.done();
 
   // What main_aorta.cpp fixes.
@@ -205,7 +198,6 @@ Case read_case(const std::string& config_path) {
   if (!wk.initial_equal_to_ventricle)
     throw InputError(wk_key + "initial_equal_to_ventricle: main_aorta.cpp fixes it at true");
 
-#ifdef HV_EXPORT_HAVE_IB
   std::set<std::string> kernels;
   for (size_t i = 0; i < listed.size(); ++i) {
     const ListedStructure& s = listed[i];
@@ -244,7 +236,6 @@ Case read_case(const std::string& config_path) {
     throw InputError(config_path +
                      ": structures: kernels IB_4 and IB_5 mixed; IBMethod has one delta_fcn");
   if (!kernels.empty()) c.kernel = *kernels.begin();
-#endif
 
   // The vessel wall as the reference's target points, points within h/2 of a bounded face left
   // out as fsirun's `vessel.wall: targets` does.

@@ -1,14 +1,5 @@
-# Immersed-boundary tests (fsirun/ib/). Until the fsirun library exists, the IB sources are
-# compiled into a local library so the kernel/transfer/force tests need no fluid solver.
-if(TARGET hv_fsirun)
-  set(HV_IB_LIB hv_fsirun)
-else()
-  file(GLOB HV_IB_SOURCES CONFIGURE_DEPENDS ${HV_SOURCE_ROOT}/fsirun/ib/*.cc)
-  add_library(hv_fsirun_ib_local STATIC ${HV_IB_SOURCES})
-  target_include_directories(hv_fsirun_ib_local PUBLIC ${HV_SOURCE_ROOT})
-  target_link_libraries(hv_fsirun_ib_local PUBLIC hv_common Eigen3::Eigen OpenMP::OpenMP_CXX)
-  set(HV_IB_LIB hv_fsirun_ib_local)
-endif()
+# Immersed-boundary tests (fsirun/ib/).
+set(HV_IB_LIB hv_fsirun)
 
 hv_add_gtest(fsirun_ib_kernels SOURCES kernels_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 60)
 hv_add_gtest(fsirun_ib_transfer SOURCES spread_interpolate_test.cc LIBS ${HV_IB_LIB} LABELS unit TIMEOUT 120)
