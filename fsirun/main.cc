@@ -3,8 +3,9 @@
 //   fsirun RUN.yaml -o DIR [--resume | --overwrite] [--print-config] [--threads n] [-v]
 //   fsirun RUN.yaml --export-ibamr DIR [--overwrite]   (the case as an IBAMR input deck)
 //
-// RUN.yaml is described in fsirun/run/run_config.h (box, faces with openings, fluid, initial
-// condition, body force, damping, time, pressure solver, optional structures). The whole input
+// RUN.yaml is described in fsirun/run/run_file.h (box, faces with openings, fluid, initial
+// condition, body force, damping, time, pressure solver, structures, the aortic case); the run
+// itself in fsirun/run/fsi_run.h. The whole input
 // is validated first: a bad file or flag gives one line naming file:line:col and key, exit 2,
 // and nothing is written. Writes DIR/config.yaml (resolved, with the version), DIR/series.csv,
 // DIR/fields/*.vti + DIR/fields.pvd (p in dyn/cm^2, cell-averaged u in cm/s), DIR/run.log,
@@ -17,8 +18,7 @@
 
 #include "common/cli.h"
 #include "common/errors.h"
-#include "fsirun/run/aortic_run.h"
-#include "fsirun/run/driver.h"
+#include "fsirun/run/fsi_run.h"
 #include "fsirun/run/ibamr_export.h"
 
 int main(int argc, char** argv) {
@@ -70,7 +70,6 @@ int main(int argc, char** argv) {
       return hv::fsi::run_export_ibamr(opt.config_path, ibamr_dir, opt.overwrite);
     if (!opt.print_config && opt.out_dir.empty())
       throw hv::InputError("command line: -o DIR is required");
-    if (opt.resume) return hv::fsi::run_aortic_resume(opt);
-    return hv::fsi::run_fsirun(opt);
+    return hv::fsi::FsiRun(opt).run();
   });
 }

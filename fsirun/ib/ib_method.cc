@@ -90,8 +90,14 @@ const StructureRange& IBMethod::structure(const std::string& name) const {
 std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInterface& fluid,
                                                 const std::string& base_dir,
                                                 const hv::RigidTransform* placement) {
-  auto ib = std::make_unique<IBMethod>(fluid.grid(), ghost_rules_of(fluid));
   auto list = section.optional_list("structures");
+  return from_list(list ? &*list : nullptr, fluid, base_dir, placement);
+}
+
+std::unique_ptr<IBMethod> IBMethod::from_list(hv::ParamList* list, FluidInterface& fluid,
+                                              const std::string& base_dir,
+                                              const hv::RigidTransform* placement) {
+  auto ib = std::make_unique<IBMethod>(fluid.grid(), ghost_rules_of(fluid));
   if (!list) return ib;
   std::set<std::string> names;
   std::set<std::string> valve_parts;  // the leaflets and scaffold a manifest names

@@ -46,6 +46,7 @@
 
 namespace hv {
 class ParamMap;
+class ParamList;
 struct Structure;
 }  // namespace hv
 
@@ -101,6 +102,11 @@ class IBMethod {
   static std::unique_ptr<IBMethod> from_params(hv::ParamMap& structures_section,
                                                FluidInterface& fluid, const std::string& base_dir,
                                                const hv::RigidTransform* placement = nullptr);
+  // The same from the list itself (nullptr: no structures): the run file's parser
+  // (fsirun/run/run_file.h) hands it over.
+  static std::unique_ptr<IBMethod> from_list(hv::ParamList* structures, FluidInterface& fluid,
+                                             const std::string& base_dir,
+                                             const hv::RigidTransform* placement = nullptr);
 
   // Adds a structure (vertices placed by opt.transform; target anchors are the placed
   // vertices). Throws std::invalid_argument for an unsupported spring law or missing b.

@@ -21,9 +21,9 @@
 #include "common/structure_io.h"
 #include "fsirun/aortic/aortic_case.h"
 #include "fsirun/fluid/fluid_interface.h"
-#include "fsirun/run/run_config.h"
-
 #include "fsirun/ib/ib_method.h"
+#include "fsirun/run/run_config.h"
+#include "fsirun/run/run_file.h"
 
 namespace hv::fsi {
 
@@ -141,26 +141,14 @@ struct Case {
 
 Case read_case(const std::string& config_path) {
   Case c;
-  ParamMap root = ParamMap::load_file(config_path);
-  if (!root.has("circulation"))
-    throw InputError(config_path +
-                     ": --export-ibamr needs an aortic run file (a `circulation:` section)");
-  c.cfg = read_run_config(root);
-  // The aortic run's own keys (fsirun/run/aortic_run.h), with its defaults.
-  root.integer("lagrangian_every_steps", 0, Range::at_least(0));
-  if (auto k = root.optional_map("checkpoint")) {
-    c.checkpoint_every = k->integer("interval_steps", 0, Range::at_least(0));
-    k->integer("keep", 3, Range::at_least(1));
-    k->done();
-  }
-  if (root.has("closed_valve_wall"))
-    root.fail("closed_valve_wall",
-              "main_aorta.cpp has no closed-valve wall; the IBAMR deck cannot carry it");
-  if (auto g = root.optional_map("guards")) {
-    c.cfl_max = g->number("cfl_max", 0.5, Range::positive());
-    g->done();
-  }
-  c.acfg = aortic::AorticCaseConfig::from_params(root);
+  RunFile f = RunFile::parse(config_path, "--export-ibamr");
+  c.cfg = f.run;
+  c.checkpoint_every = f.keys->checkpoint_every;
+  c.cfl_max = f.keys->cfl_max;
+  if (f.root.has("closed_valve_wall"))
+    f.root.fail("closed_valve_wall",
+                "main_aorta.cpp has no closed-valve wall; the IBAMR deck cannot carry it");
+  c.acfg = *f.aortic;
   c.ac = std::make_unique<aortic::AorticCase>(c.acfg, c.cfg.grid, c.cfg.dt, c.cfg.fluid.rho);
   const auto faces = c.ac->face_conditions();
   const std::vector<ListedStructure> listed = list_structures(config_path);
@@ -168,8 +156,9 @@ Case read_case(const std::string& config_path) {
   const auto mount = c.ac->valve_mount();
   std::unique_ptr<ib::IBMethod> ib;
   if (c.cfg.has_structures)
-    ib = ib::IBMethod::from_params(root, grid_only, c.cfg.base_dir, mount ? &mount->T : nullptr);
-  root.done();
+    ib = ib::IBMethod::from_list(&*f.structures, grid_only, c.cfg.base_dir,
+                                 mount ? &mount->T : nullptr);
+  f.done();
 
   // What main_aorta.cpp fixes.
   const auto& v = c.ac->vessel();

@@ -34,9 +34,9 @@
 // structures) is listed in the deck's header and printed: the deck carries the reference's
 // choice there.
 //
-// The whole run file is validated first (read_run_config, AorticCaseConfig, the IB parser); a
-// bad file, or one the driver cannot express, gives one line naming file:line:col and key,
-// exit 2, and nothing is written. A DIR that is not empty needs --overwrite.
+// The whole run file is validated first (RunFile::parse, fsirun/run/run_file.h, and the IB parser);
+// a bad file, or one the driver cannot express, gives one line naming file:line:col and key, exit
+// 2, and nothing is written. A DIR that is not empty needs --overwrite.
 #pragma once
 
 #include <string>

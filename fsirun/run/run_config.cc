@@ -69,12 +69,7 @@ Opening read_opening(ParamMap& o, int axis, const std::string& base_dir) {
 
 const char* face_name(int f) { return kFaceNames[f]; }
 
-RunConfig read_run_config(ParamMap& root) {
-  RunConfig c;
-  c.base_dir = root.file_dir();
-
-  // Box.
-  ParamMap box = root.map("box");
+void read_box(ParamMap& box, RunConfig& c) {
   const auto lo = box.numbers("lo_cm", {0.0, 0.0, 0.0});
   const auto cells = box.numbers("cells", 3, Range::closed(1, 100000));
   if (lo.size() != 3) box.fail("lo_cm", "needs 3 numbers");
@@ -111,9 +106,9 @@ RunConfig read_run_config(ParamMap& root) {
         box.fail("extents_cm", "extents / cells must give one uniform spacing h");
   }
   box.done();
+}
 
-  // Faces.
-  ParamMap faces = root.map("faces");
+void read_faces(ParamMap& faces, RunConfig& c) {
   for (int f = 0; f < 6; ++f) {
     FaceCondition& fc = c.faces[f];
     auto m = faces.optional_map(kFaceNames[f]);
@@ -156,48 +151,41 @@ RunConfig read_run_config(ParamMap& root) {
     }
   }
   faces.done();
+}
 
-  // Fluid.
-  if (auto fl = root.optional_map("fluid")) {
-    c.fluid.rho = fl->number("rho_g_per_cm3", 1.0, Range::positive());
-    c.fluid.mu = fl->number("mu_poise", 0.04, Range::non_negative());
-    const std::string conv = fl->choice("convection", "upwind_biased3",
-                                        {"upwind_biased3", "upwind2", "centred2", "none"});
-    c.fluid.stokes = conv == "none";
-    c.fluid.convection = conv == "upwind2"    ? ConvectionScheme::kUpwind2
-                         : conv == "centred2" ? ConvectionScheme::kCentred2
-                                              : ConvectionScheme::kUpwindBiased3;
-    c.fluid.crank_nicolson =
-        fl->choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
-    if (c.fluid.crank_nicolson && !(c.grid.periodic[0] && c.grid.periodic[1] && c.grid.periodic[2]))
-      fl->fail("viscous", "crank_nicolson needs every axis periodic", "viscous: explicit");
-    // The Darcy region (fsirun/fluid/darcy_region.h): H = 0 deep in strongly damped regions.
-    const bool darcy = fl->choice("damped_momentum", "darcy", {"darcy", "whole"}) == "darcy";
-    const double kdt = fl->number("darcy_kappa_dt_min", 100.0, Range::at_least(10.0));
-    const long margin = fl->integer("darcy_margin_cells", 3, Range::closed(2, 16));
-    c.fluid.darcy_kappa_dt_min = darcy ? kdt : 0.0;
-    c.fluid.darcy_margin_cells = int(margin);
-    fl->done();
-  }
+void read_fluid(ParamMap& fl, RunConfig& c) {
+  c.fluid.rho = fl.number("rho_g_per_cm3", 1.0, Range::positive());
+  c.fluid.mu = fl.number("mu_poise", 0.04, Range::non_negative());
+  const std::string conv =
+      fl.choice("convection", "upwind_biased3", {"upwind_biased3", "upwind2", "centred2", "none"});
+  c.fluid.stokes = conv == "none";
+  c.fluid.convection = conv == "upwind2"    ? ConvectionScheme::kUpwind2
+                       : conv == "centred2" ? ConvectionScheme::kCentred2
+                                            : ConvectionScheme::kUpwindBiased3;
+  c.fluid.crank_nicolson =
+      fl.choice("viscous", "explicit", {"explicit", "crank_nicolson"}) == "crank_nicolson";
+  if (c.fluid.crank_nicolson && !(c.grid.periodic[0] && c.grid.periodic[1] && c.grid.periodic[2]))
+    fl.fail("viscous", "crank_nicolson needs every axis periodic", "viscous: explicit");
+  // The Darcy region (fsirun/fluid/darcy_region.h): H = 0 deep in strongly damped regions.
+  const bool darcy = fl.choice("damped_momentum", "darcy", {"darcy", "whole"}) == "darcy";
+  const double kdt = fl.number("darcy_kappa_dt_min", 100.0, Range::at_least(10.0));
+  const long margin = fl.integer("darcy_margin_cells", 3, Range::closed(2, 16));
+  c.fluid.darcy_kappa_dt_min = darcy ? kdt : 0.0;
+  c.fluid.darcy_margin_cells = int(margin);
+  fl.done();
+}
 
-  // Initial condition.
-  if (auto in = root.optional_map("initial")) {
-    c.initial = in->choice("kind", "zero", {"zero", "taylor_green", "uniform"});
-    if (c.initial == "taylor_green") c.initial_amplitude = in->number("amplitude_cm_per_s", 1.0);
-    if (c.initial == "uniform") {
-      const auto v = in->numbers("velocity_cm_per_s", 3);
-      c.initial_velocity = {v[0], v[1], v[2]};
-    }
-    in->done();
+void read_initial(ParamMap& in, RunConfig& c) {
+  c.initial = in.choice("kind", "zero", {"zero", "taylor_green", "uniform"});
+  if (c.initial == "taylor_green") c.initial_amplitude = in.number("amplitude_cm_per_s", 1.0);
+  if (c.initial == "uniform") {
+    const auto v = in.numbers("velocity_cm_per_s", 3);
+    c.initial_velocity = {v[0], v[1], v[2]};
   }
-  {
-    const auto f = root.numbers("body_force_dyn_per_cm3", {0.0, 0.0, 0.0});
-    if (f.size() != 3) root.fail("body_force_dyn_per_cm3", "needs 3 numbers");
-    c.body_force = {f[0], f[1], f[2]};
-  }
+  in.done();
+}
 
-  // Time.
-  ParamMap t = root.map("time");
+void read_time(ParamMap& t, RunConfig& c) {
   c.dt = t.number("dt_s", Range::positive());
   if (t.has("steps") == t.has("end_time_s"))
     t.fail("steps", "give exactly one of steps, end_time_s");
@@ -222,43 +210,34 @@ RunConfig read_run_config(ParamMap& root) {
            "dt_s <= " +
                std::to_string(kMaxViscousNumber * c.grid.h * c.grid.h * c.fluid.rho / c.fluid.mu));
   t.done();
+}
 
-  // Damping.
-  if (auto d = root.optional_map("damping")) {
-    CylinderDamping cd;
-    ParamMap cyl = d->map("outside_cylinder");
-    cd.axis = int(cyl.integer("axis", Range::closed(0, 2)));
-    const auto cc = cyl.numbers("centre_cm", 3);
-    cd.centre = {cc[0], cc[1], cc[2]};
-    cd.radius = cyl.number("radius_cm", Range::positive());
-    cyl.done();
-    cd.kappa_factor = d->number("kappa_factor", 0.25, Range::non_negative());
-    d->done();
-    c.damping = cd;
-    if (c.fluid.crank_nicolson && cd.kappa_factor > 0)
-      root.fail("damping",
-                "fluid.viscous: crank_nicolson takes no damping (its solve is a periodic FFT)");
-  }
+CylinderDamping read_damping(ParamMap& d) {
+  CylinderDamping cd;
+  ParamMap cyl = d.map("outside_cylinder");
+  cd.axis = int(cyl.integer("axis", Range::closed(0, 2)));
+  const auto cc = cyl.numbers("centre_cm", 3);
+  cd.centre = {cc[0], cc[1], cc[2]};
+  cd.radius = cyl.number("radius_cm", Range::positive());
+  cyl.done();
+  cd.kappa_factor = d.number("kappa_factor", 0.25, Range::non_negative());
+  d.done();
+  return cd;
+}
 
-  // Pressure solver.
-  if (auto p = root.optional_map("pressure_solver")) {
-    const std::string method =
-        p->choice("mixed_face_method", "auto", {"auto", "capacitance", "pcg"});
-    c.pressure.method = method == "capacitance" ? MixedFaceMethod::kCapacitance
-                        : method == "pcg"       ? MixedFaceMethod::kPcg
-                                                : MixedFaceMethod::kAuto;
-    c.pressure.max_capacitance_cells =
-        int(p->integer("max_capacitance_cells", 8000, Range::at_least(1)));
-    c.pressure.mixed_as_wall =
-        p->choice("mixed_preconditioner", "wall", {"wall", "traction"}) == "wall";
-    c.pressure.rel_tolerance = p->number("tolerance", 1e-14, Range::positive());
-    c.pressure.max_iterations = int(p->integer("max_iterations", 200, Range::at_least(1)));
-    c.pressure.planner_measure =
-        p->choice("fftw_planner", "estimate", {"estimate", "measure"}) == "measure";
-    p->done();
-  }
-  c.has_structures = root.has("structures");
-  return c;
+PressureSolverOptions read_pressure_solver(ParamMap& p) {
+  PressureSolverOptions o;
+  const std::string method = p.choice("mixed_face_method", "auto", {"auto", "capacitance", "pcg"});
+  o.method = method == "capacitance" ? MixedFaceMethod::kCapacitance
+             : method == "pcg"       ? MixedFaceMethod::kPcg
+                                     : MixedFaceMethod::kAuto;
+  o.max_capacitance_cells = int(p.integer("max_capacitance_cells", 8000, Range::at_least(1)));
+  o.mixed_as_wall = p.choice("mixed_preconditioner", "wall", {"wall", "traction"}) == "wall";
+  o.rel_tolerance = p.number("tolerance", 1e-14, Range::positive());
+  o.max_iterations = int(p.integer("max_iterations", 200, Range::at_least(1)));
+  o.planner_measure = p.choice("fftw_planner", "estimate", {"estimate", "measure"}) == "measure";
+  p.done();
+  return o;
 }
 
 }  // namespace hv::fsi

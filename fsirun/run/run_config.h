@@ -1,4 +1,4 @@
-// The YAML run description of a generic fluid (+ optional IB) problem, validated in full
+// The fluid sections of a run file (the whole file: fsirun/run/run_file.h), validated in full
 // before anything is written (hv::ParamMap: unknown keys rejected, file:line:col messages).
 //
 //   box:
@@ -71,9 +71,15 @@ struct RunConfig {
   std::string base_dir = ".";
 };
 
-// Reads everything except `structures:` (left for the IB parser) from root; the caller
-// calls root.done() after the IB parser ran. Throws hv::InputError (file:line:col: key: what).
-RunConfig read_run_config(ParamMap& root);
+// The sections' readers, called in this order by RunFile::parse (fsirun/run/run_file.h), each
+// with its section (done() on it). Throws hv::InputError (file:line:col: key: what).
+void read_box(ParamMap& box, RunConfig& c);      // c.grid without its periodic axes
+void read_faces(ParamMap& faces, RunConfig& c);  // c.faces, the periodic axes (needs base_dir)
+void read_fluid(ParamMap& fluid, RunConfig& c);
+void read_initial(ParamMap& initial, RunConfig& c);
+void read_time(ParamMap& time, RunConfig& c);  // dt, steps, cadence (after the fluid)
+CylinderDamping read_damping(ParamMap& damping);
+PressureSolverOptions read_pressure_solver(ParamMap& pressure_solver);
 
 const char* face_name(int f);  // "x_lo", "x_hi", ...
 

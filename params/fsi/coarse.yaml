@@ -9,7 +9,7 @@
 #
 # Sections `box`, `faces`, `fluid`, `time` follow fsirun/run/run_config.h; `structures` the IB
 # method (fsirun/ib/ib_method.h); `lagrangian_every_steps`, `checkpoint`, `guards`
-# fsirun/run/aortic_run.h; `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated,
+# fsirun/run/run_file.h; `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated,
 # unknown keys are errors naming file:line:col and key). Make target:
 #   make fsi CASE=bicuspid_1.57d RES=coarse      (out/runs/bicuspid_1.57d-coarse)
 # Fields and structures every 500 steps (0.01 s): 160 frames of ~23 MB for two cycles.

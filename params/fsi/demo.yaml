@@ -14,7 +14,7 @@
 # Sections `box`, `faces`, `fluid`, `time` follow fsirun/run/run_config.h (the faces' openings are
 # replaced by the vessel's rings, fsirun/aortic/aortic_case.h); `structures` the IB method
 # (fsirun/ib/ib_method.h: the valve mount of `valve:` is the transform of every structure
-# without its own); `lagrangian_every_steps`, `checkpoint`, `guards` fsirun/run/aortic_run.h;
+# without its own); `lagrangian_every_steps`, `checkpoint`, `guards` fsirun/run/run_file.h;
 # `circulation`, `vessel`, `valve` fsirun/aortic/ (every key validated, unknown keys are
 # errors naming file:line:col and key).
 

@@ -1,4 +1,4 @@
-# End-to-end tests of the aortic run (fsirun/run/aortic_run.cc): restart bit-identity, SIGKILL
+# End-to-end tests of the aortic run (fsirun/run/fsi_run.h): restart bit-identity, SIGKILL
 # resume, damaged checkpoints refused, run guards. They run the fsirun executable on a tiny
 # aortic case (16 x 16 x 32 cells, the straight vessel made by aortagen into a temp folder).
 if(TARGET fsirun AND TARGET aortagen AND TARGET valvegen)

@@ -11,7 +11,7 @@
 #include "common/errors.h"
 #include "common/params.h"
 #include "fluid_test_util.h"
-#include "fsirun/run/run_config.h"
+#include "fsirun/run/run_file.h"
 
 namespace hv::fsi {
 namespace {
@@ -133,7 +133,7 @@ TEST(CrankNicolson, RunYamlKeyAndItsBadInputs) {
   {
     auto root =
         ParamMap::load_string(box + per + "fluid: {viscous: crank_nicolson}\n" + time, "run.yaml");
-    const RunConfig c = read_run_config(root);
+    const RunConfig c = RunFile::parse(std::move(root)).run;
     EXPECT_TRUE(c.fluid.crank_nicolson);
   }
   struct Bad {
@@ -153,7 +153,7 @@ TEST(CrankNicolson, RunYamlKeyAndItsBadInputs) {
   for (const auto& c : cases) {
     try {
       auto root = ParamMap::load_string(c.yaml, "run.yaml");
-      (void)read_run_config(root);
+      (void)RunFile::parse(std::move(root));
       ADD_FAILURE() << "accepted:\n" << c.yaml;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();

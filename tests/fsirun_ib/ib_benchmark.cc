@@ -131,7 +131,7 @@ void BM_LagrangianStep(benchmark::State& state) {
   per_marker(state, w.X.size());
 }
 
-// The aortic run's Q_valve meter (fsirun/run/aortic_run.cc): the flux through a ring of N points
+// The aortic run's Q_valve meter (fsirun/run/fsi_run.h): the flux through a ring of N points
 // of radius 1.25 cm at the valve's height, web spacing h/2, IB_4 (4,992 samples for N = 192).
 // ns_per_marker is per sample.
 void BM_RingMeter(benchmark::State& state) {
