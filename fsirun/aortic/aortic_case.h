@@ -47,7 +47,8 @@ struct AorticCaseConfig {
   std::optional<ValveParams> valve;
   double boundary_layer_cm = 0.1;  // §2.5 (1): cosine weight over this distance from a face
   // Reads the top-level `circulation:`, `vessel:` and optional `valve:` sections (done() on
-  // each; the caller calls root.done() after its own sections).
+  // each; the caller calls root.done() after its own sections). For tests: a run file goes
+  // through RunFile::parse (fsirun/run/run_file.h), which reads them the same way.
   static AorticCaseConfig from_params(hv::ParamMap& root);
 };
 

@@ -113,31 +113,59 @@ void NavierStokes::advance(double dt) {
   advance(zero_force_, dt);
 }
 
+// The step as fsi-spec.md §4.1-4.3 states it (navier_stokes.h): five named stages.
 void NavierStokes::advance(const FaceField& body_force, double dt) {
+  check_viscous_stability(dt);
+  std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
+  fill_ghosts();             // 1. ghosts of u^n
+  explicit_convection();     // 2. -rho N^n (where not fused)
+  const bool rhs_ready = predict_velocity(body_force, dt);  // 3. u* (AB2, implicit damping)
+  solve_pressure(dt, rhs_ready);                            // 4. L phi = (rho/dt) div u*
+  correct_velocity(dt);                                     // 5. u^{n+1} = u* - (dt/rho) grad phi
+  s_.t += dt;
+  ++s_.step;
+  ++times_.steps;
+}
+
+// Explicit terms by AB2 need nu dt / h^2 <= 1/12 (Crank-Nicolson has no such limit).
+void NavierStokes::check_viscous_stability(double dt) const {
   const double nu_dt_h2 = props_.mu / props_.rho * dt / (g_.h * g_.h);
   if (!(dt > 0.0) || (!props_.crank_nicolson && nu_dt_h2 > kMaxViscousNumber))
     throw hv::GuardError(
         "explicit (AB2) viscosity unstable: nu dt / h^2 = " + std::to_string(nu_dt_h2) +
         " > 1/12 (dt " + std::to_string(dt) + " s, h " + std::to_string(g_.h) + " cm)");
-  std::swap(s_.u, u_prev_);  // u_prev_ = u^n; s_.u becomes the work array for u*
+}
 
-  auto t0 = Clock::now();
+// 1. The padded u^n with its ghost layers from the box conditions (boundary_ghosts.h). The
+// projection of the last step wrote the padded copy and, plane by plane, its ghosts; they are
+// filled again only where u was written in between or a wall's normal velocity changed.
+void NavierStokes::fill_ghosts() {
+  const auto t0 = Clock::now();
   if (!pad_current_ || !ghosts_current_ || GhostFill::wall_velocities(bc_) != ghost_wall_velocity_)
     ghost_fill_.fill(bc_, u_prev_, pad_, /*copy_interior=*/!pad_current_);
-  ghosts_current_ = false;  // the projection below refills them
+  ghosts_current_ = false;  // the projection refills them
   times_.ghosts += since(t0);
+}
 
-  // -rho N^n: in the momentum pass row by row (fused), or a pass of its own.
-  const bool fused = !props_.stokes && props_.fuse_convection;
-  t0 = Clock::now();
+// 2. s_.u = -rho N^n (convection.h) as a pass of its own where the momentum pass does not
+// take it row by row; 0 for Stokes flow.
+void NavierStokes::explicit_convection() {
+  const auto t0 = Clock::now();
   if (props_.stokes) {
     for (auto& c : s_.u.c) std::fill(c.begin(), c.end(), 0.0);
-  } else if (!fused) {
+  } else if (!props_.fuse_convection) {
     convective_term(g_, pad_, props_.rho, s_.u, props_.convection);  // s_.u = -rho N^n
   }
   times_.convection += since(t0);
+}
 
-  t0 = Clock::now();
+// 3. (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1} with H = -rho N + mu L u
+// (viscous.h; forward Euler on step 0, H = 0 in the Darcy region, grad p^n carried through the
+// damping), then u* = g on the wall normal DOFs. Returns whether the pass also wrote the
+// pressure solve's right-hand side.
+bool NavierStokes::predict_velocity(const FaceField& body_force, double dt) {
+  const auto t0 = Clock::now();
+  const bool fused = !props_.stokes && props_.fuse_convection;
   MomentumArgs ma;
   ma.rho = props_.rho;
   ma.mu = props_.mu;
@@ -175,7 +203,7 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
   };
   FusedDivergence hook;
   hook.ns = this;
-  hook.scale = -props_.rho / dt;  // b = -(rho/dt) div u* (project())
+  hook.scale = -props_.rho / dt;  // b = -(rho/dt) div u* (solve_pressure())
   const bool fuse_div = !helmholtz_ && props_.fuse_divergence;
   viscous_ab2_and_damping(g_, pad_, body_force, kappa_, ma, s_.h_prev, s_.u,
                           fuse_div ? &hook : nullptr);
@@ -184,11 +212,7 @@ void NavierStokes::advance(const FaceField& body_force, double dt) {
       helmholtz_->solve(s_.u.c[d].data(), props_.rho / dt, 0.5 * props_.mu);
   if (!fuse_div) apply_velocity_conditions(s_.u);
   times_.viscous += since(t0);
-
-  project(dt, /*rhs_ready=*/fuse_div);
-  s_.t += dt;
-  ++s_.step;
-  ++times_.steps;
+  return fuse_div;
 }
 
 void NavierStokes::update_darcy_region(double dt) {
@@ -237,25 +261,28 @@ void NavierStokes::divergence_plane(const FaceField& u, CellField& div, double s
   }
 }
 
-void NavierStokes::project(double dt, bool rhs_ready) {
-  const bool par = use_threads(g_.n_cells());
+// 4. L phi = (rho/dt) div u*, phi = p_b on traction faces and openings, dphi/dn = 0 on walls
+// (pressure_solver.h). The right-hand side is written as b = -(rho/dt) div u* into the
+// solver's own buffer (x * -s is -(x * s) exactly); rhs_ready: the momentum pass wrote it.
+void NavierStokes::solve_pressure(double dt, bool rhs_ready) {
   auto t0 = Clock::now();
   const double rdt = props_.rho / dt;
-  // L phi = (rho/dt) div u*, the scaling in the same pass, written as b = -(rho/dt) div u*
-  // into the pressure solver's own buffer (x * -s is -(x * s) exactly); rhs_ready: the
-  // momentum pass wrote it.
   if (!rhs_ready) {
     divergence(s_.u, psolve_.negated_rhs(), -rdt);
     times_.divergence += since(t0);
   }
-
   t0 = Clock::now();
   last_report_ = psolve_.solve_negated(s_.p, bc_);
   times_.pressure += since(t0);
   times_.pressure_iterations += last_report_.iterations;
+}
 
-  // u^{n+1} = u* - (dt/rho) grad phi on every face whose velocity is not prescribed.
-  t0 = Clock::now();
+// 5. u^{n+1} = u* - (dt/rho) grad phi on every face whose velocity is not prescribed,
+// p^{n+1/2} = phi. The same pass writes the padded copy of u^{n+1} for the next step, fills
+// its ghost layers plane by plane, and takes the run guards' scans (max |u|, finite p).
+void NavierStokes::correct_velocity(double dt) {
+  const bool par = use_threads(g_.n_cells());
+  const auto t0 = Clock::now();
   const double c = dt / props_.rho / g_.h;
   const CellField& phi = s_.p;
   const int nx = g_.n[0], ny = g_.n[1];

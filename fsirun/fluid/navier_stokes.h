@@ -1,14 +1,18 @@
 // Incompressible Navier-Stokes on a uniform MAC grid in a box (fsi-spec.md §4.1-4.3), one
-// projection per step, pressure-free form:
-//   1. ghosts of u^n from the box conditions                      (boundary_ghosts.h)
-//   2. H^n = -rho N^n + mu L u^n                                   (convection.h, viscous.h)
-//   3. (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1}  (AB2; FE on step 0;
-//      kappa implicit, and where kappa > 0 grad p^n is carried through the damping so a
-//      damped region holds pressure: viscous.h), u* = g on wall normal DOFs; H = 0 in the
-//      Darcy region deep inside a strongly damped one (darcy_region.h)
-//   4. L phi = (rho/dt) div u*, phi = p_b on traction faces/openings, dphi/dn = 0 on walls
-//                                                                   (pressure_solver.h)
-//   5. u^{n+1} = u* - (dt/rho) grad phi,  p^{n+1/2} = phi           (projection)
+// projection per step, pressure-free form; advance() is these five stages in order:
+//   1. fill_ghosts          ghosts of u^n from the box conditions       (boundary_ghosts.h)
+//   2. explicit_convection  -rho N^n, a pass of its own where 3 does not take it (convection.h)
+//   3. predict_velocity     H^n = -rho N^n + mu L u^n and
+//      (rho/dt + kappa) u* = (rho/dt) u^n + f + 3/2 H^n - 1/2 H^{n-1}
+//      (AB2; FE on step 0; kappa implicit, and where kappa > 0 grad p^n is carried through the
+//      damping so a damped region holds pressure: viscous.h), u* = g on wall normal DOFs;
+//      H = 0 in the Darcy region deep inside a strongly damped one (darcy_region.h)
+//   4. solve_pressure       L phi = (rho/dt) div u*, phi = p_b on traction faces/openings,
+//                           dphi/dn = 0 on walls                        (pressure_solver.h)
+//   5. correct_velocity     u^{n+1} = u* - (dt/rho) grad phi,  p^{n+1/2} = phi
+// The convection, u*'s wall conditions and div u* are taken row by row and plane by plane
+// inside the momentum pass (3), and the next step's ghosts inside the projection (5), where
+// the options below say so: the same numbers as separate passes, while the planes are in cache.
 // Explicit terms by AB2 need nu dt / h^2 <= 1/12 (refused above, kMaxViscousNumber).
 // The step state (u^n, H^{n-1}, p, t, step) is explicit so a checkpoint can serialise it.
 #pragma once
@@ -149,7 +153,13 @@ class NavierStokes : public FluidInterface {
                         int k) const;  // cell plane k
 
  private:
-  void project(double dt, bool rhs_ready);
+  // The stages of advance(), in order (navier_stokes.cc states each one's equation).
+  void check_viscous_stability(double dt) const;
+  void fill_ghosts();
+  void explicit_convection();
+  bool predict_velocity(const FaceField& body_force, double dt);
+  void solve_pressure(double dt, bool rhs_ready);
+  void correct_velocity(double dt);
   void update_darcy_region(double dt);  // darcy_ for kappa_ and dt
 
   MacGrid g_;

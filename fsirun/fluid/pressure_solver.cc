@@ -350,6 +350,49 @@ void PressureSolver::setup_spectral_correction() {
 
 // phi = A0^{-1} (b_ - P z), z = C^{-1} P^T A0^{-1} b_ with one forward and one backward transform
 // (header). Every sum runs in a fixed order whatever the thread count.
+// Steps 1 (the planes normal to y: R(kx, kz) sums over every slice) and 2 of solve_capacitance:
+// Y = B_b R B_c^T per plane, and y = P^T A0^{-1} b on the opening cells into cap_rhs_.
+void PressureSolver::capacitance_plane_values(bool par) {
+  const int nx = g_.n[0], ny = g_.n[1], nz = g_.n[2];
+  const double* yh = precond_->spectrum();
+  for (CapPlane& pl : cap_planes_) {
+    if (pl.axis == 1) {  // R(kx, kz)
+      double* R = pl.R.data();
+      const double* w = pl.back_row.data();
+#pragma omp parallel for schedule(static) if (par)
+      for (int kz = 0; kz < nz; ++kz) {
+        double* out = R + size_t(kz) * nx;
+        std::fill(out, out + nx, 0.0);
+        for (int ky = 0; ky < ny; ++ky) {
+          const double* row = yh + (size_t(kz) * ny + ky) * nx;
+          for (int i = 0; i < nx; ++i) out[i] += w[ky] * row[i];
+        }
+      }
+    }
+    // 2. Y = B_b R B_c^T on the box (T = R B_c^T first: n_b x m_c in cap_work_).
+    const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
+    double* T = cap_work_.data();
+    small_gemm(pl.R.data(), nb, nc, pl.Bc.data(), pl.mc, 1, pl.mc, T);  // B(kc, j) = Bc(j, kc)
+    small_gemm(pl.Bb.data(), pl.mb, nb, T, 1, nb, pl.mc, pl.Y.data());
+    for (size_t t = 0; t < pl.rows.size(); ++t)
+      cap_rhs_[long(pl.rows[t])] = pl.Y(pl.cell[t][0], pl.cell[t][1]);
+  }
+}
+
+// Step 4 of solve_capacitance: Zhat = F_b Z F_c^T per plane.
+void PressureSolver::capacitance_plane_corrections() {
+  // Z: z on the plane's cells.
+  for (CapPlane& pl : cap_planes_) {
+    pl.Z.setZero();
+    for (size_t t = 0; t < pl.rows.size(); ++t)
+      pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_z_[long(pl.rows[t])];
+    const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
+    double* T = cap_work_.data();  // T = F_b Z: n_b x m_c
+    small_gemm(pl.Fb.data(), nb, pl.mb, pl.Z.data(), 1, pl.mb, pl.mc, T);
+    small_gemm(T, nb, pl.mc, pl.Fc.data(), nc, 1, nc, pl.Zhat.data());  // B(j, kc) = Fc(kc, j)
+  }
+}
+
 void PressureSolver::solve_capacitance(double* phi) {
   const size_t k = cap_cells_.size();
   if (opt_.capacitance_two_solves) {
@@ -394,41 +437,11 @@ void PressureSolver::solve_capacitance(double* phi) {
   precond_->forward_unscaled(b_.data());
 #pragma omp parallel for schedule(static) if (par)
   for (int j = 0; j < ny; ++j) reduce_slice(j, precond_->spectrum());
+  capacitance_plane_values(par);
   double* yh = precond_->spectrum();
-  for (CapPlane& pl : cap_planes_) {
-    if (pl.axis == 1) {  // R(kx, kz)
-      double* R = pl.R.data();
-      const double* w = pl.back_row.data();
-#pragma omp parallel for schedule(static) if (par)
-      for (int kz = 0; kz < nz; ++kz) {
-        double* out = R + size_t(kz) * nx;
-        std::fill(out, out + nx, 0.0);
-        for (int ky = 0; ky < ny; ++ky) {
-          const double* row = yh + (size_t(kz) * ny + ky) * nx;
-          for (int i = 0; i < nx; ++i) out[i] += w[ky] * row[i];
-        }
-      }
-    }
-    // 2. Y = B_b R B_c^T on the box (T = R B_c^T first: n_b x m_c in cap_work_).
-    const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
-    double* T = cap_work_.data();
-    small_gemm(pl.R.data(), nb, nc, pl.Bc.data(), pl.mc, 1, pl.mc, T);  // B(kc, j) = Bc(j, kc)
-    small_gemm(pl.Bb.data(), pl.mb, nb, T, 1, nb, pl.mc, pl.Y.data());
-    for (size_t t = 0; t < pl.rows.size(); ++t)
-      cap_rhs_[long(pl.rows[t])] = pl.Y(pl.cell[t][0], pl.cell[t][1]);
-  }
   // 3. z = C^{-1} P^T y.
   cap_inv_.multiply(cap_rhs_.data(), cap_z_.data());
-  // 4. Zhat = F_b Z F_c^T per plane (Z: z on the plane's cells).
-  for (CapPlane& pl : cap_planes_) {
-    pl.Z.setZero();
-    for (size_t t = 0; t < pl.rows.size(); ++t)
-      pl.Z(pl.cell[t][0], pl.cell[t][1]) = cap_z_[long(pl.rows[t])];
-    const int nb = int(pl.R.rows()), nc = int(pl.R.cols());
-    double* T = cap_work_.data();  // T = F_b Z: n_b x m_c
-    small_gemm(pl.Fb.data(), nb, pl.mb, pl.Z.data(), 1, pl.mb, pl.mc, T);
-    small_gemm(T, nb, pl.mc, pl.Fc.data(), nc, 1, nc, pl.Zhat.data());  // B(j, kc) = Fc(kc, j)
-  }
+  capacitance_plane_corrections();
   // 5. yhat -= s Lambda^{-1} sum_planes F_a(k_a, I) Zhat(k_b, k_c) (plane by plane, fused into
   // the backward transform where it can be); then phi = B yhat.
   const int np = int(cap_planes_.size());

@@ -108,6 +108,8 @@ class PressureSolver {
   void build_capacitance();
   void setup_spectral_correction();
   void solve_capacitance(double* phi);
+  void capacitance_plane_values(bool par);
+  void capacitance_plane_corrections();
   void capacitance_by_eigenvectors(Eigen::MatrixXd& C) const;
   bool singular_ = false;  // no Dirichlet cell anywhere: A has the constant null space
   std::unique_ptr<TransformPoisson> precond_;

@@ -87,6 +87,121 @@ const StructureRange& IBMethod::structure(const std::string& name) const {
   throw std::out_of_range("no structure named '" + name + "'");
 }
 
+namespace {
+
+// name, dir, kernel, b_circ/b_rad (or a valve manifest's), transform (or the placement).
+StructureOptions read_structure_options(hv::ParamMap& item, const std::string& base_dir,
+                                        const hv::RigidTransform* placement,
+                                        std::set<std::string>& names,
+                                        std::set<std::string>& valve_parts) {
+  StructureOptions opt;
+  opt.name = item.string("name");
+  if (opt.name.empty()) item.fail("name", "must not be empty");
+  if (!names.insert(opt.name).second)
+    item.fail("name", "structure '" + opt.name + "' is listed twice");
+  opt.dir = join_path(base_dir, item.string("dir", "."));
+  item.check_dir("dir", opt.dir);
+  opt.kernel = kernel_from_name(item.choice("kernel", "IB_5", {"IB_4", "IB_5"}));
+  const bool has_b = item.has("b_circ") || item.has("b_rad");
+  if (item.has("manifest")) {
+    if (has_b) item.fail("manifest", "give either manifest or b_circ/b_rad, not both");
+    const std::string manifest = join_path(base_dir, item.string("manifest"));
+    item.check_file("manifest", manifest);
+    const hv::ValveManifest m = hv::read_manifest(manifest);
+    valve_parts.insert({m.name, m.scaffold_name});
+    opt.b_circ = m.b_circ;
+    opt.b_rad = m.b_rad;
+  } else {
+    opt.b_circ = item.number("b_circ", 0.0, hv::Range::non_negative());
+    opt.b_rad = item.number("b_rad", 0.0, hv::Range::non_negative());
+  }
+  if (placement) opt.transform = *placement;
+  if (auto tr = item.optional_map("transform")) {
+    const auto t = tr->numbers("translation_cm", std::vector<double>{0, 0, 0});
+    if (t.size() != 3) tr->fail("translation_cm", "needs 3 numbers", "[x, y, z] in cm");
+    auto axis = tr->numbers("rotation_axis", std::vector<double>{0, 0, 1});
+    if (axis.size() != 3) tr->fail("rotation_axis", "needs 3 numbers", "[x, y, z]");
+    const Vec3 a(axis[0], axis[1], axis[2]);
+    if (!(a.norm() > 0.0)) tr->fail("rotation_axis", "must not be the zero vector");
+    const double deg = tr->number("rotation_deg", 0.0, hv::Range::closed(-360.0, 360.0));
+    tr->done();
+    opt.transform.R = hv::rotation_axis_angle(a.normalized(), deg * std::numbers::pi / 180.0);
+    opt.transform.t = Vec3(t[0], t[1], t[2]);
+  }
+  return opt;
+}
+
+// The parts' files: one the run file enables by name, or a valve's springs and targets (a
+// valvegen valve always has both), must be there; another that is absent means the structure
+// has none of that part, said at warning level.
+void check_part_files(hv::ParamMap& item, const StructureOptions& opt, bool valve_part,
+                      bool springs_asked, bool targets_asked, bool beams_asked) {
+  const struct {
+    const char* ext;
+    bool enabled, required;
+    const char* key;
+  } parts[] = {{".spring", opt.enable_springs, springs_asked || valve_part, "enable_springs"},
+               {".target", opt.enable_targets, targets_asked || valve_part, "enable_targets"},
+               {".beam", opt.enable_beams, beams_asked, "enable_beams"}};
+  for (const auto& part : parts) {
+    const std::string f = join_path(opt.dir, opt.name + part.ext);
+    // Beams are optional by nature (valvegen writes none): their absence is said only when
+    // the run file asks for them.
+    if (!part.enabled || std::filesystem::exists(f) ||
+        (part.ext == std::string(".beam") && !part.required))
+      continue;
+    if (part.required)
+      item.fail(valve_part && !item.has(part.key) ? "name" : part.key,
+                "no file " + hv::echo(f, 300) +
+                    (valve_part ? " (a valve's structure has springs and targets)" : ""),
+                "the structure's " + std::string(part.ext) + " file");
+    spdlog::warn("structure '{}': no {}: it has no {}s", hv::echo(opt.name), hv::echo(f, 300),
+                 part.ext + 1);
+  }
+}
+
+// A structure held by damping: every vertex a target, every placed vertex inside the box.
+void check_held_vertices(hv::ParamMap& item, const hv::Structure& s, const StructureOptions& opt,
+                         const MacGrid& grid, HeldStructure& hs) {
+  std::vector<char> is_target(s.vertices.size(), 0);
+  for (const auto& t : s.targets)
+    if (t.idx >= 0 && size_t(t.idx) < is_target.size()) is_target[size_t(t.idx)] = 1;
+  for (size_t k = 0; k < is_target.size(); ++k)
+    if (!is_target[k])
+      item.fail("hold", "structure '" + opt.name + "': vertex " + std::to_string(k) +
+                            " is not a target point; only a rigid structure (every vertex a "
+                            "target) can be held by damping");
+  hs.name = opt.name;
+  for (const auto& v : s.vertices) hs.vertices.push_back(opt.transform.apply(v));
+  for (size_t k = 0; k < hs.vertices.size(); ++k)
+    for (int e = 0; e < 3; ++e)
+      if (!std::isfinite(hs.vertices[k][e]) ||
+          (!grid.periodic[e] &&
+           (hs.vertices[k][e] < grid.lo[e] || hs.vertices[k][e] > grid.hi()[e]))) {
+        std::ostringstream os;
+        os << "vertex " << k << " of structure '" << opt.name << "' at ("
+           << hs.vertices[k].transpose() << ") lies outside the fluid box";
+        item.fail("name", os.str());
+      }
+}
+
+// Every marker must start inside the box (bounded axes).
+void check_markers_inside(hv::ParamMap& item, const StructureRange& r, const std::vector<Vec3>& X,
+                          const MacGrid& grid) {
+  const auto lo = grid.lo;
+  const auto hi = grid.hi();
+  for (size_t k = r.begin; k < r.end; ++k)
+    for (int e = 0; e < 3; ++e)
+      if (!std::isfinite(X[k][e]) || (!grid.periodic[e] && (X[k][e] < lo[e] || X[k][e] > hi[e]))) {
+        std::ostringstream os;
+        os << "vertex " << (k - r.begin) << " of structure '" << r.name << "' at ("
+           << X[k].transpose() << ") lies outside the fluid box";
+        item.fail("name", os.str());
+      }
+}
+
+}  // namespace
+
 std::unique_ptr<IBMethod> IBMethod::from_params(hv::ParamMap& section, FluidInterface& fluid,
                                                 const std::string& base_dir,
                                                 const hv::RigidTransform* placement) {
@@ -102,40 +217,7 @@ std::unique_ptr<IBMethod> IBMethod::from_list(hv::ParamList* list, FluidInterfac
   std::set<std::string> names;
   std::set<std::string> valve_parts;  // the leaflets and scaffold a manifest names
   for (hv::ParamMap& item : *list) {
-    StructureOptions opt;
-    opt.name = item.string("name");
-    if (opt.name.empty()) item.fail("name", "must not be empty");
-    if (!names.insert(opt.name).second)
-      item.fail("name", "structure '" + opt.name + "' is listed twice");
-    opt.dir = join_path(base_dir, item.string("dir", "."));
-    item.check_dir("dir", opt.dir);
-    opt.kernel = kernel_from_name(item.choice("kernel", "IB_5", {"IB_4", "IB_5"}));
-    const bool has_b = item.has("b_circ") || item.has("b_rad");
-    if (item.has("manifest")) {
-      if (has_b) item.fail("manifest", "give either manifest or b_circ/b_rad, not both");
-      const std::string manifest = join_path(base_dir, item.string("manifest"));
-      item.check_file("manifest", manifest);
-      const hv::ValveManifest m = hv::read_manifest(manifest);
-      valve_parts.insert({m.name, m.scaffold_name});
-      opt.b_circ = m.b_circ;
-      opt.b_rad = m.b_rad;
-    } else {
-      opt.b_circ = item.number("b_circ", 0.0, hv::Range::non_negative());
-      opt.b_rad = item.number("b_rad", 0.0, hv::Range::non_negative());
-    }
-    if (placement) opt.transform = *placement;
-    if (auto tr = item.optional_map("transform")) {
-      const auto t = tr->numbers("translation_cm", std::vector<double>{0, 0, 0});
-      if (t.size() != 3) tr->fail("translation_cm", "needs 3 numbers", "[x, y, z] in cm");
-      auto axis = tr->numbers("rotation_axis", std::vector<double>{0, 0, 1});
-      if (axis.size() != 3) tr->fail("rotation_axis", "needs 3 numbers", "[x, y, z]");
-      const Vec3 a(axis[0], axis[1], axis[2]);
-      if (!(a.norm() > 0.0)) tr->fail("rotation_axis", "must not be the zero vector");
-      const double deg = tr->number("rotation_deg", 0.0, hv::Range::closed(-360.0, 360.0));
-      tr->done();
-      opt.transform.R = hv::rotation_axis_angle(a.normalized(), deg * std::numbers::pi / 180.0);
-      opt.transform.t = Vec3(t[0], t[1], t[2]);
-    }
+    StructureOptions opt = read_structure_options(item, base_dir, placement, names, valve_parts);
     // hold: markers (IB markers, the reference) | damping (a rigid all-target structure held
     // by the fluid's damping on the DOFs within hold_radius_h x h of its vertices).
     const bool held = item.choice("hold", "markers", {"markers", "damping"}) == "damping";
@@ -152,55 +234,12 @@ std::unique_ptr<IBMethod> IBMethod::from_list(hv::ParamList* list, FluidInterfac
     opt.enable_targets = item.boolean("enable_targets", true);
     opt.enable_beams = item.boolean("enable_beams", true);
     item.done();
-    // The parts' files: one the run file enables by name, or a valve's springs and targets (a
-    // valvegen valve always has both), must be there; another that is absent means the
-    // structure has none of that part, said at warning level.
     item.check_file("name", join_path(opt.dir, opt.name + ".vertex"));
-    const bool valve_part = valve_parts.count(opt.name) > 0;
-    const struct {
-      const char* ext;
-      bool enabled, required;
-      const char* key;
-    } parts[] = {{".spring", opt.enable_springs, springs_asked || valve_part, "enable_springs"},
-                 {".target", opt.enable_targets, targets_asked || valve_part, "enable_targets"},
-                 {".beam", opt.enable_beams, beams_asked, "enable_beams"}};
-    for (const auto& part : parts) {
-      const std::string f = join_path(opt.dir, opt.name + part.ext);
-      // Beams are optional by nature (valvegen writes none): their absence is said only when
-      // the run file asks for them.
-      if (!part.enabled || std::filesystem::exists(f) ||
-          (part.ext == std::string(".beam") && !part.required))
-        continue;
-      if (part.required)
-        item.fail(valve_part && !item.has(part.key) ? "name" : part.key,
-                  "no file " + hv::echo(f, 300) +
-                      (valve_part ? " (a valve's structure has springs and targets)" : ""),
-                  "the structure's " + std::string(part.ext) + " file");
-      spdlog::warn("structure '{}': no {}: it has no {}s", hv::echo(opt.name), hv::echo(f, 300),
-                   part.ext + 1);
-    }
+    check_part_files(item, opt, valve_parts.count(opt.name) > 0, springs_asked, targets_asked,
+                     beams_asked);
     const hv::Structure s = hv::read_structure(opt.dir, opt.name);  // InputError file:line
     if (held) {
-      std::vector<char> is_target(s.vertices.size(), 0);
-      for (const auto& t : s.targets)
-        if (t.idx >= 0 && size_t(t.idx) < is_target.size()) is_target[size_t(t.idx)] = 1;
-      for (size_t k = 0; k < is_target.size(); ++k)
-        if (!is_target[k])
-          item.fail("hold", "structure '" + opt.name + "': vertex " + std::to_string(k) +
-                                " is not a target point; only a rigid structure (every vertex a "
-                                "target) can be held by damping");
-      hs.name = opt.name;
-      for (const auto& v : s.vertices) hs.vertices.push_back(opt.transform.apply(v));
-      for (size_t k = 0; k < hs.vertices.size(); ++k)
-        for (int e = 0; e < 3; ++e)
-          if (!std::isfinite(hs.vertices[k][e]) ||
-              (!ib->grid_.periodic[e] &&
-               (hs.vertices[k][e] < ib->grid_.lo[e] || hs.vertices[k][e] > ib->grid_.hi()[e]))) {
-            std::ostringstream os;
-            os << "vertex " << k << " of structure '" << opt.name << "' at ("
-               << hs.vertices[k].transpose() << ") lies outside the fluid box";
-            item.fail("name", os.str());
-          }
+      check_held_vertices(item, s, opt, ib->grid_, hs);
       ib->held_.push_back(std::move(hs));
       continue;
     }
@@ -209,19 +248,7 @@ std::unique_ptr<IBMethod> IBMethod::from_list(hv::ParamList* list, FluidInterfac
     } catch (const std::invalid_argument& e) {
       item.fail("name", e.what());
     }
-    // Every marker must start inside the box (bounded axes).
-    const auto& r = ib->structures().back();
-    const auto lo = ib->grid_.lo;
-    const auto hi = ib->grid_.hi();
-    for (size_t k = r.begin; k < r.end; ++k)
-      for (int e = 0; e < 3; ++e)
-        if (!std::isfinite(ib->X_[k][e]) ||
-            (!ib->grid_.periodic[e] && (ib->X_[k][e] < lo[e] || ib->X_[k][e] > hi[e]))) {
-          std::ostringstream os;
-          os << "vertex " << (k - r.begin) << " of structure '" << r.name << "' at ("
-             << ib->X_[k].transpose() << ") lies outside the fluid box";
-          item.fail("name", os.str());
-        }
+    check_markers_inside(item, ib->structures().back(), ib->X_, ib->grid_);
   }
   return ib;
 }

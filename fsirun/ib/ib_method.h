@@ -103,7 +103,7 @@ class IBMethod {
                                                FluidInterface& fluid, const std::string& base_dir,
                                                const hv::RigidTransform* placement = nullptr);
   // The same from the list itself (nullptr: no structures): the run file's parser
-  // (fsirun/run/run_file.h) hands it over.
+  // (fsirun/run/run_file.h) hands it over; from_params is for tests and the shell benchmark.
   static std::unique_ptr<IBMethod> from_list(hv::ParamList* structures, FluidInterface& fluid,
                                              const std::string& base_dir,
                                              const hv::RigidTransform* placement = nullptr);

@@ -135,40 +135,62 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
       for (size_t k = 0; k < n && first_bad == n; ++k)
         if (!inside_box(X[k])) first_bad = k;
   } else {
-    // clang-format off
-#pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
-    reduction(max : x_hi, y_hi) if (n > kParallelMin)
-    // clang-format on
-    for (size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d& x = X[k];
-      if (!inside_box(x)) {
-        bad = true;
-        tile_of_[k] = 0;
-#pragma omp critical(hv_ib_first_bad)
-        first_bad = std::min(first_bad, k);
-        continue;
-      }
-      int cell[3];
-      for (int e = 0; e < 3; ++e) {
-        int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
-        if (grid_.periodic[e]) {
-          c %= grid_.n[e];
-          if (c < 0) c += grid_.n[e];
-        } else {
-          c = std::clamp(c, 0, grid_.n[e] - 1);
-        }
-        cell[e] = c;
-      }
-      x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
-      y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
-      tile_of_[k] =
-          (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
-              uint32_t(n_tiles_x_) +
-          uint32_t(cell[0] / kTile);
-    }
+    tile_markers_periodic(X, inv_h, bad, first_bad, x_lo, x_hi, y_lo, y_hi);
   }
   if (bad) throw_outside(X, first_bad);
   cell_lo_[0] = x_lo, cell_hi_[0] = x_hi, cell_lo_[1] = y_lo, cell_hi_[1] = y_hi;
+  sort_by_tile(X, kernel);
+  size_block_buffers();
+}
+
+// Step 1 of prepare() where an axis is periodic: the cell of each marker wraps there.
+void SpreadInterpolate::tile_markers_periodic(const std::vector<Eigen::Vector3d>& X, double inv_h,
+                                              bool& bad_out, size_t& first_bad_out, int& x_lo_out,
+                                              int& x_hi_out, int& y_lo_out, int& y_hi_out) {
+  const size_t n = X.size();
+  // (locals: the reductions are on them)
+  bool bad = bad_out;
+  size_t first_bad = first_bad_out;
+  int x_lo = x_lo_out, x_hi = x_hi_out, y_lo = y_lo_out, y_hi = y_hi_out;
+  // clang-format off
+#pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
+  reduction(max : x_hi, y_hi) if (n > kParallelMin)
+  // clang-format on
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d& x = X[k];
+    if (!inside_box(x)) {
+      bad = true;
+      tile_of_[k] = 0;
+#pragma omp critical(hv_ib_first_bad)
+      first_bad = std::min(first_bad, k);
+      continue;
+    }
+    int cell[3];
+    for (int e = 0; e < 3; ++e) {
+      int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
+      if (grid_.periodic[e]) {
+        c %= grid_.n[e];
+        if (c < 0) c += grid_.n[e];
+      } else {
+        c = std::clamp(c, 0, grid_.n[e] - 1);
+      }
+      cell[e] = c;
+    }
+    x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
+    y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
+    tile_of_[k] =
+        (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
+            uint32_t(n_tiles_x_) +
+        uint32_t(cell[0] / kTile);
+  }
+  bad_out = bad, first_bad_out = first_bad;
+  x_lo_out = x_lo, x_hi_out = x_hi, y_lo_out = y_lo, y_hi_out = y_hi;
+}
+
+// Steps 2 and 3 of prepare(), from tile_of_.
+void SpreadInterpolate::sort_by_tile(const std::vector<Eigen::Vector3d>& X,
+                                     const std::vector<Kernel>& kernel) {
+  const size_t n = X.size();
   // 2. Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
   // index; a tile's markers touch one small block of faces (cache reuse).
   std::fill(tile_count_.begin(), tile_count_.end(), 0u);
@@ -187,7 +209,6 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   }
   all_ib4_ = n > 0 && std::all_of(kernel.begin(), kernel.end(),  // stops at the first IB_5
                                   [](Kernel k) { return k == Kernel::kIB4; });
-  size_block_buffers();
 }
 
 void SpreadInterpolate::size_block_buffers() const {

@@ -155,6 +155,9 @@ class SpreadInterpolate {
   // grew), and this thread's (by omp_get_thread_num(): spread() and the interpolations are not
   // to be called from inside a parallel region of the caller's, where two callers would share
   // one buffer).
+  void tile_markers_periodic(const std::vector<Eigen::Vector3d>& X, double inv_h, bool& bad,
+                             size_t& first_bad, int& x_lo, int& x_hi, int& y_lo, int& y_hi);
+  void sort_by_tile(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
   void size_block_buffers() const;
   MarkerStencils* thread_block_buffer() const;
   // The stencils of the markers order[p], p in [p0, p1), into out[p - p0].

@@ -139,28 +139,9 @@ struct Case {
   std::vector<std::string> differences;
 };
 
-Case read_case(const std::string& config_path) {
-  Case c;
-  RunFile f = RunFile::parse(config_path, "--export-ibamr");
-  c.cfg = f.run;
-  c.checkpoint_every = f.keys->checkpoint_every;
-  c.cfl_max = f.keys->cfl_max;
-  if (f.root.has("closed_valve_wall"))
-    f.root.fail("closed_valve_wall",
-                "main_aorta.cpp has no closed-valve wall; the IBAMR deck cannot carry it");
-  c.acfg = *f.aortic;
-  c.ac = std::make_unique<aortic::AorticCase>(c.acfg, c.cfg.grid, c.cfg.dt, c.cfg.fluid.rho);
-  const auto faces = c.ac->face_conditions();
-  const std::vector<ListedStructure> listed = list_structures(config_path);
-  GridOnly grid_only(c.cfg.grid, faces);
-  const auto mount = c.ac->valve_mount();
-  std::unique_ptr<ib::IBMethod> ib;
-  if (c.cfg.has_structures)
-    ib = ib::IBMethod::from_list(&*f.structures, grid_only, c.cfg.base_dir,
-                                 mount ? &mount->T : nullptr);
-  f.done();
-
-  // What main_aorta.cpp fixes.
+// What main_aorta.cpp fixes: the inlet on x_hi, the outlet on z_hi, no periodic axis, the
+// Windkessel start-up.
+void check_fixed_by_driver(const Case& c, const std::string& config_path) {
   const auto& v = c.ac->vessel();
   const std::string vm = c.acfg.vessel.manifest;
   if (v.inlet.axis != 0 || v.inlet.side != 1)
@@ -186,7 +167,13 @@ Case read_case(const std::string& config_path) {
                      "ramp_start_lv_time_s: main_aorta.cpp fixes it at rcr_on_time / 2 = 0.1 s");
   if (!wk.initial_equal_to_ventricle)
     throw InputError(wk_key + "initial_equal_to_ventricle: main_aorta.cpp fixes it at true");
+}
 
+// Every listed structure with its vertices placed as fsirun places them; spring functions
+// and their b as main_aorta.cpp compiles them in, one kernel for all.
+// ib is null only without structures (listed is then empty).
+void place_structures(Case& c, const std::vector<ListedStructure>& listed, const ib::IBMethod* ib,
+                      const std::string& config_path) {
   std::set<std::string> kernels;
   for (size_t i = 0; i < listed.size(); ++i) {
     const ListedStructure& s = listed[i];
@@ -225,7 +212,11 @@ Case read_case(const std::string& config_path) {
     throw InputError(config_path +
                      ": structures: kernels IB_4 and IB_5 mixed; IBMethod has one delta_fcn");
   if (!kernels.empty()) c.kernel = *kernels.begin();
+}
 
+void wall_targets_in_box(Case& c) {
+  const auto& v = c.ac->vessel();
+  const std::string vm = c.acfg.vessel.manifest;
   // The vessel wall as the reference's target points, points within h/2 of a bounded face left
   // out as fsirun's `vessel.wall: targets` does.
   const Structure all = aortic::wall_targets(v.wall, c.acfg.vessel, "vessel_wall");
@@ -245,7 +236,9 @@ Case read_case(const std::string& config_path) {
   }
   if (c.wall.vertices.empty())
     throw InputError(vm + ": the vessel gives no wall point inside the box");
+}
 
+void list_differences(Case& c) {
   // What the deck carries instead of the run's choice.
   auto& d = c.differences;
   const auto& fl = c.cfg.fluid;
@@ -278,15 +271,43 @@ Case read_case(const std::string& config_path) {
   d.push_back(
       "the reference's fourth structure (aorta_384_flow_extender_inside) has no counterpart and is "
       "not written");
+}
+
+Case read_case(const std::string& config_path) {
+  Case c;
+  RunFile f = RunFile::parse(config_path, "--export-ibamr");
+  c.cfg = f.run;
+  c.checkpoint_every = f.keys->checkpoint_every;
+  c.cfl_max = f.keys->cfl_max;
+  if (f.root.has("closed_valve_wall"))
+    f.root.fail("closed_valve_wall",
+                "main_aorta.cpp has no closed-valve wall; the IBAMR deck cannot carry it");
+  c.acfg = *f.aortic;
+  c.ac = std::make_unique<aortic::AorticCase>(c.acfg, c.cfg.grid, c.cfg.dt, c.cfg.fluid.rho);
+  const auto faces = c.ac->face_conditions();
+  const std::vector<ListedStructure> listed = list_structures(config_path);
+  GridOnly grid_only(c.cfg.grid, faces);
+  const auto mount = c.ac->valve_mount();
+  std::unique_ptr<ib::IBMethod> ib;
+  if (c.cfg.has_structures)
+    ib = ib::IBMethod::from_list(&*f.structures, grid_only, c.cfg.base_dir,
+                                 mount ? &mount->T : nullptr);
+  f.done();
+
+  check_fixed_by_driver(c, config_path);
+  place_structures(c, listed, ib.get(), config_path);
+  wall_targets_in_box(c);
+  list_differences(c);
   return c;
 }
 
-std::string deck(const std::string& config_path, const Case& c,
-                 const std::vector<std::string>& names, const std::string& vessel_file) {
+// The deck's header (what differs from the fsirun run), the physics, the grid and the
+// circulation model.
+void deck_parameters(std::ostringstream& o, const std::string& config_path, const Case& c,
+                     const std::string& vessel_file) {
   const MacGrid& g = c.cfg.grid;
   const auto hi = g.hi();
   const auto& wk = c.acfg.circulation.windkessel;
-  std::ostringstream o;
   o << "// IBAMR input deck for main_aorta.cpp (alexkaiser/heart_valves 8e666fd, "
        "USE_CIRC_MODEL_AORTA and\n"
        "// ENABLE_INSTRUMENTS) on IBAMR 0.13.0, written by "
@@ -319,6 +340,10 @@ std::string deck(const std::string& config_path, const Case& c,
     << "BOUNDARY_FILENAME_VENTRICLE = \"lvot_bdry.vertex\"\n"
     << "BOUNDARY_FILENAME_AORTA = \"aorta_bdry.vertex\"\n";
   if (!vessel_file.empty()) o << "VESSEL_FILENAME = " << quoted(vessel_file) << "\n";
+}
+
+// The solver parameters, the initial conditions, the IB integrator and the structures.
+void deck_solver(std::ostringstream& o, const Case& c, const std::vector<std::string>& names) {
   o << "MAX_RESTART_TO_WRITE = 20   // the driver stops after this many restart dumps (its "
        "watchdog restarts it)\n\n"
     << "// solver parameters\n"
@@ -367,6 +392,11 @@ std::string deck(const std::string& config_path, const Case& c,
     }
     o << "   }\n";
   }
+}
+
+// The fluid integrator, Main (output cadence), the geometry and the gridding.
+void deck_hierarchy(std::ostringstream& o, const Case& c) {
+  const MacGrid& g = c.cfg.grid;
   o << "}\n\n"
     << "INSStaggeredHierarchyIntegrator {\n"
        "   mu                            = MU\n   rho                           = RHO\n"
@@ -413,6 +443,14 @@ std::string deck(const std::string& config_path, const Case& c,
     << "TimerManager {\n   print_exclusive = FALSE\n   print_total     = TRUE\n   print_threshold "
        "= 0.1\n"
        "   timer_list      = \"IBAMR::*::*\", \"IBTK::*::*\", \"*::*::*\"\n}\n";
+}
+
+std::string deck(const std::string& config_path, const Case& c,
+                 const std::vector<std::string>& names, const std::string& vessel_file) {
+  std::ostringstream o;
+  deck_parameters(o, config_path, c, vessel_file);
+  deck_solver(o, c, names);
+  deck_hierarchy(o, c);
   return o.str();
 }
 
