@@ -9,13 +9,14 @@
 // +x, +y, +z, the wall moved half a cell into the vessel on the lower sides.)
 #pragma once
 
-#include "fsirun/aortic/surface_mesh.h"
+#include "common/surface_mesh.h"
 #include "fsirun/aortic/vessel.h"
-#include "fsirun/mac_grid.h"
+#include "fsirun/fluid/mac_grid.h"
 
 namespace hv::fsi::aortic {
 
 // Throws hv::InputError (label = the surface file) if the surface is not closed.
-LatticeMask side_of_mesh_mask(const TriangleMesh& closed_cm, const MacGrid& g, const std::string& label);
+LatticeMask side_of_mesh_mask(const TriangleMesh& closed_cm, const MacGrid& g,
+                              const std::string& label);
 
 }  // namespace hv::fsi::aortic

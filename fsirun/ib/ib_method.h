@@ -38,14 +38,15 @@
 #include <vector>
 
 #include "common/geometry.h"
-#include "fsirun/damping.h"
-#include "fsirun/fluid_interface.h"
+#include "fsirun/fluid/damping.h"
+#include "fsirun/fluid/fluid_interface.h"
 #include "fsirun/ib/kernels.h"
 #include "fsirun/ib/lagrangian_forces.h"
 #include "fsirun/ib/spread_interpolate.h"
 
 namespace hv {
 class ParamMap;
+class ParamList;
 struct Structure;
 }  // namespace hv
 
@@ -74,7 +75,7 @@ struct StructureRange {
 // A rigid structure held by the fluid's damping instead of markers (`hold: damping` in the
 // structures list; performance.md: "no marker work where nothing moves"). Every vertex of such
 // a structure is a target point; the caller raises the damping to kappa_factor x 0.25 rho/dt
-// on every face DOF within radius_cm of a placed vertex (hold_near_points, fsirun/damping.h).
+// on every face DOF within radius_cm of a placed vertex (hold_near_points, fsirun/fluid/damping.h).
 struct HeldStructure {
   std::string name;
   std::vector<Vec3> vertices;  // placed (the structure's transform applied)
@@ -101,6 +102,11 @@ class IBMethod {
   static std::unique_ptr<IBMethod> from_params(hv::ParamMap& structures_section,
                                                FluidInterface& fluid, const std::string& base_dir,
                                                const hv::RigidTransform* placement = nullptr);
+  // The same from the list itself (nullptr: no structures): the run file's parser
+  // (fsirun/run/run_file.h) hands it over; from_params is for tests and the shell benchmark.
+  static std::unique_ptr<IBMethod> from_list(hv::ParamList* structures, FluidInterface& fluid,
+                                             const std::string& base_dir,
+                                             const hv::RigidTransform* placement = nullptr);
 
   // Adds a structure (vertices placed by opt.transform; target anchors are the placed
   // vertices). Throws std::invalid_argument for an unsupported spring law or missing b.

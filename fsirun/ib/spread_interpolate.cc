@@ -103,8 +103,6 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
     // locals (a store into tile_of_, uint32_t, may alias its ints). Inside the box
     // (x - lo) / h >= 0, so the truncation is the floor; a marker outside gets a clamped tile
     // and sets `bad` (NaN fails both tests), and the rescan below names the first one.
-    // 169 -> 67 instructions per marker (callgrind, bench_fsirun_ib BM_Stencils/192 at aa6d3f7,
-    // the tile pass of what is now BM_Prepare).
     const auto hi = grid_.hi();
     const double lo0 = grid_.lo[0], lo1 = grid_.lo[1], lo2 = grid_.lo[2];
     const double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];
@@ -137,40 +135,62 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
       for (size_t k = 0; k < n && first_bad == n; ++k)
         if (!inside_box(X[k])) first_bad = k;
   } else {
-    // clang-format off
-#pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
-    reduction(max : x_hi, y_hi) if (n > kParallelMin)
-    // clang-format on
-    for (size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d& x = X[k];
-      if (!inside_box(x)) {
-        bad = true;
-        tile_of_[k] = 0;
-#pragma omp critical(hv_ib_first_bad)
-        first_bad = std::min(first_bad, k);
-        continue;
-      }
-      int cell[3];
-      for (int e = 0; e < 3; ++e) {
-        int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
-        if (grid_.periodic[e]) {
-          c %= grid_.n[e];
-          if (c < 0) c += grid_.n[e];
-        } else {
-          c = std::clamp(c, 0, grid_.n[e] - 1);
-        }
-        cell[e] = c;
-      }
-      x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
-      y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
-      tile_of_[k] =
-          (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
-              uint32_t(n_tiles_x_) +
-          uint32_t(cell[0] / kTile);
-    }
+    tile_markers_periodic(X, inv_h, bad, first_bad, x_lo, x_hi, y_lo, y_hi);
   }
   if (bad) throw_outside(X, first_bad);
   cell_lo_[0] = x_lo, cell_hi_[0] = x_hi, cell_lo_[1] = y_lo, cell_hi_[1] = y_hi;
+  sort_by_tile(X, kernel);
+  size_block_buffers();
+}
+
+// Step 1 of prepare() where an axis is periodic: the cell of each marker wraps there.
+void SpreadInterpolate::tile_markers_periodic(const std::vector<Eigen::Vector3d>& X, double inv_h,
+                                              bool& bad_out, size_t& first_bad_out, int& x_lo_out,
+                                              int& x_hi_out, int& y_lo_out, int& y_hi_out) {
+  const size_t n = X.size();
+  // (locals: the reductions are on them)
+  bool bad = bad_out;
+  size_t first_bad = first_bad_out;
+  int x_lo = x_lo_out, x_hi = x_hi_out, y_lo = y_lo_out, y_hi = y_hi_out;
+  // clang-format off
+#pragma omp parallel for schedule(static) reduction(|| : bad) reduction(min : x_lo, y_lo) \
+  reduction(max : x_hi, y_hi) if (n > kParallelMin)
+  // clang-format on
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d& x = X[k];
+    if (!inside_box(x)) {
+      bad = true;
+      tile_of_[k] = 0;
+#pragma omp critical(hv_ib_first_bad)
+      first_bad = std::min(first_bad, k);
+      continue;
+    }
+    int cell[3];
+    for (int e = 0; e < 3; ++e) {
+      int c = int(std::floor((x[e] - grid_.lo[e]) * inv_h));
+      if (grid_.periodic[e]) {
+        c %= grid_.n[e];
+        if (c < 0) c += grid_.n[e];
+      } else {
+        c = std::clamp(c, 0, grid_.n[e] - 1);
+      }
+      cell[e] = c;
+    }
+    x_lo = std::min(x_lo, cell[0]), x_hi = std::max(x_hi, cell[0]);
+    y_lo = std::min(y_lo, cell[1]), y_hi = std::max(y_hi, cell[1]);
+    tile_of_[k] =
+        (uint32_t(slab_of_z_[cell[2]]) * uint32_t(n_tiles_y_) + uint32_t(cell[1] / kTile)) *
+            uint32_t(n_tiles_x_) +
+        uint32_t(cell[0] / kTile);
+  }
+  bad_out = bad, first_bad_out = first_bad;
+  x_lo_out = x_lo, x_hi_out = x_hi, y_lo_out = y_lo, y_hi_out = y_hi;
+}
+
+// Steps 2 and 3 of prepare(), from tile_of_.
+void SpreadInterpolate::sort_by_tile(const std::vector<Eigen::Vector3d>& X,
+                                     const std::vector<Kernel>& kernel) {
+  const size_t n = X.size();
   // 2. Stable counting sort by tile: order_ is sorted by (slab, y tile, x tile), ties by marker
   // index; a tile's markers touch one small block of faces (cache reuse).
   std::fill(tile_count_.begin(), tile_count_.end(), 0u);
@@ -189,7 +209,6 @@ void SpreadInterpolate::prepare(const std::vector<Eigen::Vector3d>& X,
   }
   all_ib4_ = n > 0 && std::all_of(kernel.begin(), kernel.end(),  // stops at the first IB_5
                                   [](Kernel k) { return k == Kernel::kIB4; });
-  size_block_buffers();
 }
 
 void SpreadInterpolate::size_block_buffers() const {
@@ -216,9 +235,8 @@ void SpreadInterpolate::check_inside(const std::vector<Eigen::Vector3d>& X) cons
 }
 
 // Per block of kBlock markers in the sorted order: their stencils at X into the thread's
-// buffer (72 KB, in L2), then the interpolation with them. Stored stencils (288 bytes per
-// marker, 11 MB on the coarse case) were written and read back through memory: stencils and
-// this interpolation 7.2 -> 6.8 ms per coarse step.
+// buffer (72 KB, in L2), then the interpolation with them: stencils stored for all markers
+// (288 bytes each, 11 MB on the coarse case) would be written and read back through memory.
 void SpreadInterpolate::interpolate_at(const std::vector<Eigen::Vector3d>& X,
                                        const std::vector<Kernel>& kernel, const FaceField& u,
                                        std::vector<Eigen::Vector3d>& U) {
@@ -263,9 +281,8 @@ void SpreadInterpolate::throw_outside(const std::vector<Eigen::Vector3d>& X, siz
 }
 
 // x86-64-v4 (AVX-512) and AVX2 clones are picked at load time where the CPU has them (the
-// batched square roots and polynomials run 8 or 4 wide; 33 instead of 49 ns per marker on
-// the coarse case): the same numbers, since no clone contracts to FMA (-ffp-contract=off for
-// this file, fsirun/CMakeLists.txt).
+// batched square roots and polynomials run 8 or 4 wide): the same numbers, since no clone
+// contracts to FMA (-ffp-contract=off for this file, fsirun/CMakeLists.txt).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
 SpreadInterpolate::stencils_range(const MacGrid& g, const std::vector<Eigen::Vector3d>& X,
                                   const std::vector<Kernel>& kernel, const uint32_t* order,
@@ -361,7 +378,8 @@ void SpreadInterpolate::fold(const Stencil1D& s, const AxisRule& a, Folded& out)
       const GhostRule rule = lower ? a.lo : a.hi;
       // Mirror about the boundary face: node DOFs reflect about DOF 0 (or m-1), cell DOFs
       // about the face half a cell outside the first (last) centre.
-      const int mirror = a.node ? (lower ? -i : 2 * (a.m - 1) - i) : (lower ? -1 - i : 2 * a.m - 1 - i);
+      const int mirror =
+          a.node ? (lower ? -i : 2 * (a.m - 1) - i) : (lower ? -1 - i : 2 * a.m - 1 - i);
       const double sign = rule == GhostRule::kEven ? 1.0 : -1.0;
       out.idx[out.n] = mirror;
       out.w[out.n++] = sign * w;
@@ -442,7 +460,7 @@ template <int W>
 
 // interpolate_block<5> with each x row as one 8-wide vector (lanes 5-7 never summed): per lane
 // the same operations in the same order, so the same value. The caller checks that every row
-// has 8 faces from sx.first on (wide_rows). BM_Interpolate/192: 59-61 -> 57-58 ns per marker.
+// has 8 faces from sx.first on (wide_rows).
 [[gnu::always_inline]] inline double interpolate_block5_wide(const double* u, size_t mx, size_t my,
                                                              const Stencil1D& sx,
                                                              const Stencil1D& sy,
@@ -475,9 +493,9 @@ template <int W>
 
 // Every one of the marker's six stencils is W wide and no component's block needs a ghost:
 // the face blocks of all three components lie inside (their DOF counts are those of the
-// cells, plus one along a bounded axis that is the component's own). Taking the three blocks
-// unrolled on this test measured interpolation 54 -> 45 and spreading 70 -> 58 ns per marker
-// for IB_5 (bench_fsirun_ib, /192); the same block functions, so the same numbers.
+// cells, plus one along a bounded axis that is the component's own). The three blocks are
+// then taken unrolled, without the ghost folding; the same block functions, so the same
+// numbers.
 template <int W>
 [[gnu::always_inline]] inline bool SpreadInterpolate::interior(const MarkerStencils& ms) const {
   bool ok = true;
@@ -609,8 +627,7 @@ void SpreadInterpolate::interpolate(const FaceField& u, std::vector<Eigen::Vecto
 }
 
 // x86-64-v4 and AVX2 clones of each range function are picked at load time where the CPU has
-// them (x86-64-v4: interpolation 56 -> 49 ns per marker, bench_fsirun_ib); none contracts to
-// FMA, so all give the same numbers.
+// them; none contracts to FMA, so all give the same numbers.
 // Sorted markers [p0, p1), the blocks of width W taken unrolled (the others component by
 // component, folded where they reach a ghost).
 template <int W>
@@ -682,9 +699,8 @@ SpreadInterpolate::interpolate_range(const FaceField& u, std::vector<Eigen::Vect
 }
 
 // Every marker IB_4 (the aortic run's valve-ring meter, 4,992 samples per step on the coarse
-// case): its 4-wide blocks unrolled, 117 -> 45 ns per sample (0.58 -> 0.22 ms per step). A
-// function of its own: with the second fast path inside interpolate_range() the IB_5
-// interpolation and spreading ran about 3% slower (two runs of the coarse case).
+// case): its 4-wide blocks unrolled. A function of its own, so that interpolate_range()
+// keeps one fast path (a second one there slows the IB_5 interpolation and spreading).
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void
 SpreadInterpolate::interpolate_range_ib4(const FaceField& u, std::vector<Eigen::Vector3d>& U,
                                          const MarkerStencils* st, const uint32_t* order, size_t p0,

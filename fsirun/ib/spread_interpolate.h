@@ -3,7 +3,7 @@
 //     f_d(x_ijk) += sum_k F_k,d delta_h(x_ijk - X_k)                (dyn -> dyn/cm^3)
 //     U_k,d       = sum_ijk u_d(x_ijk) delta_h(x_ijk - X_k) h^3
 // each component d on its own face positions (face coordinate along d, cell centres along
-// the other axes; fsirun/mac_grid.h), delta_h(x) = prod_e phi(x_e/h)/h^3.
+// the other axes; fsirun/fluid/mac_grid.h), delta_h(x) = prod_e phi(x_e/h)/h^3.
 //
 // Physical boundaries: kernel weight that lands beyond a box face is folded back by the ghost
 // rule of that component and face (FluidInterface::ghost_rule):
@@ -27,23 +27,20 @@
 // prepare() keeps a copy of the positions and kernels in the sorted order; spread() and
 // interpolate() make the weights (two 1-D stencils per axis: the cell-centred and the face
 // positions) from it a block of kBlock markers at a time, into a per-thread buffer that stays
-// in cache, and use them there (stored for all markers, 288 bytes each, they went through
-// memory: 11 MB written and read twice per coarse step; stencils, spreading and
-// interpolation took 0.650 of the fluid's time in the same run, now 0.622, 3 runs each:
-// about 0.4 ms of the coarse step). Nothing is allocated after the first prepare() for a
-// given marker count and thread count.
+// in cache, and use them there (stored for all markers, 288 bytes each, they would go
+// through memory: 11 MB written and read twice per coarse step). Nothing is allocated after
+// the first prepare() for a given marker count and thread count.
 #pragma once
-
-#include "fsirun/fluid_interface.h"
-#include "fsirun/ib/kernels.h"
-#include "fsirun/mac_grid.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "fsirun/fluid/fluid_interface.h"
+#include "fsirun/fluid/mac_grid.h"
+#include "fsirun/ib/kernels.h"
 
 namespace hv::fsi::ib {
 
@@ -103,7 +100,7 @@ class SpreadInterpolate {
   };
   // Folding data of component d along axis e.
   struct AxisRule {
-    int m = 0;          // DOFs along the axis
+    int m = 0;  // DOFs along the axis
     bool periodic = false;
     bool node = false;  // e == d: DOFs on the faces (boundary faces are DOFs)
     GhostRule lo = GhostRule::kOdd, hi = GhostRule::kOdd;
@@ -158,6 +155,9 @@ class SpreadInterpolate {
   // grew), and this thread's (by omp_get_thread_num(): spread() and the interpolations are not
   // to be called from inside a parallel region of the caller's, where two callers would share
   // one buffer).
+  void tile_markers_periodic(const std::vector<Eigen::Vector3d>& X, double inv_h, bool& bad,
+                             size_t& first_bad, int& x_lo, int& x_hi, int& y_lo, int& y_hi);
+  void sort_by_tile(const std::vector<Eigen::Vector3d>& X, const std::vector<Kernel>& kernel);
   void size_block_buffers() const;
   MarkerStencils* thread_block_buffer() const;
   // The stencils of the markers order[p], p in [p0, p1), into out[p - p0].
@@ -168,26 +168,26 @@ class SpreadInterpolate {
   bool all_ib4_ = false;  // every prepared marker IB_4 (interpolate_range_ib4)
 
   MacGrid grid_;
-  AxisRule rule_[3][3];  // [component d][axis e]
+  AxisRule rule_[3][3];                 // [component d][axis e]
   static constexpr int kSlabWidth = 5;  // z cells per slab (the last takes the rest)
   int n_slabs_ = 1;
-  std::vector<int> slab_of_z_;            // cell z index -> slab
+  std::vector<int> slab_of_z_;  // cell z index -> slab
   // The prepared markers' x and y cells: min, max.
   int cell_lo_[2] = {0, 0};
   int cell_hi_[2] = {-1, -1};
   mutable Reach spread_reach_;  // where the spread() calls since the last clear_last_spread() wrote
-  FaceField combination_;                           // interpolate_combination's a u + b v
-  std::vector<Eigen::Vector3d> X_sorted_;           // the prepared positions in the sorted order
-  std::vector<Kernel> kernel_sorted_;               // and their kernels
-  std::vector<uint32_t> identity_;  // 0, 1, ..., n - 1 (stencils_range of the sorted copy)
+  FaceField combination_;       // interpolate_combination's a u + b v
+  std::vector<Eigen::Vector3d> X_sorted_;  // the prepared positions in the sorted order
+  std::vector<Kernel> kernel_sorted_;      // and their kernels
+  std::vector<uint32_t> identity_;         // 0, 1, ..., n - 1 (stencils_range of the sorted copy)
   mutable std::vector<MarkerStencils> block_stencils_;  // kBlock per thread, made and used in cache
-  static constexpr size_t kBlock = 256;   // markers per call of an interpolation clone
-  static constexpr int kTile = 4;         // y and x cells per tile
+  static constexpr size_t kBlock = 256;  // markers per call of an interpolation clone
+  static constexpr int kTile = 4;        // y and x cells per tile
   int n_tiles_y_ = 1, n_tiles_x_ = 1;
-  std::vector<uint32_t> order_;           // markers sorted by tile (slab, y tile, x tile)
-  std::vector<uint32_t> slab_begin_;      // order_ range of slab s: [slab_begin_[s], slab_begin_[s+1])
-  std::vector<uint32_t> tile_count_;      // counting-sort workspace, tiles + 1
-  std::vector<uint32_t> tile_of_;         // per marker
+  std::vector<uint32_t> order_;       // markers sorted by tile (slab, y tile, x tile)
+  std::vector<uint32_t> slab_begin_;  // order_ range of slab s: [slab_begin_[s], slab_begin_[s+1])
+  std::vector<uint32_t> tile_count_;  // counting-sort workspace, tiles + 1
+  std::vector<uint32_t> tile_of_;     // per marker
 };
 
 }  // namespace hv::fsi::ib

@@ -6,9 +6,9 @@
 #include <memory>
 #include <random>
 
-#include "fsirun/boundary_conditions.h"
-#include "fsirun/mac_grid.h"
-#include "fsirun/navier_stokes.h"
+#include "fsirun/fluid/boundary_conditions.h"
+#include "fsirun/fluid/mac_grid.h"
+#include "fsirun/fluid/navier_stokes.h"
 
 namespace hv::fsi::test {
 
@@ -36,7 +36,9 @@ inline Opening circle_opening(double c0, double c1, double r, double p, int k = 
   }
   return o;
 }
-inline FaceCondition mixed(std::vector<Opening> o) { return {FaceKind::kMixed, 0, 0, std::move(o)}; }
+inline FaceCondition mixed(std::vector<Opening> o) {
+  return {FaceKind::kMixed, 0, 0, std::move(o)};
+}
 
 // Fills u with deterministic pseudo-random values in [-1, 1].
 inline void randomize(FaceField& u, unsigned seed) {
