@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <map>
 #include <string>
 #include <vector>
@@ -19,30 +18,30 @@
 namespace hv {
 
 struct AnnulusFrame {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();     // cm, centre of the virtual basal ring
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();    // unit axis, ventricle -> aorta
-  Eigen::Vector3d reference = Eigen::Vector3d::UnitX(); // unit, toward the commissure at theta = 0
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();      // cm, centre of the virtual basal ring
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();     // unit axis, ventricle -> aorta
+  Eigen::Vector3d reference = Eigen::Vector3d::UnitX();  // unit, toward the commissure at theta = 0
 };
 
 struct ValveManifest {
   int format_version = 1;
-  std::string name;                 // leaflet structure base name: <name>.vertex, ...
-  std::string scaffold_name;        // scaffold structure base name (<name>_scaffold)
+  std::string name;           // leaflet structure base name: <name>.vertex, ...
+  std::string scaffold_name;  // scaffold structure base name (<name>_scaffold)
   std::string units = "cm";
   int N = 0;
   int n_leaflets = 2;
   int j_max = 0, k_max = 0;
   int layers = 3;
-  std::vector<long> layer_offset;   // first vertex of each layer block
-  long ring_offset = 0;             // first vertex of the meter ring (j_max points)
+  std::vector<long> layer_offset;  // first vertex of each layer block
+  long ring_offset = 0;            // first vertex of the meter ring (j_max points)
   long ring_count = 0;
-  long n_vertices = 0;              // vertices in <name>.vertex
+  long n_vertices = 0;  // vertices in <name>.vertex
   double thickness_cm = 0.044;
   AnnulusFrame frame;
   double annulus_diameter_cm = 2.5;
-  double b_circ = 0.0, b_rad = 0.0; // exponential-law rates of spring functions 2 and 3
-  std::map<std::string, double> summary;         // e.g. free_edge_rest_length_cm
-  std::map<std::string, std::string> provenance; // parameter_file, parameter_sha256, version, ...
+  double b_circ = 0.0, b_rad = 0.0;       // exponential-law rates of spring functions 2 and 3
+  std::map<std::string, double> summary;  // e.g. free_edge_rest_length_cm
+  std::map<std::string, std::string> provenance;  // parameter_file, parameter_sha256, version, ...
 
   long vertex(int layer, int j, int k) const { return layer_offset[layer] + long(k) * j_max + j; }
   int n_each() const { return j_max / n_leaflets; }

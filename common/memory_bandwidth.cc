@@ -20,7 +20,8 @@ TriadBandwidth measure_triad_bandwidth(int threads, double budget_s, size_t arra
   std::vector<double> rates;
   const auto start = std::chrono::steady_clock::now();
   while (rates.size() < 3 ||
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < budget_s) {
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+             budget_s) {
     const auto t0 = std::chrono::steady_clock::now();
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (long i = 0; i < ln; ++i) a[i] = b[i] + s * c[i];  // the triad

@@ -7,7 +7,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   libeigen3-dev libceres-dev libsuitesparse-dev libboost-dev coinor-libipopt-dev libcgal-dev
   libassimp-dev
   libyaml-cpp-dev libfftw3-dev libcli11-dev libspdlog-dev libfmt-dev

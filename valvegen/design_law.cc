@@ -2,7 +2,8 @@
 
 namespace hv::valvegen {
 
-DecreasingTension design_law_of(const ValveMesh& mesh, const Link& link, const DesignCoefficients& c) {
+DecreasingTension design_law_of(const ValveMesh& mesh, const Link& link,
+                                const DesignCoefficients& c) {
   const double tb = c.tension_base(), du = mesh.du();
   DecreasingTension law;
   law.du = du;

@@ -6,10 +6,10 @@
 // A link uses the coefficients of its owner node (§1.1).
 #pragma once
 
+#include <vector>
+
 #include "valvegen/links.h"
 #include "valvegen/valve_mesh.h"
-
-#include <vector>
 
 namespace hv::valvegen {
 
@@ -25,7 +25,8 @@ struct DesignCoefficients {
   double tension_base() const { return p_physical / pressure_tension_ratio; }
 };
 
-DecreasingTension design_law_of(const ValveMesh& mesh, const Link& link, const DesignCoefficients& c);
+DecreasingTension design_law_of(const ValveMesh& mesh, const Link& link,
+                                const DesignCoefficients& c);
 std::vector<DecreasingTension> design_laws(const ValveMesh& mesh, const std::vector<Link>& links,
                                            const DesignCoefficients& c);
 

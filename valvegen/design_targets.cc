@@ -1,16 +1,20 @@
 #include "valvegen/design_targets.h"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cstdlib>
-#include <fmt/format.h>
 
 namespace hv::valvegen {
 
 const char* coefficient_name(TensionCoefficient c) {
   switch (c) {
-    case TensionCoefficient::kCircDec: return "c_circ_dec";
-    case TensionCoefficient::kRadDec: return "c_rad_dec";
-    case TensionCoefficient::kCircDecAnnulus: return "c_circ_dec_annulus";
+    case TensionCoefficient::kCircDec:
+      return "c_circ_dec";
+    case TensionCoefficient::kRadDec:
+      return "c_rad_dec";
+    case TensionCoefficient::kCircDecAnnulus:
+      return "c_circ_dec_annulus";
   }
   return "?";
 }
@@ -43,8 +47,8 @@ DesignTargets read_design_targets(ParamMap& t, double diameter_cm) {
 
   // Free-edge rest length of one leaflet (§7): in cm, or as a multiple of d.
   if (t.has("free_edge_rest_length") && t.has("free_edge_rest_length_cm"))
-    t.fail("free_edge_rest_length_cm", "both free_edge_rest_length and free_edge_rest_length_cm are given",
-           "one of them");
+    t.fail("free_edge_rest_length_cm",
+           "both free_edge_rest_length and free_edge_rest_length_cm are given", "one of them");
   if (t.has("free_edge_rest_length")) {
     const std::string s = t.string("free_edge_rest_length");
     const auto m = parse_multiple_of_d(s);
@@ -60,11 +64,13 @@ DesignTargets read_design_targets(ParamMap& t, double diameter_cm) {
 
   // Radial height at the leaflet centre: rest length, or the loaded (geometric) arc length.
   if (t.has("radial_rest_height_cm") && t.has("loaded_geometric_height_cm"))
-    t.fail("loaded_geometric_height_cm",
-           "both radial_rest_height_cm and loaded_geometric_height_cm are given (the loaded height is "
-           "the rest height times the radial stretch, so they are one target)",
-           "one of them");
-  if (t.has("radial_rest_height_cm")) g.radial_rest_height_cm = t.number("radial_rest_height_cm", length);
+    t.fail(
+        "loaded_geometric_height_cm",
+        "both radial_rest_height_cm and loaded_geometric_height_cm are given (the loaded height is "
+        "the rest height times the radial stretch, so they are one target)",
+        "one of them");
+  if (t.has("radial_rest_height_cm"))
+    g.radial_rest_height_cm = t.number("radial_rest_height_cm", length);
   if (t.has("loaded_geometric_height_cm"))
     g.loaded_geometric_height_cm = t.number("loaded_geometric_height_cm", length);
   if (t.has("max_loaded_billow_cm"))
@@ -72,7 +78,8 @@ DesignTargets read_design_targets(ParamMap& t, double diameter_cm) {
 
   if (g.n_equalities() == 0)
     t.fail("", "no target given",
-           "free_edge_rest_length (e.g. 1.5d) or free_edge_rest_length_cm, and/or radial_rest_height_cm "
+           "free_edge_rest_length (e.g. 1.5d) or free_edge_rest_length_cm, and/or "
+           "radial_rest_height_cm "
            "or loaded_geometric_height_cm");
 
   if (auto f = t.optional_map("free")) {
@@ -81,13 +88,15 @@ DesignTargets read_design_targets(ParamMap& t, double diameter_cm) {
       const std::string key = coefficient_name(c);
       if (!f->has(key)) continue;
       const auto b = f->numbers(key, 2, Range::positive());
-      if (!(b[0] < b[1])) f->fail(key, fmt::format("lower bound {} is not below upper bound {}", b[0], b[1]),
-                                  "[lo, hi] with 0 < lo < hi");
+      if (!(b[0] < b[1]))
+        f->fail(key, fmt::format("lower bound {} is not below upper bound {}", b[0], b[1]),
+                "[lo, hi] with 0 < lo < hi");
       g.free.push_back({c, b[0], b[1]});
     }
     f->done();
     if (g.free.empty())
-      t.fail("free", "names no coefficient", "c_circ_dec, c_rad_dec and/or c_circ_dec_annulus with [lo, hi]");
+      t.fail("free", "names no coefficient",
+             "c_circ_dec, c_rad_dec and/or c_circ_dec_annulus with [lo, hi]");
   } else {
     g.free = {{TensionCoefficient::kCircDec, 0.5, 6.0}, {TensionCoefficient::kRadDec, 0.5, 6.0}};
   }

@@ -20,11 +20,11 @@
 // All lengths are cm; "1.5d" means 1.5 times the annulus diameter d = 2 r.
 #pragma once
 
-#include "common/params.h"
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "common/params.h"
 
 namespace hv::valvegen {
 
@@ -39,15 +39,15 @@ struct FreeCoefficient {
 
 struct DesignTargets {
   std::optional<double> free_edge_rest_cm;
-  std::string free_edge_as_written;            // "1.5d" or "3.75 cm", for messages
+  std::string free_edge_as_written;  // "1.5d" or "3.75 cm", for messages
   std::optional<double> radial_rest_height_cm;
   std::optional<double> loaded_geometric_height_cm;
   std::optional<double> max_loaded_billow_cm;  // inequality: billow <= this
   std::vector<FreeCoefficient> free;           // order of the outer unknowns
   double tolerance_cm = 0.005;
   int max_iterations = 30;
-  double diameter_cm = 2.5;                    // d used for "xd" spellings and reports
-  std::string file;                            // parameter file, for messages
+  double diameter_cm = 2.5;  // d used for "xd" spellings and reports
+  std::string file;          // parameter file, for messages
 
   // Number of equality targets (free edge, radial height, loaded geometric height).
   int n_equalities() const;

@@ -2,7 +2,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <stdexcept>
 
@@ -32,8 +31,14 @@ PressureStencil pressure_stencil_of(const ValveMesh& m, int n) {
   s.jm = m.node(m.j_prev(j), k);
   s.kp = n;
   s.km = n;
-  if (k + 1 < m.k_max()) s.kp = m.node(j, k + 1); else ++replaced;
-  if (k > 0) s.km = m.node(j, k - 1); else ++replaced;
+  if (k + 1 < m.k_max())
+    s.kp = m.node(j, k + 1);
+  else
+    ++replaced;
+  if (k > 0)
+    s.km = m.node(j, k - 1);
+  else
+    ++replaced;
   if (replaced > 1) throw std::logic_error("pressure stencil: both k neighbours missing");
   s.m = replaced == 0 ? 0.25 : 0.5;
   return s;
@@ -135,7 +140,8 @@ void Equilibrium<Law>::jacobian(const std::vector<Vec3>& X, SparseMatrix& J) con
     J = pattern_;
     return;
   }
-  if (J.rows() != pattern_.rows() || J.nonZeros() != pattern_.nonZeros() || !J.isCompressed()) J = pattern_;
+  if (J.rows() != pattern_.rows() || J.nonZeros() != pattern_.nonZeros() || !J.isCompressed())
+    J = pattern_;
   double* v = J.valuePtr();
   std::fill(v, v + J.nonZeros(), 0.0);
   size_t k = 0;

@@ -12,12 +12,11 @@
 // dF/dX_{j+} = -p m [B]x, dF/dX_{j-} = p m [B]x, dF/dX_{k+} = p m [A]x, dF/dX_{k-} = -p m [A]x.
 #pragma once
 
+#include <Eigen/Sparse>
+#include <vector>
+
 #include "valvegen/links.h"
 #include "valvegen/valve_mesh.h"
-
-#include <Eigen/Sparse>
-
-#include <vector>
 
 namespace hv::valvegen {
 

@@ -1,8 +1,8 @@
 #include "valvegen/free_edge.h"
 
-#include <boost/math/tools/toms748_solve.hpp>
 #include <spdlog/spdlog.h>
 
+#include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
 
@@ -79,19 +79,21 @@ std::vector<double> free_edge_strains(const ValveMesh& m, const std::vector<Vec3
   return e;
 }
 
-double free_edge_length_residual(const ValveMesh& m, const ReferenceConfig& ref, double lr, double lc,
-                                 double a) {
+double free_edge_length_residual(const ValveMesh& m, const ReferenceConfig& ref, double lr,
+                                 double lc, double a) {
   const auto S = radial_rest_totals(m, ref);
   std::vector<Vec3> X = m.X;
   const int kf = m.k_max() - 1;
   const auto nodes = free_edge_nodes(m, 0);
-  for (int j = 0; j < m.n_each() - 1; ++j) X[m.node(j, kf)] = sin2_target(m.X[m.node(j, 0)], lr * S[j], a);
+  for (int j = 0; j < m.n_each() - 1; ++j)
+    X[m.node(j, kf)] = sin2_target(m.X[m.node(j, 0)], lr * S[j], a);
   double L0 = 0;
   for (size_t i = 0; i + 1 < nodes.size(); ++i) L0 += ref.R_u[nodes[i]];
   return polyline_length(X, nodes) - lc * L0;
 }
 
-FreeEdgeReport place_free_edge(ValveMesh& m, const ReferenceConfig& ref, const FreeEdgeSettings& st) {
+FreeEdgeReport place_free_edge(ValveMesh& m, const ReferenceConfig& ref,
+                               const FreeEdgeSettings& st) {
   FreeEdgeReport rep;
   const double lr = st.lambda_r, r = m.skeleton().r;
   const int kf = m.k_max() - 1, ne = m.n_each();
@@ -110,9 +112,12 @@ FreeEdgeReport place_free_edge(ValveMesh& m, const ReferenceConfig& ref, const F
   } else {
     const double F_hi = F(a_hi);
     if (F_hi < 0.0)
-      throw std::runtime_error("free edge: F(2r) < 0, the sin^2 family cannot reach the rest length");
+      throw std::runtime_error(
+          "free edge: F(2r) < 0, the sin^2 family cannot reach the rest length");
     std::uintmax_t it = 200;
-    auto tol = [](double x, double y) { return std::abs(x - y) <= 1e-15 * std::max(1.0, std::abs(x)); };
+    auto tol = [](double x, double y) {
+      return std::abs(x - y) <= 1e-15 * std::max(1.0, std::abs(x));
+    };
     auto br = boost::math::tools::toms748_solve(F, a_lo, a_hi, rep.F_at_lo, F_hi, tol, it);
     rep.a_root = 0.5 * (br.first + br.second);
     rep.root_residual_rel = std::abs(F(rep.a_root)) / L0;

@@ -1,7 +1,8 @@
 // Relaxed initial geometry: free-edge placement (valvegen-spec.md §4, as corrected).
 //
 // For each non-commissure column j with annulus point P_j and radial rest length S_j:
-//   y_fe = a sign(sin th_j) sin^2(th_j),   Q_j(a) = (x_j, y_fe, z_j + sqrt((lr S_j)^2 - (y_j - y_fe)^2))
+//   y_fe = a sign(sin th_j) sin^2(th_j),   Q_j(a) = (x_j, y_fe, z_j + sqrt((lr S_j)^2 - (y_j -
+//   y_fe)^2))
 // (|Q_j - P_j| = lr S_j, lr = 1 + strain_rad). The offset a solves the scalar equation
 //   F(a) = L_fe(Q(a)) - lc L_fe^0 = 0     (leaflet 0's free-edge length vs its rest length)
 // bracketed on [a_lo, 2r] (a_lo = a_min if clamped, else 0); F(a_lo) >= 0 gives a = a_lo; then
@@ -16,11 +17,11 @@
 // of the reference pipeline: the relaxed free edge carries a small uniform strain).
 #pragma once
 
-#include "valvegen/reference_config.h"
-#include "valvegen/valve_mesh.h"
-
 #include <optional>
 #include <vector>
+
+#include "valvegen/reference_config.h"
+#include "valvegen/valve_mesh.h"
 
 namespace hv::valvegen {
 
@@ -33,16 +34,16 @@ struct FreeEdgeSettings {
 };
 
 struct FreeEdgeReport {
-  double a_root = 0.0;          // root of F (or a_lo if F(a_lo) >= 0)
-  double a = 0.0;               // after the clamp
-  bool clamped = false;         // the clamp / lower bracket end decided a
+  double a_root = 0.0;             // root of F (or a_lo if F(a_lo) >= 0)
+  double a = 0.0;                  // after the clamp
+  bool clamped = false;            // the clamp / lower bracket end decided a
   double root_residual_rel = 0.0;  // |F(a_root)| / L_fe^0 (0 when a_root = a_lo by rule)
   double F_at_lo = 0.0;
   int iterations = 0;
   bool respacing_converged = false;
-  double strain_spread = 0.0;   // sqrt(sum (e_j - mean)^2) of leaflet 0 after the last iteration
-  double mean_strain = 0.0;     // mean free-edge link strain of the final placement (leaflet 0)
-  double final_spread = 0.0;    // spread of the final placement (leaflet 0)
+  double strain_spread = 0.0;  // sqrt(sum (e_j - mean)^2) of leaflet 0 after the last iteration
+  double mean_strain = 0.0;    // mean free-edge link strain of the final placement (leaflet 0)
+  double final_spread = 0.0;   // spread of the final placement (leaflet 0)
   double free_edge_length_cm = 0.0, free_edge_rest_cm = 0.0;
 };
 
@@ -52,7 +53,8 @@ double free_edge_length_residual(const ValveMesh& mesh, const ReferenceConfig& r
 
 // Builds the relaxed initial geometry in mesh.X (annulus and commissure columns kept) and sets
 // the free edge Dirichlet. mesh.X must be the loaded solution.
-FreeEdgeReport place_free_edge(ValveMesh& mesh, const ReferenceConfig& ref, const FreeEdgeSettings& s);
+FreeEdgeReport place_free_edge(ValveMesh& mesh, const ReferenceConfig& ref,
+                               const FreeEdgeSettings& s);
 
 // Strains of leaflet l's free-edge links in X: |link| / R_u - 1.
 std::vector<double> free_edge_strains(const ValveMesh& mesh, const std::vector<Vec3>& X,

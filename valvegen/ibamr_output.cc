@@ -1,11 +1,11 @@
 #include "valvegen/ibamr_output.h"
 
-#include "valvegen/equilibrium.h"
-
-#include <Eigen/Geometry>
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+
+#include "valvegen/equilibrium.h"
 
 namespace hv::valvegen {
 
@@ -24,12 +24,14 @@ Spring make_spring(int a, int b, double kappa, double rest, int fn, bool flag) {
   s.kappa = kappa;
   s.rest = rest;
   s.fn = fn;
-  s.comment.assign(1, flag ? '1' : '0');  // assign(count, char): GCC 12 -Wrestrict false positive on literals
+  s.comment.assign(
+      1, flag ? '1' : '0');  // assign(count, char): GCC 12 -Wrestrict false positive on literals
   return s;
 }
 }  // namespace
 
-ValveStructures build_structures(const ValveCase& c, const ValveMesh& m0, const ReferenceConfig& ref) {
+ValveStructures build_structures(const ValveCase& c, const ValveMesh& m0,
+                                 const ReferenceConfig& ref) {
   ValveStructures out;
   ValveMesh m = m0;  // bc set is widened for copies > 0
   const int N = m.N(), jm = m.j_max(), km = m.k_max(), L = c.output.layers;
@@ -140,8 +142,8 @@ ValveStructures build_structures(const ValveCase& c, const ValveMesh& m0, const 
       for (int k = 0; k < km; ++k) {
         const int n = m.node(j, k);
         S.springs.push_back(make_spring(int(out.counts.layer_offset[cpy] + n),
-                                        int(out.counts.layer_offset[cpy + 1] + n), kappa_cross, ds_e, 0,
-                                        false));
+                                        int(out.counts.layer_offset[cpy + 1] + n), kappa_cross,
+                                        ds_e, 0, false));
       }
   for (size_t i = 0; i < n_circ.size(); ++i) {
     if (n_circ[i]) out.stretch_circ[i] /= n_circ[i], out.tension_circ[i] /= n_circ[i];
@@ -162,7 +164,9 @@ ValveStructures build_structures(const ValveCase& c, const ValveMesh& m0, const 
     return 0.2 + (h_total - 0.2) * cs * cs * cs;
   };
   std::vector<int> idx(size_t(n_z) * n_r * n_th, -1);
-  auto id = [&](int iz, int ir, int it) -> int& { return idx[(size_t(iz) * n_r + ir) * n_th + it]; };
+  auto id = [&](int iz, int ir, int it) -> int& {
+    return idx[(size_t(iz) * n_r + ir) * n_th + it];
+  };
   for (int iz = 0; iz < n_z; ++iz)
     for (int ir = 0; ir < n_r; ++ir)
       for (int it = 0; it < n_th; ++it) {

@@ -9,25 +9,25 @@
 // After copy 0 the commissure bc band is widened twice (rows k >= 1). Copy 0 is followed by the
 // meter ring (j_max targets at radius r in z = 0, linear hoop springs k_rel/len/layers).
 // Cross-layer linear springs kappa_cross/layers, rest ds_e, between (c, j, k) and (c+1, j, k).
-// Scaffold: tight cylinder shell r..r + (n_r-1) ds from z = 0 to z_max(th) = 0.2 + (h_total-0.2)|cos th|^3,
-// every point a target, linear springs to the next theta, r, z neighbour.
+// Scaffold: tight cylinder shell r..r + (n_r-1) ds from z = 0 to z_max(th) = 0.2 +
+// (h_total-0.2)|cos th|^3, every point a target, linear springs to the next theta, r, z neighbour.
 //
 // §11 quirks: the scaffold z spacing 1.75 ds of the MATLAB code is FIXED to ds (the
 // z_max_scalar factor only stretched the vertical spacing); N_theta is rounded, not floored,
 // to avoid 383 vs 384; the neumann-reset growth of is_bc to 3 N_each rows is not reproduced.
 #pragma once
 
+#include <vector>
+
 #include "common/structure_io.h"
 #include "valvegen/reference_config.h"
 #include "valvegen/valve_case.h"
 #include "valvegen/valve_mesh.h"
 
-#include <vector>
-
 namespace hv::valvegen {
 
 struct OutputCounts {
-  long leaflet_vertices = 0;   // total in <name>.vertex
+  long leaflet_vertices = 0;  // total in <name>.vertex
   std::vector<long> layer_offset;
   std::vector<long> split_vertices;  // per layer
   long ring_offset = 0, ring_count = 0;
@@ -46,7 +46,8 @@ struct ValveStructures {
 };
 
 // mesh: relaxed positions, bc = annulus + commissure columns (free edge free).
-ValveStructures build_structures(const ValveCase& c, const ValveMesh& mesh, const ReferenceConfig& ref);
+ValveStructures build_structures(const ValveCase& c, const ValveMesh& mesh,
+                                 const ReferenceConfig& ref);
 
 // Applies x -> R x + t to every vertex of both structures.
 void place(ValveStructures& s, const Placement& p);

@@ -1,13 +1,13 @@
 #include "valvegen/inspection_mesh.h"
 
-#include "common/errors.h"
-#include "common/vtk_xml.h"
-
-#include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 
+#include <assimp/Exporter.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/errors.h"
+#include "common/vtk_xml.h"
 
 namespace hv::valvegen {
 
@@ -18,7 +18,8 @@ std::vector<std::string> parse_export_formats(const std::string& list) {
   while (std::getline(ss, f, ',')) {
     if (f.empty()) continue;
     if (f != "stl" && f != "ply" && f != "obj")
-      throw InputError("command line: --export: unknown format '" + f + "' (expected stl, ply, obj)");
+      throw InputError("command line: --export: unknown format '" + f +
+                       "' (expected stl, ply, obj)");
     out.push_back(f);
   }
   return out;
@@ -26,21 +27,24 @@ std::vector<std::string> parse_export_formats(const std::string& list) {
 
 namespace {
 // Quads of every layer, as vertex indices into the leaflet structure.
-std::vector<std::array<long, 4>> grid_quads(const ValveMesh& m, const ValveStructures& s, int layers) {
+std::vector<std::array<long, 4>> grid_quads(const ValveMesh& m, const ValveStructures& s,
+                                            int layers) {
   std::vector<std::array<long, 4>> q;
   for (int c = 0; c < layers; ++c) {
     const long off = s.counts.layer_offset[c];
     for (int k = 0; k + 1 < m.k_max(); ++k)
       for (int j = 0; j < m.j_max(); ++j) {
         const int jn = m.j_next(j);
-        q.push_back({off + m.node(j, k), off + m.node(jn, k), off + m.node(jn, k + 1), off + m.node(j, k + 1)});
+        q.push_back({off + m.node(j, k), off + m.node(jn, k), off + m.node(jn, k + 1),
+                     off + m.node(j, k + 1)});
       }
   }
   return q;
 }
 }  // namespace
 
-void write_leaflet_vtp(const std::string& path, const ValveMesh& m, const ValveStructures& s, int layers) {
+void write_leaflet_vtp(const std::string& path, const ValveMesh& m, const ValveStructures& s,
+                       int layers) {
   vtk::PolyData pd;
   const int np = m.n_nodes();
   std::vector<long> local(s.leaflets.vertices.size(), -1);
@@ -69,10 +73,10 @@ long export_leaflet_mesh(const std::string& path, const std::string& format, con
   scene.mRootNode = new aiNode();
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mRootNode->mNumMeshes = 1;
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMaterials = 1;
   aiMesh* mesh = new aiMesh();
-  scene.mMeshes = new aiMesh*[1]{mesh};
+  scene.mMeshes = new aiMesh* [1] { mesh };
   scene.mNumMeshes = 1;
   mesh->mMaterialIndex = 0;
   mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
@@ -98,7 +102,8 @@ long export_leaflet_mesh(const std::string& path, const std::string& format, con
     }
   Assimp::Exporter ex;
   if (ex.Export(&scene, format, path) != aiReturn_SUCCESS)
-    throw std::runtime_error("assimp export " + format + " to " + path + ": " + ex.GetErrorString());
+    throw std::runtime_error("assimp export " + format + " to " + path + ": " +
+                             ex.GetErrorString());
   return long(mesh->mNumFaces);
 }
 

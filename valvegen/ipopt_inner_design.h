@@ -9,16 +9,16 @@
 // solve_design does). Both end at ||F||_2 < tol_dyn, so the outputs mean the same either way.
 #pragma once
 
+#include <deque>
+#include <string>
+#include <vector>
+
 #include "valvegen/design_law.h"
 #include "valvegen/design_stage.h"
 #include "valvegen/links.h"
 #include "valvegen/reference_config.h"
 #include "valvegen/valve_case.h"
 #include "valvegen/valve_mesh.h"
-
-#include <deque>
-#include <string>
-#include <vector>
 
 namespace hv::valvegen {
 
@@ -32,12 +32,12 @@ struct DesignOutputs {
 
 struct InnerEvaluation {
   bool ok = false;
-  bool warm = false;          // converged from a warm start (false: continuation from scratch)
+  bool warm = false;  // converged from a warm start (false: continuation from scratch)
   DesignOutputs out;
   int newton_iterations = 0;
-  double residual = 0.0;      // ||F||_2 at p_0, dyn
+  double residual = 0.0;  // ||F||_2 at p_0, dyn
   double seconds = 0.0;
-  std::string why;            // when !ok
+  std::string why;  // when !ok
 };
 
 class InnerDesignSolver {
@@ -63,17 +63,19 @@ class InnerDesignSolver {
     std::vector<Vec3> X;
   };
   // Solves the loaded problem for d into X; returns the evaluation record (out left empty).
-  InnerEvaluation solve(const DesignCoefficients& d, std::vector<Vec3>& X, ContinuationReport* cont);
+  InnerEvaluation solve(const DesignCoefficients& d, std::vector<Vec3>& X,
+                        ContinuationReport* cont);
   const Cached* nearest(const DesignCoefficients& d) const;
 
   const ValveCase& case_;
-  ValveMesh mesh_;                 // bc set of the loaded problem; mesh_.X = §1.4 initial guess
+  ValveMesh mesh_;  // bc set of the loaded problem; mesh_.X = §1.4 initial guess
   std::vector<Link> links_;
   std::deque<Cached> cache_;
   int cache_size_;
   int solves_ = 0, cold_solves_ = 0;
 };
 
-DesignOutputs design_outputs(const ValveMesh& mesh, const std::vector<Vec3>& X, const ReferenceConfig& ref);
+DesignOutputs design_outputs(const ValveMesh& mesh, const std::vector<Vec3>& X,
+                             const ReferenceConfig& ref);
 
 }  // namespace hv::valvegen

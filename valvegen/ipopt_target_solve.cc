@@ -8,14 +8,14 @@
 #ifndef HAVE_CSTDDEF
 #define HAVE_CSTDDEF
 #endif
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpTNLP.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <filesystem>
 #include <cmath>
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpTNLP.hpp>
+#include <filesystem>
 #include <limits>
 #include <map>
 
@@ -32,9 +32,12 @@ double now_s() {
 
 double& coefficient(DesignCoefficients& d, TensionCoefficient c) {
   switch (c) {
-    case TensionCoefficient::kCircDec: return d.c_circ_dec;
-    case TensionCoefficient::kRadDec: return d.c_rad_dec;
-    case TensionCoefficient::kCircDecAnnulus: return d.c_circ_dec_annulus;
+    case TensionCoefficient::kCircDec:
+      return d.c_circ_dec;
+    case TensionCoefficient::kRadDec:
+      return d.c_rad_dec;
+    case TensionCoefficient::kCircDecAnnulus:
+      return d.c_circ_dec_annulus;
   }
   return d.c_circ_dec;
 }
@@ -59,7 +62,8 @@ std::vector<double> asked(const DesignTargets& t) {
 // point (f, g, gradient, Jacobian, Hessian) cost one loaded solve plus n forward differences.
 class TargetNlp final : public Ipopt::TNLP {
  public:
-  TargetNlp(const ValveCase& c, const DesignTargets& t, const TargetSolveOptions& o, InnerDesignSolver& inner)
+  TargetNlp(const ValveCase& c, const DesignTargets& t, const TargetSolveOptions& o,
+            InnerDesignSolver& inner)
       : case_(c), t_(t), o_(o), inner_(inner), asked_(asked(t)), t0_(now_s()) {
     const int n = int(t_.free.size());
     x0_.resize(n);
@@ -70,7 +74,8 @@ class TargetNlp final : public Ipopt::TNLP {
     }
   }
 
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& style) override {
     n = Index(t_.free.size());
     m = t_.max_loaded_billow_cm ? 1 : 0;
     nnz_jac_g = m * n;
@@ -79,7 +84,8 @@ class TargetNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
     for (Index i = 0; i < n; ++i) {
       x_l[i] = t_.free[i].lo;
       x_u[i] = t_.free[i].hi;
@@ -164,8 +170,8 @@ class TargetNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr, Number, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr, Number,
+                             Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     if (current_) {
@@ -181,17 +187,18 @@ class TargetNlp final : public Ipopt::TNLP {
       std::string ys;
       const auto y = achieved(t_, it.point.out);
       for (size_t i = 0; i < y.size(); ++i) ys += fmt::format("{:.5f}/{:.5f}  ", y[i], asked_[i]);
-      spdlog::info("targets it {:2d}: {}| achieved/asked cm {}| billow {:.4f} cm | max misfit {:.2e} cm | "
-                   "f {:.3e} inf_pr {:.1e} | {} loaded solves, {:.2f} s",
-                   iter, cs, ys, it.point.out.loaded_billow_cm, it.point.merit_cm, obj, inf_pr,
-                   it.inner_solves, it.seconds);
+      spdlog::info(
+          "targets it {:2d}: {}| achieved/asked cm {}| billow {:.4f} cm | max misfit {:.2e} cm | "
+          "f {:.3e} inf_pr {:.1e} | {} loaded solves, {:.2f} s",
+          iter, cs, ys, it.point.out.loaded_billow_cm, it.point.merit_cm, obj, inf_pr,
+          it.inner_solves, it.seconds);
     }
     // Stop as soon as some evaluated valve meets every target: it is the answer.
     return !(best_ && best_->p.merit_cm <= t_.tolerance_cm);
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {}
 
   const TargetPoint* best() const { return best_ ? &best_->p : nullptr; }
@@ -204,10 +211,10 @@ class TargetNlp final : public Ipopt::TNLP {
   struct Eval {
     bool ok = false;
     TargetPoint p;
-    std::vector<double> r;                // scaled misfits (y - y*) / tol
+    std::vector<double> r;  // scaled misfits (y - y*) / tol
     bool have_J = false;
-    std::vector<std::vector<double>> J;   // d r_i / d x_j
-    std::vector<double> dbillow;          // d billow / d x_j
+    std::vector<std::vector<double>> J;  // d r_i / d x_j
+    std::vector<double> dbillow;         // d billow / d x_j
   };
 
   const Eval* point(Index n, const Number* x) {
@@ -241,14 +248,14 @@ class TargetNlp final : public Ipopt::TNLP {
     e.p.design = case_.design;
     for (size_t i = 0; i < x.size(); ++i) coefficient(e.p.design, t_.free[i].which) = x[i];
     const InnerEvaluation ev = inner_.evaluate(e.p.design);
-    spdlog::debug("targets eval c = ({:.8f}, {:.8f}, {:.8f}): {} {} its, {:.3f} s", e.p.design.c_circ_dec,
-                  e.p.design.c_rad_dec, e.p.design.c_circ_dec_annulus, ev.ok ? (ev.warm ? "warm" : "cold") : "FAILED",
-                  ev.newton_iterations, ev.seconds);
+    spdlog::debug("targets eval c = ({:.8f}, {:.8f}, {:.8f}): {} {} its, {:.3f} s",
+                  e.p.design.c_circ_dec, e.p.design.c_rad_dec, e.p.design.c_circ_dec_annulus,
+                  ev.ok ? (ev.warm ? "warm" : "cold") : "FAILED", ev.newton_iterations, ev.seconds);
     if (!ev.ok) {
       if (first_failure_.empty())
         first_failure_ = fmt::format("c_circ_dec = {}, c_rad_dec = {}, c_circ_dec_annulus = {}: {}",
-                                     e.p.design.c_circ_dec, e.p.design.c_rad_dec, e.p.design.c_circ_dec_annulus,
-                                     ev.why);
+                                     e.p.design.c_circ_dec, e.p.design.c_rad_dec,
+                                     e.p.design.c_circ_dec_annulus, ev.why);
       return e;
     }
     e.ok = true;
@@ -310,19 +317,32 @@ class TargetNlp final : public Ipopt::TNLP {
 
 std::string status_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop (targets met)";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected (a loaded solve failed)";
-    default: return fmt::format("Ipopt status {}", int(s));
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop (targets met)";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected (a loaded solve failed)";
+    default:
+      return fmt::format("Ipopt status {}", int(s));
   }
 }
 
@@ -334,20 +354,23 @@ std::string describe_targets(const DesignTargets& t, const TargetPoint& p) {
   std::string s;
   const auto& o = p.out.summary;
   auto line = [&](const std::string& what, double a, double y) {
-    s += fmt::format("  {:<28} asked {:<22} achieved {:<22} misfit {:+.4f} cm\n", what, cm_and_d(a, t.diameter_cm),
-                     cm_and_d(y, t.diameter_cm), y - a);
+    s += fmt::format("  {:<28} asked {:<22} achieved {:<22} misfit {:+.4f} cm\n", what,
+                     cm_and_d(a, t.diameter_cm), cm_and_d(y, t.diameter_cm), y - a);
   };
   if (t.free_edge_rest_cm) line("free-edge rest length", *t.free_edge_rest_cm, o.free_edge_rest_cm);
-  if (t.radial_rest_height_cm) line("radial rest height", *t.radial_rest_height_cm, o.radial_height_rest_cm);
+  if (t.radial_rest_height_cm)
+    line("radial rest height", *t.radial_rest_height_cm, o.radial_height_rest_cm);
   if (t.loaded_geometric_height_cm)
     line("loaded geometric height", *t.loaded_geometric_height_cm, o.radial_height_loaded_cm);
   if (t.max_loaded_billow_cm)
-    s += fmt::format("  {:<28} asked <= {:.4f} cm, achieved {:.4f} cm{}\n", "loaded billow", *t.max_loaded_billow_cm,
-                     p.out.loaded_billow_cm, p.billow_violation_cm > 0 ? " (VIOLATED)" : "");
+    s += fmt::format("  {:<28} asked <= {:.4f} cm, achieved {:.4f} cm{}\n", "loaded billow",
+                     *t.max_loaded_billow_cm, p.out.loaded_billow_cm,
+                     p.billow_violation_cm > 0 ? " (VIOLATED)" : "");
   return s;
 }
 
-TargetSolveResult design_to_targets(const ValveCase& c, const DesignTargets& t, const TargetSolveOptions& o) {
+TargetSolveResult design_to_targets(const ValveCase& c, const DesignTargets& t,
+                                    const TargetSolveOptions& o) {
   InnerDesignSolver inner(c);
   Ipopt::SmartPtr<TargetNlp> nlp = new TargetNlp(c, t, o, inner);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -357,13 +380,17 @@ TargetSolveResult design_to_targets(const ValveCase& c, const DesignTargets& t, 
   app->Options()->SetStringValue("hessian_approximation", "exact");  // Gauss-Newton, eval_h
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetNumericValue("tol", 1e-8);
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    throw std::runtime_error("Ipopt failed to initialise");
 
   std::string cs;
-  for (const auto& f : t.free) cs += fmt::format(" {} in [{}, {}]", coefficient_name(f.which), f.lo, f.hi);
-  spdlog::info("design to targets ({} outer unknowns:{}; tolerance {} cm, at most {} Ipopt iterations)",
-               t.free.size(), cs, t.tolerance_cm, t.max_iterations);
-  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  for (const auto& f : t.free)
+    cs += fmt::format(" {} in [{}, {}]", coefficient_name(f.which), f.lo, f.hi);
+  spdlog::info(
+      "design to targets ({} outer unknowns:{}; tolerance {} cm, at most {} Ipopt iterations)",
+      t.free.size(), cs, t.tolerance_cm, t.max_iterations);
+  const Ipopt::ApplicationReturnStatus st =
+      app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
 
   TargetSolveResult r;
   r.ipopt_status = status_name(st);
@@ -373,9 +400,10 @@ TargetSolveResult design_to_targets(const ValveCase& c, const DesignTargets& t, 
   r.cold_solves = inner.cold_solves();
   const TargetPoint* best = nlp->best();
   if (!best)
-    throw ConvergenceError(fmt::format("{}: design to targets: the loaded solve failed at the starting "
-                                       "coefficients ({}); Ipopt: {}",
-                                       c.file, nlp->first_failure(), r.ipopt_status));
+    throw ConvergenceError(
+        fmt::format("{}: design to targets: the loaded solve failed at the starting "
+                    "coefficients ({}); Ipopt: {}",
+                    c.file, nlp->first_failure(), r.ipopt_status));
   r.best = *best;
   r.coefficients = best->design;
   r.reached = best->merit_cm <= t.tolerance_cm;
@@ -386,18 +414,21 @@ TargetSolveResult design_to_targets(const ValveCase& c, const DesignTargets& t, 
   for (size_t i = 0; i < t.free.size(); ++i) {
     const auto& f = t.free[i];
     const double v = best->x[i];
-    const bool at_bound = std::abs(v - f.lo) <= 1e-3 * (f.hi - f.lo) || std::abs(v - f.hi) <= 1e-3 * (f.hi - f.lo);
+    const bool at_bound =
+        std::abs(v - f.lo) <= 1e-3 * (f.hi - f.lo) || std::abs(v - f.hi) <= 1e-3 * (f.hi - f.lo);
     coef += fmt::format("{}{} = {:.6f}{}", i ? ", " : "", coefficient_name(f.which), v,
                         at_bound ? fmt::format(" (at its bound [{}, {}])", f.lo, f.hi) : "");
   }
   r.message = fmt::format(
-      "{}: design to targets {} after {} Ipopt iterations, {} loaded solves ({} from scratch), {:.2f} s ({}); "
+      "{}: design to targets {} after {} Ipopt iterations, {} loaded solves ({} from scratch), "
+      "{:.2f} s ({}); "
       "{}: {}\n{}",
-      c.file, r.reached ? "reached" : "FAILED: targets out of reach", r.outer_iterations, r.inner_solves,
-      r.cold_solves, r.seconds, r.ipopt_status, r.reached ? "coefficients found" : "closest valve has", coef,
-      describe_targets(t, *best));
+      c.file, r.reached ? "reached" : "FAILED: targets out of reach", r.outer_iterations,
+      r.inner_solves, r.cold_solves, r.seconds, r.ipopt_status,
+      r.reached ? "coefficients found" : "closest valve has", coef, describe_targets(t, *best));
   if (!r.reached)
-    r.message += fmt::format("  max misfit {:.4f} cm > tolerance {} cm\n", best->merit_cm, t.tolerance_cm);
+    r.message +=
+        fmt::format("  max misfit {:.4f} cm > tolerance {} cm\n", best->merit_cm, t.tolerance_cm);
   if (r.reached)
     spdlog::info("{}", r.message);
   else
@@ -409,7 +440,8 @@ void require_reached(const TargetSolveResult& r) {
   if (!r.reached) throw ConvergenceError(r.message);
 }
 
-void add_target_summary(const DesignTargets& t, const TargetSolveResult& r, std::map<std::string, double>& s) {
+void add_target_summary(const DesignTargets& t, const TargetSolveResult& r,
+                        std::map<std::string, double>& s) {
   const auto& o = r.best.out.summary;
   if (t.free_edge_rest_cm) {
     s["target_free_edge_rest_length_asked_cm"] = *t.free_edge_rest_cm;
@@ -436,7 +468,8 @@ void add_target_summary(const DesignTargets& t, const TargetSolveResult& r, std:
   s["target_seconds"] = r.seconds;
 }
 
-void record_targets_in_manifest(const std::string& dir, const DesignTargets& t, const TargetSolveResult& r) {
+void record_targets_in_manifest(const std::string& dir, const DesignTargets& t,
+                                const TargetSolveResult& r) {
   const std::string path = (std::filesystem::path(dir) / "valve.yaml").string();
   ValveManifest man = read_manifest(path);
   add_target_summary(t, r, man.summary);

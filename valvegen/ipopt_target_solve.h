@@ -16,21 +16,21 @@
 // misfit), and the solve stops as soon as one meets every target to tol.
 #pragma once
 
+#include <map>
+#include <string>
+#include <vector>
+
 #include "valvegen/design_stage.h"
 #include "valvegen/design_targets.h"
 #include "valvegen/ipopt_inner_design.h"
 #include "valvegen/valve_case.h"
 
-#include <map>
-#include <string>
-#include <vector>
-
 namespace hv::valvegen {
 
 // Asked vs achieved for one evaluated coefficient set.
 struct TargetPoint {
-  std::vector<double> x;           // free coefficients, in DesignTargets::free order
-  DesignCoefficients design;       // all coefficients of that valve
+  std::vector<double> x;      // free coefficients, in DesignTargets::free order
+  DesignCoefficients design;  // all coefficients of that valve
   DesignOutputs out;
   std::vector<double> misfit_cm;   // achieved - asked, per equality target (free edge, radial)
   double billow_violation_cm = 0;  // max(0, billow - max_billow)
@@ -38,28 +38,28 @@ struct TargetPoint {
 };
 
 struct TargetIteration {
-  int iteration = 0;               // Ipopt iteration
-  TargetPoint point;               // Ipopt's current iterate
-  double seconds = 0;              // since the start of the outer solve
-  int inner_solves = 0;            // loaded solves so far
+  int iteration = 0;     // Ipopt iteration
+  TargetPoint point;     // Ipopt's current iterate
+  double seconds = 0;    // since the start of the outer solve
+  int inner_solves = 0;  // loaded solves so far
 };
 
 struct TargetSolveResult {
   bool reached = false;
-  std::string message;             // asked vs achieved (and why not reached)
-  TargetPoint best;                // the closest valve evaluated
-  DesignCoefficients coefficients; // = best.design
+  std::string message;              // asked vs achieved (and why not reached)
+  TargetPoint best;                 // the closest valve evaluated
+  DesignCoefficients coefficients;  // = best.design
   std::vector<TargetIteration> iterations;
   int outer_iterations = 0;
   int inner_solves = 0, cold_solves = 0;
   double seconds = 0;
   std::string ipopt_status;
-  DesignResult design;             // loaded state, reference and summary of the closest valve
+  DesignResult design;  // loaded state, reference and summary of the closest valve
 };
 
 struct TargetSolveOptions {
-  double fd_step = 1e-4;           // relative forward-difference step
-  int print_level = 0;             // Ipopt's own output (0 = none; our report is via spdlog)
+  double fd_step = 1e-4;  // relative forward-difference step
+  int print_level = 0;    // Ipopt's own output (0 = none; our report is via spdlog)
 };
 
 // Runs the outer solve from the case's coefficients (clamped into the bounds). Never throws for
@@ -78,7 +78,8 @@ void add_target_summary(const DesignTargets& t, const TargetSolveResult& r,
 
 // After the pipeline wrote <dir>/valve.yaml for the coefficients found: adds the target_* keys
 // to its summary (rewritten atomically).
-void record_targets_in_manifest(const std::string& dir, const DesignTargets& t, const TargetSolveResult& r);
+void record_targets_in_manifest(const std::string& dir, const DesignTargets& t,
+                                const TargetSolveResult& r);
 
 // Table of the achieved targets, one line per target ("asked ... achieved ... misfit ...").
 std::string describe_targets(const DesignTargets& t, const TargetPoint& p);

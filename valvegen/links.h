@@ -5,10 +5,10 @@
 // carry no force on any unknown and are left out.
 #pragma once
 
-#include "valvegen/valve_mesh.h"
-
 #include <cmath>
 #include <vector>
+
+#include "valvegen/valve_mesh.h"
 
 namespace hv::valvegen {
 

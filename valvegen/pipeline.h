@@ -3,12 +3,12 @@
 // meshes. Output is assembled in a temporary sibling directory and renamed to out_dir at the end.
 #pragma once
 
-#include "valvegen/inspection_mesh.h"
-#include "valvegen/valve_case.h"
-
 #include <map>
 #include <string>
 #include <vector>
+
+#include "valvegen/inspection_mesh.h"
+#include "valvegen/valve_case.h"
 
 namespace hv::valvegen {
 

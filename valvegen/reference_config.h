@@ -8,11 +8,11 @@
 // stored at the owner node. Links between two bc nodes get R = kappa = 0.
 #pragma once
 
+#include <vector>
+
 #include "valvegen/design_law.h"
 #include "valvegen/links.h"
 #include "valvegen/valve_mesh.h"
-
-#include <vector>
 
 namespace hv::valvegen {
 
@@ -46,8 +46,8 @@ struct DesignSummary {
 // theta = 0) to column N_each - 1. (The MATLAB rest sum takes owners 1..N_each, which shifts one
 // link onto leaflet 2; by the pi symmetry the values agree, so the leaflet's own links are used.)
 // Radial: the column at the leaflet centre, N_each/2 - 1 (0-based).
-DesignSummary summarize(const ValveMesh& mesh, const std::vector<Vec3>& X, const ReferenceConfig& ref,
-                        int leaflet = 0);
+DesignSummary summarize(const ValveMesh& mesh, const std::vector<Vec3>& X,
+                        const ReferenceConfig& ref, int leaflet = 0);
 
 // Columns of leaflet l's free-edge links, in order from its first commissure: owners.
 std::vector<int> free_edge_link_owners(const ValveMesh& mesh, int leaflet);

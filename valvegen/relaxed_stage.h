@@ -11,7 +11,7 @@ namespace hv::valvegen {
 struct RelaxedResult {
   FreeEdgeReport free_edge;
   ContinuationReport report;
-  double residual = 0.0;   // ||F||_2 at p = 0 with the free edge fixed, dyn
+  double residual = 0.0;  // ||F||_2 at p = 0 with the free edge fixed, dyn
 };
 
 // d.mesh->X: loaded state in, relaxed state out; d.mesh's bc set ends as annulus + commissures.

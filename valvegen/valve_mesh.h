@@ -8,7 +8,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <vector>
 
 namespace hv::valvegen {
@@ -17,9 +16,9 @@ using Vec3 = Eigen::Vector3d;
 
 // Skeleton (§1.3): constant radius, cubic annulus scallop, commissure tip height.
 struct Skeleton {
-  double r = 1.25;        // cm, annulus (= sinus = aorta) radius
-  double h1 = 1.125;      // cm, annulus height at the commissures above the nadirs (0.9 r)
-  double hc = 0.625;      // cm, commissure tip height above h1 (0.5 r)
+  double r = 1.25;    // cm, annulus (= sinus = aorta) radius
+  double h1 = 1.125;  // cm, annulus height at the commissures above the nadirs (0.9 r)
+  double hc = 0.625;  // cm, commissure tip height above h1 (0.5 r)
   double h_total() const { return h1 + hc; }
 };
 

@@ -1,9 +1,9 @@
 #include "fsirun/aortic/circulation_params.h"
 
+#include <filesystem>
+
 #include "common/errors.h"
 #include "common/params.h"
-
-#include <filesystem>
 
 namespace hv::fsi::aortic {
 
@@ -11,7 +11,8 @@ LvWaveformParams LvWaveformParams::from_params(hv::ParamMap& m) {
   LvWaveformParams p;
   const std::string source = m.choice("source", "reference", {"reference", "knots", "table"});
   p.sample_dt_s = m.number("sample_dt_s", p.sample_dt_s, Range{1e-7, 1e-3, false, false});
-  p.smoothing_radius_s = m.number("smoothing_radius_s", p.smoothing_radius_s, Range::non_negative());
+  p.smoothing_radius_s =
+      m.number("smoothing_radius_s", p.smoothing_radius_s, Range::non_negative());
   p.n_coefficients = int(m.integer("n_coefficients", p.n_coefficients, Range::closed(2, 20000)));
   p.reference_lag = m.boolean("reference_lag", p.reference_lag);
   if (source == "knots") {
@@ -25,7 +26,8 @@ LvWaveformParams LvWaveformParams::from_params(hv::ParamMap& m) {
     }
   } else if (source == "table") {
     std::string f = m.string("table_csv");
-    if (!std::filesystem::path(f).is_absolute()) f = (std::filesystem::path(m.file_dir()) / f).string();
+    if (!std::filesystem::path(f).is_absolute())
+      f = (std::filesystem::path(m.file_dir()) / f).string();
     p.table_csv = f;
   }
   return p;
@@ -37,10 +39,13 @@ WindkesselParams WindkesselParams::from_params(hv::ParamMap& m) {
   p.C = m.number("C_cgs", p.C, Range::positive());
   p.R_d = m.number("R_d_cgs", p.R_d, Range::positive());
   p.P_wk0_mmHg = m.number("P_wk0_mmHg", p.P_wk0_mmHg, Range::closed(-50, 300));
-  p.equal_pressure_until_s = m.number("equal_pressure_until_s", p.equal_pressure_until_s, Range::non_negative());
+  p.equal_pressure_until_s =
+      m.number("equal_pressure_until_s", p.equal_pressure_until_s, Range::non_negative());
   p.rcr_on_time_s = m.number("rcr_on_time_s", p.rcr_on_time_s, Range::non_negative());
-  p.ramp_start_lv_time_s = m.number("ramp_start_lv_time_s", p.ramp_start_lv_time_s, Range::non_negative());
-  p.initial_equal_to_ventricle = m.boolean("initial_equal_to_ventricle", p.initial_equal_to_ventricle);
+  p.ramp_start_lv_time_s =
+      m.number("ramp_start_lv_time_s", p.ramp_start_lv_time_s, Range::non_negative());
+  p.initial_equal_to_ventricle =
+      m.boolean("initial_equal_to_ventricle", p.initial_equal_to_ventricle);
   if (p.equal_pressure_until_s > p.rcr_on_time_s)
     m.fail("equal_pressure_until_s", "must not exceed rcr_on_time_s");
   return p;
@@ -49,7 +54,8 @@ WindkesselParams WindkesselParams::from_params(hv::ParamMap& m) {
 CirculationParams CirculationParams::from_params(hv::ParamMap& m) {
   CirculationParams c;
   c.cycle_s = m.number("cycle_s", c.cycle_s, Range::positive());
-  c.series_interval_steps = m.integer("series_interval_steps", c.series_interval_steps, Range::at_least(1));
+  c.series_interval_steps =
+      m.integer("series_interval_steps", c.series_interval_steps, Range::at_least(1));
   if (auto lv = m.optional_map("lv_pressure")) {
     c.lv = LvWaveformParams::from_params(*lv);
     lv->done();

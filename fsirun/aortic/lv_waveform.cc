@@ -1,8 +1,5 @@
 #include "fsirun/aortic/lv_waveform.h"
 
-#include "common/errors.h"
-#include "common/units.h"
-
 #include <fftw3.h>
 
 #include <algorithm>
@@ -12,12 +9,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/errors.h"
+#include "common/units.h"
+
 namespace hv::fsi::aortic {
 
 std::vector<std::pair<double, double>> LvWaveformParams::reference_knots() {
   // Yellin, beat 1 (lv_la_aorta_pressures.m at 8e666fd), t in s, P in mmHg.
-  return {{0.00, 0.0},   {0.02, -4.0},  {0.06, 2.0},   {0.40, 6.0},
-          {0.53, 14.0},  {0.58, 120.0}, {0.75, 130.0}, {0.80, 8.0}};
+  return {{0.00, 0.0},  {0.02, -4.0},  {0.06, 2.0},   {0.40, 6.0},
+          {0.53, 14.0}, {0.58, 120.0}, {0.75, 130.0}, {0.80, 8.0}};
 }
 
 namespace {
@@ -34,8 +34,8 @@ double cos2_bump(double s, double r) {
 std::vector<std::complex<double>> real_dft(std::vector<double> x) {
   const int m = int(x.size());
   std::vector<std::complex<double>> out(m / 2 + 1);
-  fftw_plan plan = fftw_plan_dft_r2c_1d(m, x.data(), reinterpret_cast<fftw_complex*>(out.data()),
-                                        FFTW_ESTIMATE);
+  fftw_plan plan =
+      fftw_plan_dft_r2c_1d(m, x.data(), reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
   if (!plan) throw std::runtime_error("lv_waveform: FFTW plan failed");
   fftw_execute(plan);
   fftw_destroy_plan(plan);
@@ -201,8 +201,7 @@ std::vector<std::pair<double, double>> read_pressure_table_csv(const std::string
     }
     if (!std::isfinite(t) || !std::isfinite(p))
       throw InputError(located(path, lineno, "non-finite value"));
-    if (t < 0 || t > cycle_s)
-      throw InputError(located(path, lineno, "t_s outside [0, cycle_s]"));
+    if (t < 0 || t > cycle_s) throw InputError(located(path, lineno, "t_s outside [0, cycle_s]"));
     if (!out.empty() && t <= out.back().first)
       throw InputError(located(path, lineno, "t_s must increase strictly"));
     out.emplace_back(t, p);

@@ -7,7 +7,8 @@
 //      as the Riemann sum y_m = dt_q sum_j v_j w(t_j - t_m - dt_q) (Matlab conv 'same' with
 //      an even kernel: a one-sample lag, kept because the check values include it);
 //   3. rectangle-rule Fourier coefficients on L = T:
-//        a0 = (1/L) sum y dt_q,  a_j = (2/L) sum y cos(2 pi j t/L) dt_q,  b_j = (2/L) sum y sin(..) dt_q
+//        a0 = (1/L) sum y dt_q,  a_j = (2/L) sum y cos(2 pi j t/L) dt_q,  b_j = (2/L) sum y sin(..)
+//        dt_q
 //      for j = 1..n (n = 600). Step 3 of a periodic circular convolution is exactly
 //      (1/M) DFT(v) DFT(kernel), so the coefficients come from two FFTW r2c transforms;
 //   4. the reference reader keeps j = 1..n-1 (599 harmonics):
@@ -29,13 +30,13 @@ class ParamMap;
 namespace hv::fsi::aortic {
 
 struct LvWaveformParams {
-  double cycle_s = 0.8;                 // T (and L)
-  double sample_dt_s = 5e-6;            // dt_q of the quadrature
-  double smoothing_radius_s = 0.05;     // radius of the cos^2 bump (0: no smoothing)
-  int n_coefficients = 600;             // n in the file; n-1 harmonics are used
-  bool reference_lag = true;            // keep the one-sample lag of the Matlab convolution
+  double cycle_s = 0.8;              // T (and L)
+  double sample_dt_s = 5e-6;         // dt_q of the quadrature
+  double smoothing_radius_s = 0.05;  // radius of the cos^2 bump (0: no smoothing)
+  int n_coefficients = 600;          // n in the file; n-1 harmonics are used
+  bool reference_lag = true;         // keep the one-sample lag of the Matlab convolution
   std::vector<std::pair<double, double>> knots;  // (t_s, P_mmHg); empty = reference knots
-  std::string table_csv;                // a user table instead of the knots (informational)
+  std::string table_csv;  // a user table instead of the knots (informational)
 
   static std::vector<std::pair<double, double>> reference_knots();
   // Reads section `lv_pressure:` (keys: circulation_params.h); `table_csv` is resolved

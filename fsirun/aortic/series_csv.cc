@@ -1,8 +1,5 @@
 #include "fsirun/aortic/series_csv.h"
 
-#include "common/atomic_file.h"
-#include "common/errors.h"
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -14,11 +11,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
+#include "common/errors.h"
+
 namespace hv::fsi::aortic {
 
 const std::vector<std::string>& series_contract_columns() {
-  static const std::vector<std::string> c = {"t_s",          "P_LV_mmHg",        "P_Ao_mmHg",
-                                             "P_Wk_mmHg",    "Q_inlet_ml_per_s", "Q_outlet_ml_per_s",
+  static const std::vector<std::string> c = {"t_s",
+                                             "P_LV_mmHg",
+                                             "P_Ao_mmHg",
+                                             "P_Wk_mmHg",
+                                             "Q_inlet_ml_per_s",
+                                             "Q_outlet_ml_per_s",
                                              "Q_valve_ml_per_s"};
   return c;
 }
@@ -74,8 +78,9 @@ SeriesCsv SeriesCsv::resume(const std::string& path, const std::vector<std::stri
   s.interval_ = interval_steps;
   const std::string header = header_line(s.columns_);
   if (text.compare(0, header.size(), header) != 0)
-    throw InputError(located(path, 1, "header differs from this run's columns (expected " +
-                                          header.substr(0, header.size() - 1) + ")"));
+    throw InputError(located(path, 1,
+                             "header differs from this run's columns (expected " +
+                                 header.substr(0, header.size() - 1) + ")"));
   // Keep complete rows (ending in '\n') whose time is not after the checkpoint's.
   std::string kept = header;
   size_t pos = header.size();
@@ -101,8 +106,11 @@ void SeriesCsv::open_append(const std::string& path) {
 }
 
 SeriesCsv::SeriesCsv(SeriesCsv&& o) noexcept
-    : path_(std::move(o.path_)), columns_(std::move(o.columns_)), interval_(o.interval_),
-      fd_(o.fd_), rows_(o.rows_) {
+    : path_(std::move(o.path_)),
+      columns_(std::move(o.columns_)),
+      interval_(o.interval_),
+      fd_(o.fd_),
+      rows_(o.rows_) {
   o.fd_ = -1;
 }
 

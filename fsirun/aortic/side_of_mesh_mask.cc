@@ -1,27 +1,29 @@
 #include "fsirun/aortic/side_of_mesh_mask.h"
 
-#include "common/errors.h"
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
 
+#include "common/errors.h"
+
 namespace hv::fsi::aortic {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
-LatticeMask side_of_mesh_mask(const TriangleMesh& closed, const MacGrid& g, const std::string& label) {
+LatticeMask side_of_mesh_mask(const TriangleMesh& closed, const MacGrid& g,
+                              const std::string& label) {
   const MeshEdges e = analyse_edges(closed);
   if (e.boundary_edges != 0 || e.nonmanifold != 0)
-    throw InputError(label + ": side_of_mesh mask needs a closed surface (" + std::to_string(e.boundary_edges) +
-                     " open edges; use the capped surface)");
+    throw InputError(label + ": side_of_mesh mask needs a closed surface (" +
+                     std::to_string(e.boundary_edges) + " open edges; use the capped surface)");
   Mesh mesh;
   std::vector<Mesh::Vertex_index> vid;
   vid.reserve(closed.vertices.size());
-  for (const auto& v : closed.vertices) vid.push_back(mesh.add_vertex(K::Point_3(v.x(), v.y(), v.z())));
+  for (const auto& v : closed.vertices)
+    vid.push_back(mesh.add_vertex(K::Point_3(v.x(), v.y(), v.z())));
   for (const auto& t : closed.triangles)
     if (mesh.add_face(vid[t[0]], vid[t[1]], vid[t[2]]) == Mesh::null_face())
       throw InputError(label + ": surface is not an oriented 2-manifold");

@@ -1,8 +1,8 @@
 #include "fsirun/aortic/windkessel.h"
 
-#include "common/units.h"
-
 #include <stdexcept>
+
+#include "common/units.h"
 
 namespace hv::fsi::aortic {
 

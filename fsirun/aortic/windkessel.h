@@ -24,13 +24,13 @@ class ParamMap;
 namespace hv::fsi::aortic {
 
 struct WindkesselParams {
-  double R_p = 83.6698220729;         // proximal resistance, dyn s/cm^5
-  double C = 0.00167055364456;        // compliance, cm^5/dyn
-  double R_d = 1287.64596307;         // distal resistance, dyn s/cm^5
-  double P_wk0_mmHg = 94.0;           // initial Windkessel pressure
+  double R_p = 83.6698220729;            // proximal resistance, dyn s/cm^5
+  double C = 0.00167055364456;           // compliance, cm^5/dyn
+  double R_d = 1287.64596307;            // distal resistance, dyn s/cm^5
+  double P_wk0_mmHg = 94.0;              // initial Windkessel pressure
   double equal_pressure_until_s = 0.02;  // t_equal: P_Ao = P_LV before this
-  double rcr_on_time_s = 0.2;         // t_on: the RCR runs from this time
-  double ramp_start_lv_time_s = 0.1;  // P_min = LV table value at index floor(this / dt)
+  double rcr_on_time_s = 0.2;            // t_on: the RCR runs from this time
+  double ramp_start_lv_time_s = 0.1;     // P_min = LV table value at index floor(this / dt)
   bool initial_equal_to_ventricle = true;
 
   // Reads section `windkessel:` (keys named as the members; R_p_cgs, C_cgs, R_d_cgs).

@@ -100,9 +100,13 @@ inline void stencil_weights(Kernel k, double s, Stencil1D& out) {
   const double r = s - c;
   const double p = detail::psi5(r);
   // phi at distance 1 + t (s' = t): (4 - 4p - K - 4t + 3Kt - t^2 + t^3) / 6
-  auto inner = [&](double t) { return (4.0 - 4.0 * p - K + t * ((3.0 * K - 4.0) + t * (t - 1.0))) * (1.0 / 6.0); };
+  auto inner = [&](double t) {
+    return (4.0 - 4.0 * p - K + t * ((3.0 * K - 4.0) + t * (t - 1.0))) * (1.0 / 6.0);
+  };
   // phi at distance 2 + t (s' = t): (-2 + 2p + 2K + t - 3Kt + 2t^2 - t^3) / 12
-  auto outer = [&](double t) { return (-2.0 + 2.0 * p + 2.0 * K + t * ((1.0 - 3.0 * K) + t * (2.0 - t))) * (1.0 / 12.0); };
+  auto outer = [&](double t) {
+    return (-2.0 + 2.0 * p + 2.0 * K + t * ((1.0 - 3.0 * K) + t * (2.0 - t))) * (1.0 / 12.0);
+  };
   out.first = int(c) - 2;
   out.width = 5;
   out.w[0] = outer(r);   // point c-2 at distance 2 + r

@@ -11,8 +11,8 @@ RingMeter::RingMeter(const MacGrid& grid, const GhostRules& rules, double spacin
   if (!(spacing > 0.0)) throw std::invalid_argument("ring meter: spacing must be positive");
 }
 
-double RingMeter::flux(const FaceField& u, const std::vector<Eigen::Vector3d>& X, const std::vector<size_t>& loop,
-                       const Eigen::Vector3d& orient_along) {
+double RingMeter::flux(const FaceField& u, const std::vector<Eigen::Vector3d>& X,
+                       const std::vector<size_t>& loop, const Eigen::Vector3d& orient_along) {
   const size_t n = loop.size();
   if (n < 3) throw std::invalid_argument("ring meter: a loop needs at least 3 points");
   Eigen::Vector3d c = Eigen::Vector3d::Zero();

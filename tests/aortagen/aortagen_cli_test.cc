@@ -1,16 +1,15 @@
 // aortagen command line: good run writes the folder; bad YAML / bad value / bad flag exit 2
 // with one line naming the file and key, and write nothing.
-#include "common/params.h"
-#include "common/structure_io.h"
-
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+
+#include "common/params.h"
+#include "common/structure_io.h"
 
 namespace {
 
@@ -49,8 +48,8 @@ TEST(AortagenCli, WritesTheVesselFolder) {
   const auto out = d.p / "out";
   const RunResult r = run(cfg + " -o " + out.string(), d.p);
   ASSERT_EQ(r.rc, 0) << r.err;
-  for (const char* f : {"aorta.stl", "aorta_capped.stl", "aorta_inlet.vertex", "aorta_outlet.vertex",
-                        "vessel.yaml", "config.yaml"})
+  for (const char* f : {"aorta.stl", "aorta_capped.stl", "aorta_inlet.vertex",
+                        "aorta_outlet.vertex", "vessel.yaml", "config.yaml"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   auto m = hv::ParamMap::load_file((out / "vessel.yaml").string());
   EXPECT_EQ(m.string("units"), "cm");

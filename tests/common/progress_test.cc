@@ -81,7 +81,9 @@ TEST(Progress, ResumedRunRateCountsOnlyTheNewWork) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::string l = p.line(650, "");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(l, m, std::regex(", ([0-9.eE+]+) steps/s, elapsed ([0-9.]+) s, ETA ([0-9.]+) s"))) << l;
+  ASSERT_TRUE(std::regex_search(
+      l, m, std::regex(", ([0-9.eE+]+) steps/s, elapsed ([0-9.]+) s, ETA ([0-9.]+) s")))
+      << l;
   const double rate = std::stod(m[1]), eta = std::stod(m[3]);
   EXPECT_LT(rate, 50 / 0.2 * 1.01);  // 50 new steps in >= 0.2 s, not 650
   EXPECT_NEAR(eta, 350 / rate, 0.05 + 1e-3 * eta);

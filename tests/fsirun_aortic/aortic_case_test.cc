@@ -3,15 +3,15 @@
 // checkpoint, run_info.yaml.
 #include "fsirun/aortic/aortic_case.h"
 
-#include "common/params.h"
-#include "common/structure_io.h"
-#include "common/units.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include "common/params.h"
+#include "common/structure_io.h"
+#include "common/units.h"
 
 namespace hv::fsi::aortic {
 namespace {
@@ -25,7 +25,8 @@ TriangleMesh pipe(double R, double cx, double cy, double z0, double z1, int n_t,
   for (int i = 0; i <= n_z; ++i)
     for (int j = 0; j < n_t; ++j) {
       const double th = 2 * kPi * j / n_t;
-      m.vertices.emplace_back(cx + R * std::cos(th), cy + R * std::sin(th), z0 + (z1 - z0) * i / n_z);
+      m.vertices.emplace_back(cx + R * std::cos(th), cy + R * std::sin(th),
+                              z0 + (z1 - z0) * i / n_z);
     }
   auto v = [n_t](int i, int j) { return i * n_t + (j % n_t); };
   for (int i = 0; i < n_z; ++i)
@@ -50,16 +51,18 @@ struct AorticCaseTest : ::testing::Test {
     write_stl((dir / "pipe.stl").string(), m);
     write_vertex_file((dir / "in.vertex").string(), {m.vertices.begin(), m.vertices.begin() + 64});
     write_vertex_file((dir / "out.vertex").string(), {m.vertices.end() - 64, m.vertices.end()});
-    std::ofstream(dir / "vessel.yaml") << "format_version: 1\nunits: cm\nsurface: pipe.stl\ninlet_ring: in.vertex\n"
-                                          "outlet_ring: out.vertex\n"
-                                          "annulus_frame: {centre_cm: [0.8, 0.8, 1.0], normal: [0, 0, 1], "
-                                          "reference: [1, 0, 0]}\n"
-                                          "lvot_plane: {origin_cm: [0.8, 0.8, 0.5], normal: [0, 0, 1]}\n"
-                                          "stj_plane: {origin_cm: [0.8, 0.8, 2.5], normal: [0, 0, 1]}\n";
+    std::ofstream(dir / "vessel.yaml")
+        << "format_version: 1\nunits: cm\nsurface: pipe.stl\ninlet_ring: in.vertex\n"
+           "outlet_ring: out.vertex\n"
+           "annulus_frame: {centre_cm: [0.8, 0.8, 1.0], normal: [0, 0, 1], "
+           "reference: [1, 0, 0]}\n"
+           "lvot_plane: {origin_cm: [0.8, 0.8, 0.5], normal: [0, 0, 1]}\n"
+           "stj_plane: {origin_cm: [0.8, 0.8, 2.5], normal: [0, 0, 1]}\n";
     // the reference's outside damping (kappa0); the wall-strength default is checked below
-    auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
-                                              ", mask: flood_fill, outside_kappa_factor: 1}\n",
-                                          "run.yaml");
+    auto root = hv::ParamMap::load_string(
+        "circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
+            ", mask: flood_fill, outside_kappa_factor: 1}\n",
+        "run.yaml");
     cfg = AorticCaseConfig::from_params(root);
     root.done();
   }
@@ -107,9 +110,10 @@ TEST_F(AorticCaseTest, StaticDampingWeights) {
 
 TEST_F(AorticCaseTest, DampingWallDefaultIsAThousandKappa0Outside) {
   const double dt = 1e-3, kappa0 = 0.25 / dt;
-  auto root = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
-                                            ", mask: flood_fill}\n",
-                                        "run.yaml");
+  auto root = hv::ParamMap::load_string(
+      "circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
+          ", mask: flood_fill}\n",
+      "run.yaml");
   const auto c = AorticCaseConfig::from_params(root);
   EXPECT_EQ(c.vessel.wall, "damping");
   EXPECT_EQ(c.vessel.outside_kappa_factor, 1000.0);
@@ -130,14 +134,15 @@ TEST_F(AorticCaseTest, DampingWallDefaultIsAThousandKappa0Outside) {
   ac.update_backflow_damping(u, kb);
   EXPECT_EQ(kb[2][g.face_index(2, 16, 16, 64)], 0.0);
   // with wall: targets the reference's kappa0
-  auto root2 = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " + (dir / "vessel.yaml").string() +
-                                             ", wall: targets}\n",
+  auto root2 = hv::ParamMap::load_string("circulation: {}\nvessel: {manifest: " +
+                                             (dir / "vessel.yaml").string() + ", wall: targets}\n",
                                          "run.yaml");
   const auto c2 = AorticCaseConfig::from_params(root2);
   EXPECT_EQ(c2.vessel.outside_kappa_factor, 1.0);
   EXPECT_EQ(c2.vessel.mask, "flood_fill");  // the reference's mask with the reference's wall
   // the damping wall's default mask is the unshrunk side-of-mesh lumen
-  auto v = hv::ParamMap::load_string("manifest: " + (dir / "vessel.yaml").string() + "\n", "vessel.yaml");
+  auto v = hv::ParamMap::load_string("manifest: " + (dir / "vessel.yaml").string() + "\n",
+                                     "vessel.yaml");
   EXPECT_EQ(VesselParams::from_params(v).mask, "side_of_mesh");
 }
 
@@ -182,9 +187,9 @@ TEST_F(AorticCaseTest, BackflowDampingAgainstTheNetFlux) {
   u.resize(g);
   const size_t i_in0 = g.face_index(2, 16, 16, 0), i_in1 = g.face_index(2, 16, 16, 1);
   const size_t i_out0 = g.face_index(2, 16, 16, 64);
-  u.c[2][i_in0] = -1.0;  // against forward flow (+z) at the inlet
-  u.c[2][i_in1] = +1.0;  // with it
-  u.c[2][i_out0] = -1.0; // backflow at the outlet
+  u.c[2][i_in0] = -1.0;   // against forward flow (+z) at the inlet
+  u.c[2][i_in1] = +1.0;   // with it
+  u.c[2][i_out0] = -1.0;  // backflow at the outlet
   // step 0: stored fluxes are 0, nothing damped
   ac.update_backflow_damping(u, k);
   EXPECT_EQ(k[2][i_in0], 0.0);
@@ -192,8 +197,8 @@ TEST_F(AorticCaseTest, BackflowDampingAgainstTheNetFlux) {
   // forward flow: in through the inlet (-z face), out through the outlet (+z face)
   ac.after_step(0.0, 40.0, 40.0, 0.0);
   ac.update_backflow_damping(u, k);
-  EXPECT_NEAR(k[2][i_in0], kappa0 * 1.0, 1e-9);   // distance 0: weight 1
-  EXPECT_EQ(k[2][i_in1], 0.0);                    // agrees with the net flux
+  EXPECT_NEAR(k[2][i_in0], kappa0 * 1.0, 1e-9);  // distance 0: weight 1
+  EXPECT_EQ(k[2][i_in1], 0.0);                   // agrees with the net flux
   EXPECT_NEAR(k[2][i_out0], kappa0 * 1.0, 1e-9);
   // net reversed at the outlet: now the -1 agrees
   ac.after_step(dt, 40.0, -5.0, 0.0);

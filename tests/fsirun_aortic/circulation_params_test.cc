@@ -2,13 +2,13 @@
 // InputError naming file:line and key.
 #include "fsirun/aortic/circulation_params.h"
 
-#include "common/errors.h"
-#include "common/params.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include "common/errors.h"
+#include "common/params.h"
 
 namespace hv::fsi::aortic {
 namespace {
@@ -46,7 +46,8 @@ TEST(CirculationParams, DefaultsAreTheReference) {
 
 TEST(CirculationParams, KnotsAndWindkesselKeys) {
   const auto c = parse(
-      "circulation:\n  cycle_s: 1.0\n  series_interval_steps: 5\n  lv_pressure:\n    source: knots\n"
+      "circulation:\n  cycle_s: 1.0\n  series_interval_steps: 5\n  lv_pressure:\n    source: "
+      "knots\n"
       "    knots_t_s: [0, 0.5]\n    knots_P_mmHg: [10, 20]\n    smoothing_radius_s: 0\n"
       "  windkessel:\n    R_p_cgs: 100\n    P_wk0_mmHg: 80\n");
   EXPECT_EQ(c.cycle_s, 1.0);
@@ -62,12 +63,14 @@ TEST(CirculationParams, BadInputsNameFileLineAndKey) {
   expect_error("circulation:\n  cycl_s: 0.8\n", "run.yaml:2", "cycl_s");
   expect_error("circulation:\n  cycle_s: -1\n", "run.yaml:2", "cycle_s");
   expect_error("circulation:\n  lv_pressure:\n    source: wiggers\n", "run.yaml:3", "source");
-  expect_error("circulation:\n  lv_pressure:\n    source: knots\n    knots_t_s: [0, 0.4]\n"
-               "    knots_P_mmHg: [1]\n",
-               "run.yaml:5", "knots_P_mmHg");
-  expect_error("circulation:\n  lv_pressure:\n    source: knots\n    knots_t_s: [0.4, 0.1]\n"
-               "    knots_P_mmHg: [1, 2]\n",
-               "run.yaml:4", "knots_t_s");
+  expect_error(
+      "circulation:\n  lv_pressure:\n    source: knots\n    knots_t_s: [0, 0.4]\n"
+      "    knots_P_mmHg: [1]\n",
+      "run.yaml:5", "knots_P_mmHg");
+  expect_error(
+      "circulation:\n  lv_pressure:\n    source: knots\n    knots_t_s: [0.4, 0.1]\n"
+      "    knots_P_mmHg: [1, 2]\n",
+      "run.yaml:4", "knots_t_s");
   expect_error("circulation:\n  windkessel:\n    C_cgs: 0\n", "run.yaml:3", "C_cgs");
   expect_error("circulation:\n  windkessel:\n    equal_pressure_until_s: 0.3\n", "run.yaml:3",
                "equal_pressure_until_s");
@@ -75,8 +78,8 @@ TEST(CirculationParams, BadInputsNameFileLineAndKey) {
   // a table whose own line is bad: the message names the YAML key and the CSV line
   const auto csv = (std::filesystem::temp_directory_path() / "hv_circ_bad.csv").string();
   std::ofstream(csv) << "t_s,P_mmHg\n0,1\n0.2,abc\n";
-  expect_error("circulation:\n  lv_pressure:\n    source: table\n    table_csv: " + csv + "\n", "hv_circ_bad.csv:3",
-               "table_csv");
+  expect_error("circulation:\n  lv_pressure:\n    source: table\n    table_csv: " + csv + "\n",
+               "hv_circ_bad.csv:3", "table_csv");
   std::filesystem::remove(csv);
 }
 

@@ -1,15 +1,14 @@
 // The aortic sections of params/fsi/{demo,coarse,paper}.yaml are valid for their readers
 // (every key known, every value in range), and the numbers they promise hold.
-#include "fsirun/aortic/circulation_params.h"
-#include "fsirun/aortic/valve_mount.h"
-#include "fsirun/aortic/vessel.h"
-
-#include "common/params.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+
+#include "common/params.h"
+#include "fsirun/aortic/circulation_params.h"
+#include "fsirun/aortic/valve_mount.h"
+#include "fsirun/aortic/vessel.h"
 
 namespace hv::fsi::aortic {
 namespace {
@@ -27,7 +26,8 @@ struct Expect {
 };
 
 TEST(ParamsFiles, AorticSectionsParse) {
-  for (const Expect e : {Expect{"demo", {32, 32, 64}, 0.2, 5e-5, 100}, Expect{"coarse", {96, 48, 128}, 0.1, 2e-5, 500},
+  for (const Expect e : {Expect{"demo", {32, 32, 64}, 0.2, 5e-5, 100},
+                         Expect{"coarse", {96, 48, 128}, 0.1, 2e-5, 500},
                          Expect{"paper", {192, 96, 256}, 0.05, 6e-6, 277}}) {
     SCOPED_TRACE(e.file);
     auto root = hv::ParamMap::load_file(source_root() + "/params/fsi/" + e.file + ".yaml");
@@ -51,7 +51,9 @@ TEST(ParamsFiles, AorticSectionsParse) {
     const long every = t.integer("output_every_steps");
     EXPECT_EQ(every, e.fields_interval);
     if (std::string(e.file) == "paper") {
-      EXPECT_EQ(every, long(1.0 / (e.dt * 600)));  // the reference's cadence (coarse, demo: sparser, for disk)
+      EXPECT_EQ(
+          every,
+          long(1.0 / (e.dt * 600)));  // the reference's cadence (coarse, demo: sparser, for disk)
     }
     // the targets' layer spacing is h/2
     EXPECT_NEAR(vp.target_layer_spacing_cm, e.h / 2, 1e-15);

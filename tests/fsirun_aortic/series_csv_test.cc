@@ -1,10 +1,7 @@
 // series.csv: contract header, one line per row on disk at once, resume truncation.
 #include "fsirun/aortic/series_csv.h"
 
-#include "common/errors.h"
-
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+
+#include "common/errors.h"
 
 namespace hv::fsi::aortic {
 namespace {
@@ -27,7 +26,8 @@ int count_lines(const std::string& s) { return int(std::count(s.begin(), s.end()
 
 struct TempDir {
   fs::path p;
-  explicit TempDir(const std::string& n) : p(fs::temp_directory_path() / (n + std::to_string(::getpid()))) {
+  explicit TempDir(const std::string& n)
+      : p(fs::temp_directory_path() / (n + std::to_string(::getpid()))) {
     fs::remove_all(p);
     fs::create_directories(p);
   }

@@ -2,11 +2,11 @@
 // the rotation, a turn about the axis moves the reference direction.
 #include "fsirun/aortic/valve_mount.h"
 
+#include <gtest/gtest.h>
+
 #include "common/errors.h"
 #include "common/params.h"
 #include "common/units.h"
-
-#include <gtest/gtest.h>
 
 namespace hv::fsi::aortic {
 namespace {
@@ -27,7 +27,8 @@ TEST(ValveMount, FrameOntoVessel) {
   const Vector3d p = m.T.apply(Vector3d(0, 1.25, 0));
   EXPECT_LT((p - (vessel.centre + 1.25 * vessel.normal.cross(vessel.reference))).norm(), 1e-14);
   // axis-angle form == R
-  const Eigen::Matrix3d R = hv::rotation_axis_angle(m.rotation_axis, m.rotation_deg * units::kPi / 180);
+  const Eigen::Matrix3d R =
+      hv::rotation_axis_angle(m.rotation_axis, m.rotation_deg * units::kPi / 180);
   EXPECT_LT((R - m.T.R).norm(), 1e-12);
   EXPECT_LT((m.translation_cm - vessel.centre).norm(), 1e-14);
 }
@@ -51,7 +52,8 @@ TEST(ValveMount, TurnAboutTheAxisAndShiftedValveFrame) {
 
 TEST(ValveMount, ParamsResolvePathsAndRejectBadFrames) {
   auto root = hv::ParamMap::load_string(
-      "valve:\n  dir: ../out/valves/x\n  rotation_deg: 30\n  frame: {centre_cm: [1, 2, 3], normal: [0, 0, 3], "
+      "valve:\n  dir: ../out/valves/x\n  rotation_deg: 30\n  frame: {centre_cm: [1, 2, 3], normal: "
+      "[0, 0, 3], "
       "reference: [1, 0, 0]}\n",
       "/a/b/run.yaml");
   auto v = root.map("valve");
@@ -62,7 +64,9 @@ TEST(ValveMount, ParamsResolvePathsAndRejectBadFrames) {
   ASSERT_TRUE(p.frame.has_value());
   EXPECT_NEAR(p.frame->normal.z(), 1.0, 1e-15);
   auto bad = hv::ParamMap::load_string(
-      "valve:\n  dir: x\n  frame: {centre_cm: [1, 2, 3], normal: [0, 0, 1], reference: [0, 0, 5]}\n", "run.yaml");
+      "valve:\n  dir: x\n  frame: {centre_cm: [1, 2, 3], normal: [0, 0, 1], reference: [0, 0, "
+      "5]}\n",
+      "run.yaml");
   auto b = bad.map("valve");
   try {
     ValveParams::from_params(b);

@@ -1,12 +1,6 @@
 // Vessel: openings from rings on box faces, the flood-fill mask of a straight pipe against
 // its radius, wall targets, and loading a vessel.yaml (mm surface) with bad-input paths.
 #include "fsirun/aortic/vessel.h"
-#include "fsirun/aortic/side_of_mesh_mask.h"
-
-#include "common/errors.h"
-#include "common/params.h"
-#include "common/structure_io.h"
-#include "common/units.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include "common/errors.h"
+#include "common/params.h"
+#include "common/structure_io.h"
+#include "common/units.h"
+#include "fsirun/aortic/side_of_mesh_mask.h"
 
 namespace hv::fsi::aortic {
 namespace {
@@ -28,7 +28,8 @@ TriangleMesh pipe(double R, double cx, double cy, double z0, double z1, int n_t,
   for (int i = 0; i <= n_z; ++i)
     for (int j = 0; j < n_t; ++j) {
       const double th = 2 * kPi * j / n_t;
-      m.vertices.emplace_back(cx + R * std::cos(th), cy + R * std::sin(th), z0 + (z1 - z0) * i / n_z);
+      m.vertices.emplace_back(cx + R * std::cos(th), cy + R * std::sin(th),
+                              z0 + (z1 - z0) * i / n_z);
     }
   auto v = [n_t](int i, int j) { return i * n_t + (j % n_t); };
   for (int i = 0; i < n_z; ++i)
@@ -58,7 +59,7 @@ TEST(Vessel, RingOpeningOnBoxFaces) {
   EXPECT_EQ(top.axis, 2);
   EXPECT_EQ(top.side, 1);
   EXPECT_NEAR(top.offset_cm, 0.0, 1e-12);
-  EXPECT_TRUE(top.contains(0.2, -0.1));    // (x, y) on a z face
+  EXPECT_TRUE(top.contains(0.2, -0.1));  // (x, y) on a z face
   EXPECT_FALSE(top.contains(1.3, -0.1));
   EXPECT_NEAR(top.area_cm2, 0.5 * 64 * std::sin(2 * kPi / 64), 1e-12);  // inscribed 64-gon
   const auto bottom = ring_opening(ring(m, 64, 0), g, "bottom.vertex");
@@ -66,7 +67,8 @@ TEST(Vessel, RingOpeningOnBoxFaces) {
   // a ring on an x face gives (y, z) polygons
   std::vector<Vector3d> rx;
   for (int j = 0; j < 16; ++j)
-    rx.emplace_back(1.6 - 0.05, 0.5 * std::cos(2 * kPi * j / 16), 3 + 0.5 * std::sin(2 * kPi * j / 16));
+    rx.emplace_back(1.6 - 0.05, 0.5 * std::cos(2 * kPi * j / 16),
+                    3 + 0.5 * std::sin(2 * kPi * j / 16));
   const auto side = ring_opening(rx, g, "x.vertex");
   EXPECT_EQ(side.axis, 0);
   EXPECT_EQ(side.side, 1);
@@ -105,8 +107,8 @@ TEST(Vessel, FloodFillMaskOfAPipe) {
       }
   EXPECT_EQ(wrong, 0);
   const double v_lumen = inside * h * h * h, v_pipe = kPi * R * R * 6.4;
-  std::printf("pipe R=1 h=0.1: lumen %.3f cm^3 vs pi R^2 L %.3f cm^3 (ratio %.3f); mask %.3f s\n", v_lumen,
-              v_pipe, v_lumen / v_pipe, secs);
+  std::printf("pipe R=1 h=0.1: lumen %.3f cm^3 vs pi R^2 L %.3f cm^3 (ratio %.3f); mask %.3f s\n",
+              v_lumen, v_pipe, v_lumen / v_pipe, secs);
   EXPECT_GT(v_lumen, kPi * (R - 2 * h) * (R - 2 * h) * 6.4);
   EXPECT_LT(v_lumen, v_pipe);
   // face DOFs: outside_at on positions; off-lattice positions count as outside
@@ -207,12 +209,14 @@ TEST(Vessel, LoadFromManifestInMillimetres) {
   write_vertex_file((d.p / "in.vertex").string(), ring(cm, 96, 0));
   write_vertex_file((d.p / "out.vertex").string(), ring(cm, 96, 128));
   const std::string manifest = (d.p / "vessel.yaml").string();
-  std::ofstream(manifest) << "format_version: 1\nunits: mm\nsurface: pipe.stl\ninlet_ring: in.vertex\n"
-                             "outlet_ring: out.vertex\ninlet_face: -z\noutlet_face: +z\n"
-                             "lvot_plane: {origin_cm: [0.05, 0, 0.5], normal: [0, 0, 1]}\n"
-                             "stj_plane: {origin_cm: [0.05, 0, 2.5], normal: [0, 0, 2]}\n";
+  std::ofstream(manifest)
+      << "format_version: 1\nunits: mm\nsurface: pipe.stl\ninlet_ring: in.vertex\n"
+         "outlet_ring: out.vertex\ninlet_face: -z\noutlet_face: +z\n"
+         "lvot_plane: {origin_cm: [0.05, 0, 0.5], normal: [0, 0, 1]}\n"
+         "stj_plane: {origin_cm: [0.05, 0, 2.5], normal: [0, 0, 2]}\n";
   const std::string run = (d.p / "run.yaml").string();
-  std::ofstream(run) << "vessel:\n  manifest: vessel.yaml\n  wall: targets\n  targets: {layers: 2}\n";
+  std::ofstream(run)
+      << "vessel:\n  manifest: vessel.yaml\n  wall: targets\n  targets: {layers: 2}\n";
   auto root = hv::ParamMap::load_file(run);
   auto vm = root.map("vessel");
   const auto p = VesselParams::from_params(vm);
@@ -244,10 +248,11 @@ TEST(Vessel, LoadFromManifestInMillimetres) {
   std::ofstream(manifest, std::ios::app) << "colour: red\n";
   EXPECT_THROW(read_vessel_manifest(manifest), InputError);
   fs::remove(d.p / "in.vertex");
-  std::ofstream(manifest) << "format_version: 1\nunits: mm\nsurface: pipe.stl\ninlet_ring: in.vertex\n"
-                             "outlet_ring: out.vertex\n"
-                             "lvot_plane: {origin_cm: [0, 0, 0.5], normal: [0, 0, 1]}\n"
-                             "stj_plane: {origin_cm: [0, 0, 2.5], normal: [0, 0, 1]}\n";
+  std::ofstream(manifest)
+      << "format_version: 1\nunits: mm\nsurface: pipe.stl\ninlet_ring: in.vertex\n"
+         "outlet_ring: out.vertex\n"
+         "lvot_plane: {origin_cm: [0, 0, 0.5], normal: [0, 0, 1]}\n"
+         "stj_plane: {origin_cm: [0, 0, 2.5], normal: [0, 0, 1]}\n";
   EXPECT_THROW(load_vessel(p, g), InputError);
 }
 

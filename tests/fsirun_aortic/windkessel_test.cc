@@ -1,12 +1,12 @@
 // RCR Windkessel against the analytic solution of C dP/dt = Q(t) - P/R_d (fsi-spec.md §2.3).
 #include "fsirun/aortic/windkessel.h"
 
-#include "common/units.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+
+#include "common/units.h"
 
 namespace hv::fsi::aortic {
 namespace {

@@ -3,7 +3,6 @@
 // config.yaml, series.csv (flux columns balancing), fields.pvd and the .vti frames.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -40,7 +39,9 @@ CliResult run_fsirun(const std::string& args) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
 }
 
-std::string input(const std::string& name) { return env("HV_SOURCE_ROOT") + "/params/fsi/tests/" + name; }
+std::string input(const std::string& name) {
+  return env("HV_SOURCE_ROOT") + "/params/fsi/tests/" + name;
+}
 
 TEST(FluidCli, BadInputsExit2NameFileLineAndWriteNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
@@ -51,7 +52,8 @@ TEST(FluidCli, BadInputsExit2NameFileLineAndWriteNothing) {
       {"bad_darcy.yaml", "bad_darcy.yaml:5:"},  // darcy_kappa_dt_min below 10
   };
   for (const auto& [file, where] : cases) {
-    const fs::path out = fs::temp_directory_path() / ("fsirun_cli_out_" + std::to_string(::getpid()));
+    const fs::path out =
+        fs::temp_directory_path() / ("fsirun_cli_out_" + std::to_string(::getpid()));
     fs::remove_all(out);
     const CliResult r = run_fsirun(input(file) + " -o " + out.string());
     EXPECT_EQ(r.code, 2) << file << ": " << r.err;
@@ -70,7 +72,8 @@ TEST(FluidCli, OpeningRunWritesSeriesAndFields) {
   fs::remove_all(out);
   const CliResult r = run_fsirun(input("opening.yaml") + " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"config.yaml", "series.csv", "fields.pvd", "run.log", "fields/fields_00000200.vti"})
+  for (const char* f :
+       {"config.yaml", "series.csv", "fields.pvd", "run.log", "fields/fields_00000200.vti"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "series.csv");
   std::string header, line, last;
@@ -91,7 +94,8 @@ TEST(FluidCli, OpeningRunWritesSeriesAndFields) {
   EXPECT_GT(q_out, 0.0);
   EXPECT_NEAR(q_out, -q_in, 1e-9 * q_out);
   // --print-config writes nothing.
-  const fs::path none = fs::temp_directory_path() / ("fsirun_cli_none_" + std::to_string(::getpid()));
+  const fs::path none =
+      fs::temp_directory_path() / ("fsirun_cli_none_" + std::to_string(::getpid()));
   EXPECT_EQ(run_fsirun(input("opening.yaml") + " --print-config -o " + none.string()).code, 0);
   EXPECT_FALSE(fs::exists(none));
   fs::remove_all(out);

@@ -20,11 +20,14 @@ std::vector<Case> cases() {
   return {
       {"periodic", {periodic(), periodic(), periodic(), periodic(), periodic(), periodic()}},
       {"walls", {wall(), wall(), wall(), wall(), wall(), wall()}},
-      {"inflow-velocity+traction", {wall(2.0), traction(5.0), wall(), wall(), periodic(), periodic()}},
-      {"traction", {traction(1.0), traction(-2.0), traction(0.5), traction(0), traction(3), traction(0)}},
+      {"inflow-velocity+traction",
+       {wall(2.0), traction(5.0), wall(), wall(), periodic(), periodic()}},
+      {"traction",
+       {traction(1.0), traction(-2.0), traction(0.5), traction(0), traction(3), traction(0)}},
       {"mixed+traction", {traction(0), mixed({open_x}), wall(), wall(), wall(), wall()}},
       {"mixed-walls", {wall(), mixed({open_x}), wall(), wall(), wall(), wall()}},
-      {"aortic-like", {traction(0), mixed({open_x}), traction(0), wall(), traction(0), mixed({open_z})}},
+      {"aortic-like",
+       {traction(0), mixed({open_x}), traction(0), wall(), traction(0), mixed({open_z})}},
   };
 }
 

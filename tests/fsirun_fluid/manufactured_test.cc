@@ -4,7 +4,8 @@
 // with the body force  f = rho (u_t + u . grad u) + grad p - mu Lap u  evaluated at t^{n+1/2}.
 // Two modes of different wavenumber make (u . grad) u a non-gradient field, so the velocity
 // error is not hidden in the pressure (unlike Taylor-Green). Observed order 1.8-2.2 in L2 and
-// max for u and p on the pair 64/128 (validation.md; slow test), dt = 0.08 h, t_end = 1 s, mu = 0.04.
+// max for u and p on the pair 64/128 (validation.md; slow test), dt = 0.08 h, t_end = 1 s, mu =
+// 0.04.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,13 +20,16 @@ struct Exact {
   double rho, mu, b = 0.5;
   double a(double t) const { return std::cos(t); }
   double da(double t) const { return -std::sin(t); }
-  double u(double x, double y, double t) const { return 2 * a(t) * std::sin(x) * std::cos(2 * y) - b * std::sin(y); }
+  double u(double x, double y, double t) const {
+    return 2 * a(t) * std::sin(x) * std::cos(2 * y) - b * std::sin(y);
+  }
   double v(double x, double y, double t) const { return -a(t) * std::cos(x) * std::sin(2 * y); }
   double p(double x, double y, double t) const { return std::sin(t) * std::cos(x) * std::cos(y); }
   // f_x = rho (u_t + u u_x + v u_y) + p_x - mu Lap u
   double fx(double x, double y, double t) const {
     const double A = a(t);
-    const double ux = 2 * A * std::cos(x) * std::cos(2 * y), uy = -4 * A * std::sin(x) * std::sin(2 * y) - b * std::cos(y);
+    const double ux = 2 * A * std::cos(x) * std::cos(2 * y),
+                 uy = -4 * A * std::sin(x) * std::sin(2 * y) - b * std::cos(y);
     const double ut = 2 * da(t) * std::sin(x) * std::cos(2 * y);
     const double lap = -10 * A * std::sin(x) * std::cos(2 * y) + b * std::sin(y);
     const double px = -std::sin(t) * std::sin(x) * std::cos(y);
@@ -34,7 +38,8 @@ struct Exact {
   // f_y = rho (v_t + u v_x + v v_y) + p_y - mu Lap v
   double fy(double x, double y, double t) const {
     const double A = a(t);
-    const double vx = A * std::sin(x) * std::sin(2 * y), vy = -2 * A * std::cos(x) * std::cos(2 * y);
+    const double vx = A * std::sin(x) * std::sin(2 * y),
+                 vy = -2 * A * std::cos(x) * std::cos(2 * y);
     const double vt = -da(t) * std::cos(x) * std::sin(2 * y);
     const double lap = 5 * A * std::cos(x) * std::sin(2 * y);
     const double py = -std::sin(t) * std::cos(x) * std::sin(y);
@@ -48,7 +53,8 @@ struct Errors {
 
 Errors run(int n, double dt_over_h = 0.08, double t_end = 1.0) {
   using namespace test;
-  std::array<FaceCondition, 6> faces{periodic(), periodic(), periodic(), periodic(), periodic(), periodic()};
+  std::array<FaceCondition, 6> faces{periodic(), periodic(), periodic(),
+                                     periodic(), periodic(), periodic()};
   const double h = 2 * M_PI / n;
   const MacGrid g = make_grid({n, n, 2}, h, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
@@ -113,13 +119,14 @@ void check_orders(const std::vector<int>& ns, bool upper_bound) {
   std::vector<Errors> e;
   for (int n : ns) e.push_back(run(n));
   for (size_t r = 0; r < e.size(); ++r)
-    std::cout << "n=" << ns[r] << "  u L2 " << e[r].u_l2 << "  u max " << e[r].u_max << "  p L2 " << e[r].p_l2
-              << "  p max " << e[r].p_max << "\n";
+    std::cout << "n=" << ns[r] << "  u L2 " << e[r].u_l2 << "  u max " << e[r].u_max << "  p L2 "
+              << e[r].p_l2 << "  p max " << e[r].p_max << "\n";
   for (size_t r = 0; r + 1 < e.size(); ++r) {
-    const double o[4] = {std::log2(e[r].u_l2 / e[r + 1].u_l2), std::log2(e[r].u_max / e[r + 1].u_max),
-                         std::log2(e[r].p_l2 / e[r + 1].p_l2), std::log2(e[r].p_max / e[r + 1].p_max)};
-    std::cout << "order " << ns[r] << "->" << ns[r + 1] << ": u L2 " << o[0] << ", u max " << o[1] << ", p L2 " << o[2]
-              << ", p max " << o[3] << "\n";
+    const double o[4] = {
+        std::log2(e[r].u_l2 / e[r + 1].u_l2), std::log2(e[r].u_max / e[r + 1].u_max),
+        std::log2(e[r].p_l2 / e[r + 1].p_l2), std::log2(e[r].p_max / e[r + 1].p_max)};
+    std::cout << "order " << ns[r] << "->" << ns[r + 1] << ": u L2 " << o[0] << ", u max " << o[1]
+              << ", p L2 " << o[2] << ", p max " << o[3] << "\n";
     if (r + 2 == e.size())
       for (double v : o) {
         EXPECT_GE(v, 1.8);

@@ -19,8 +19,8 @@ struct Result {
 Result run(double p1, bool stokes, int steps) {
   using namespace test;
   // +x face coordinates are (y, z); the box is [0,1] x [0,0.5] x [0,0.5].
-  std::array<FaceCondition, 6> faces{traction(0.0), mixed({circle_opening(0.25, 0.25, 0.15, p1)}), wall(), wall(),
-                                     wall(), wall()};
+  std::array<FaceCondition, 6> faces{
+      traction(0.0), mixed({circle_opening(0.25, 0.25, 0.15, p1)}), wall(), wall(), wall(), wall()};
   const MacGrid g = make_grid({16, 8, 8}, 1.0 / 16, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
   FluidProperties fp;
@@ -40,9 +40,9 @@ Result run(double p1, bool stokes, int steps) {
 
 TEST(FluidOpening, FluxIntoOpeningLeavesThroughOpenFace) {
   const Result r = run(2.0, false, 200);
-  std::cout << "opening flux (outward) " << r.q_open << " ml/s, -x face " << r.q_out << " ml/s, sum "
-            << r.q_open + r.q_out << ", max div*h/|u| " << r.worst_div << ", max PCG iterations " << r.iterations
-            << "\n";
+  std::cout << "opening flux (outward) " << r.q_open << " ml/s, -x face " << r.q_out
+            << " ml/s, sum " << r.q_open + r.q_out << ", max div*h/|u| " << r.worst_div
+            << ", max PCG iterations " << r.iterations << "\n";
   EXPECT_LT(r.q_open, 0.0);
   EXPECT_GT(r.q_out, 0.0);
   EXPECT_LT(std::abs(r.q_open + r.q_out), 1e-12 * std::abs(r.q_open));
@@ -51,8 +51,8 @@ TEST(FluidOpening, FluxIntoOpeningLeavesThroughOpenFace) {
 
 TEST(FluidOpening, StokesFluxLinearInPressure) {
   const Result a = run(1.0, true, 400), b = run(2.0, true, 400);
-  std::cout << "Stokes opening flux p1=1: " << a.q_open << ", p1=2: " << b.q_open << ", ratio " << b.q_open / a.q_open
-            << "\n";
+  std::cout << "Stokes opening flux p1=1: " << a.q_open << ", p1=2: " << b.q_open << ", ratio "
+            << b.q_open / a.q_open << "\n";
   EXPECT_NEAR(b.q_open / a.q_open, 2.0, 1e-9);
 }
 

@@ -19,7 +19,8 @@ struct Errors {
 
 Errors run(int n, ConvectionScheme scheme, double dt_over_h = 0.08, double t_end = 1.0) {
   using namespace test;
-  std::array<FaceCondition, 6> faces{periodic(), periodic(), periodic(), periodic(), periodic(), periodic()};
+  std::array<FaceCondition, 6> faces{periodic(), periodic(), periodic(),
+                                     periodic(), periodic(), periodic()};
   const double h = 2 * M_PI / n;
   const MacGrid g = make_grid({n, n, 2}, h, {0, 0, 0}, faces);
   BoxBoundary bc(g, faces);
@@ -47,8 +48,10 @@ Errors run(int n, ConvectionScheme scheme, double dt_over_h = 0.08, double t_end
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         auto xu = g.face_position(0, i, j, k), xv = g.face_position(1, i, j, k);
-        const double eu = ns.velocity().c[0][g.face_index(0, i, j, k)] - std::sin(xu[0]) * std::cos(xu[1]) * F;
-        const double ev = ns.velocity().c[1][g.face_index(1, i, j, k)] + std::cos(xv[0]) * std::sin(xv[1]) * F;
+        const double eu =
+            ns.velocity().c[0][g.face_index(0, i, j, k)] - std::sin(xu[0]) * std::cos(xu[1]) * F;
+        const double ev =
+            ns.velocity().c[1][g.face_index(1, i, j, k)] + std::cos(xv[0]) * std::sin(xv[1]) * F;
         const double ew = ns.velocity().c[2][g.face_index(2, i, j, k)];
         su += eu * eu + ev * ev + ew * ew;
         cnt += 2;
@@ -84,13 +87,15 @@ void report_and_check(const std::vector<int>& ns, ConvectionScheme scheme, bool 
   std::vector<Errors> e;
   for (int n : ns) e.push_back(run(n, scheme));
   for (size_t r = 0; r < e.size(); ++r)
-    std::cout << "n=" << ns[r] << "  u L2 " << e[r].u_l2 << "  u max " << e[r].u_max << "  p L2 " << e[r].p_l2
-              << "  p max " << e[r].p_max << "\n";
+    std::cout << "n=" << ns[r] << "  u L2 " << e[r].u_l2 << "  u max " << e[r].u_max << "  p L2 "
+              << e[r].p_l2 << "  p max " << e[r].p_max << "\n";
   for (size_t r = 0; r + 1 < e.size(); ++r) {
-    const double ou = std::log2(e[r].u_l2 / e[r + 1].u_l2), oum = std::log2(e[r].u_max / e[r + 1].u_max);
-    const double op = std::log2(e[r].p_l2 / e[r + 1].p_l2), opm = std::log2(e[r].p_max / e[r + 1].p_max);
-    std::cout << "order " << ns[r] << "->" << ns[r + 1] << ": u L2 " << ou << ", u max " << oum << ", p L2 " << op
-              << ", p max " << opm << "\n";
+    const double ou = std::log2(e[r].u_l2 / e[r + 1].u_l2),
+                 oum = std::log2(e[r].u_max / e[r + 1].u_max);
+    const double op = std::log2(e[r].p_l2 / e[r + 1].p_l2),
+                 opm = std::log2(e[r].p_max / e[r + 1].p_max);
+    std::cout << "order " << ns[r] << "->" << ns[r + 1] << ": u L2 " << ou << ", u max " << oum
+              << ", p L2 " << op << ", p max " << opm << "\n";
     if (r + 2 == e.size()) {  // the finest pair
       EXPECT_GE(ou, 1.8);
       EXPECT_GE(oum, 1.8);

@@ -16,7 +16,8 @@ FaceField run(int threads, bool fuse_convection = true, bool fuse_divergence = t
               bool periodic_z = false, bool fuse_ghosts = true) {
   using namespace test;
   omp_set_num_threads(threads);
-  std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}), traction(0), wall(),
+  std::array<FaceCondition, 6> faces{traction(0), mixed({circle_opening(0.6, 1.0, 0.4, 20.0)}),
+                                     traction(0), wall(),
                                      traction(0), mixed({circle_opening(1.0, 0.6, 0.4, 5.0)})};
   if (periodic_z) faces[4] = faces[5] = periodic();
   const MacGrid g = make_grid({40, 24, 40}, 0.05, {0, 0, 0}, faces);
@@ -34,7 +35,8 @@ TEST(FluidThreads, BitIdenticalSameThreadsRoundOffAcross) {
   const FaceField a = run(2), b = run(2), c = run(1);
   double umax = 0, diff = 0;
   for (int d = 0; d < 3; ++d) {
-    ASSERT_EQ(std::memcmp(a.c[d].data(), b.c[d].data(), a.c[d].size() * sizeof(double)), 0) << "component " << d;
+    ASSERT_EQ(std::memcmp(a.c[d].data(), b.c[d].data(), a.c[d].size() * sizeof(double)), 0)
+        << "component " << d;
     for (size_t i = 0; i < a.c[d].size(); ++i) {
       umax = std::max(umax, std::abs(a.c[d][i]));
       diff = std::max(diff, std::abs(a.c[d][i] - c.c[d][i]));

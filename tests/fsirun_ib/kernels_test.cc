@@ -12,7 +12,8 @@ namespace {
 template <class G>
 double moment(Kernel k, double s, G g) {
   double sum = 0.0;
-  for (int j = int(std::floor(s)) - 4; j <= int(std::floor(s)) + 4; ++j) sum += g(s - j) * phi(k, s - j);
+  for (int j = int(std::floor(s)) - 4; j <= int(std::floor(s)) + 4; ++j)
+    sum += g(s - j) * phi(k, s - j);
   return sum;
 }
 

@@ -2,15 +2,14 @@
 // the exponential fibre laws at chosen strains, Newton's third law, targets.
 #include "fsirun/ib/lagrangian_forces.h"
 
-#include "common/structure_io.h"
-
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <random>
+
+#include "common/structure_io.h"
 
 namespace hv::fsi::ib {
 namespace {
@@ -41,7 +40,9 @@ std::vector<hv::Spring> random_springs(const std::vector<Vec3>& X, int fn, unsig
       sp.j = int(j);
       sp.fn = fn;
       const double R = (X[j] - X[i]).norm();
-      sp.rest = R * (fn == 2 ? 0.9 + 0.15 * u(rng) : fn == 3 ? 0.85 + 0.25 * u(rng) : 0.7 + 0.6 * u(rng));
+      sp.rest = R * (fn == 2   ? 0.9 + 0.15 * u(rng)
+                     : fn == 3 ? 0.85 + 0.25 * u(rng)
+                               : 0.7 + 0.6 * u(rng));
       sp.kappa = fn == 0 ? 10.0 + 90.0 * u(rng) : 0.1 + u(rng);
       s.push_back(sp);
     }
@@ -101,8 +102,10 @@ TEST(LagrangianForces, BeamAndTargetForcesAreMinusEnergyGradient) {
 
 TEST(LagrangianForces, ExponentialLawsAtChosenStrains) {
   // T = kappa (exp(b E) - 1) with the reference rates; reference values from Python's math.exp.
-  EXPECT_NEAR(LagrangianForces::tension(2, 2.5, 0.1, kBCirc, 0.1 * 1.15), 13829.875054012486, 1e-9 * 13829.9);
-  EXPECT_NEAR(LagrangianForces::tension(3, 2.5, 0.1, kBRad, 0.1 * 1.54), 447205.36271334346, 1e-9 * 447205.4);
+  EXPECT_NEAR(LagrangianForces::tension(2, 2.5, 0.1, kBCirc, 0.1 * 1.15), 13829.875054012486,
+              1e-9 * 13829.9);
+  EXPECT_NEAR(LagrangianForces::tension(3, 2.5, 0.1, kBRad, 0.1 * 1.54), 447205.36271334346,
+              1e-9 * 447205.4);
   // slack fibres carry no load; the rest length is the zero of every law
   EXPECT_EQ(LagrangianForces::tension(2, 2.5, 0.1, kBCirc, 0.099), 0.0);
   EXPECT_EQ(LagrangianForces::tension(3, 2.5, 0.1, kBRad, 0.05), 0.0);
@@ -112,7 +115,8 @@ TEST(LagrangianForces, ExponentialLawsAtChosenStrains) {
   EXPECT_EQ(LagrangianForces::tension(4, 4.0, 0.1, 0.0, 0.15), 0.0);
   // small strain: T/kappa = b E + (b E)^2 / 2 + O(E^3)  (the linear modulus is kappa b)
   const double E = 1e-7;
-  EXPECT_NEAR(LagrangianForces::tension(2, 1.0, 1.0, kBCirc, 1.0 + E) / E, kBCirc + kBCirc * kBCirc * E / 2, 1e-6);
+  EXPECT_NEAR(LagrangianForces::tension(2, 1.0, 1.0, kBCirc, 1.0 + E) / E,
+              kBCirc + kBCirc * kBCirc * E / 2, 1e-6);
 }
 
 TEST(LagrangianForces, SpringPairForcesObeyNewtonsThirdLaw) {
@@ -123,9 +127,10 @@ TEST(LagrangianForces, SpringPairForcesObeyNewtonsThirdLaw) {
   lf.compute(X, {}, F);
   Vec3 total = Vec3::Zero(), torque = Vec3::Zero();
   double scale = 0.0;
-  for (size_t k = 0; k < X.size(); ++k) total += F[k], torque += X[k].cross(F[k]), scale += F[k].norm();
-  std::printf("springs: |sum F| / sum|F| = %.2e, |sum X x F| / sum|F| = %.2e\n", total.norm() / scale,
-              torque.norm() / scale);
+  for (size_t k = 0; k < X.size(); ++k)
+    total += F[k], torque += X[k].cross(F[k]), scale += F[k].norm();
+  std::printf("springs: |sum F| / sum|F| = %.2e, |sum X x F| / sum|F| = %.2e\n",
+              total.norm() / scale, torque.norm() / scale);
   EXPECT_LT(total.norm(), 1e-14 * scale);
   EXPECT_LT(torque.norm(), 1e-14 * scale);
   // and a single linear spring pulls its ends together with T = kappa (R - L0)
@@ -141,7 +146,8 @@ TEST(LagrangianForces, TargetSpringAndDamping) {
   std::vector<Vec3> X0 = {Vec3(1, 2, 3), Vec3(0, 0, 0)};
   LagrangianForces lf;
   lf.add_targets({{0, 100.0, 2.0}}, 0, X0);
-  std::vector<Vec3> X = {Vec3(1.1, 2, 2.8), Vec3(5, 5, 5)}, U = {Vec3(0.5, -1, 0), Vec3(1, 1, 1)}, F;
+  std::vector<Vec3> X = {Vec3(1.1, 2, 2.8), Vec3(5, 5, 5)}, U = {Vec3(0.5, -1, 0), Vec3(1, 1, 1)},
+                    F;
   lf.compute(X, U, F);
   // F = kappa (X_target - X) - eta U
   EXPECT_TRUE(F[0].isApprox(100.0 * Vec3(-0.1, 0, 0.2) - 2.0 * Vec3(0.5, -1, 0), 1e-14));

@@ -80,7 +80,8 @@ TEST(RingMeter, UniformFlowThroughAPlanarRing) {
 TEST(RingMeter, LinearProfileAndTiltedRing) {
   const MacGrid g = periodic_grid();
   RingMeter meter(g, periodic_rules(), 0.5 * g.h);
-  // u = (1, 2, 10 + 4 (x - 1.6) - 3 (y - 1.6)): the linear part integrates to 0 over the centred n-gon
+  // u = (1, 2, 10 + 4 (x - 1.6) - 3 (y - 1.6)): the linear part integrates to 0 over the centred
+  // n-gon
   Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
   b(2, 0) = 4.0;
   b(2, 1) = -3.0;
@@ -94,7 +95,8 @@ TEST(RingMeter, LinearProfileAndTiltedRing) {
   const Vec e2(0.0, std::cos(th), std::sin(th)), n = Vec::UnitX().cross(e2);
   const FaceField w = affine_field(g, Vec(1.0, 2.0, 10.0), Eigen::Matrix3d::Zero());
   const auto Y = ring(c, Vec::UnitX(), e2, 1.0, 64);
-  EXPECT_NEAR(meter.flux(w, Y, iota(Y.size()), Vec::UnitZ()), Vec(1.0, 2.0, 10.0).dot(n) * ngon_area(1.0, 64), 1e-9);
+  EXPECT_NEAR(meter.flux(w, Y, iota(Y.size()), Vec::UnitZ()),
+              Vec(1.0, 2.0, 10.0).dot(n) * ngon_area(1.0, 64), 1e-9);
 }
 
 TEST(RingMeter, RejectsDegenerateLoops) {

@@ -122,7 +122,8 @@ TEST_P(Adjoint, InterpolationIsTransposeOfSpreading) {
   std::vector<Vec> U;
   t.interpolate(u, U);
   double lhs = 0.0, nU = 0.0, nF = 0.0;  // <J u, F>
-  for (size_t k = 0; k < n; ++k) lhs += U[k].dot(F[k]), nU += U[k].squaredNorm(), nF += F[k].squaredNorm();
+  for (size_t k = 0; k < n; ++k)
+    lhs += U[k].dot(F[k]), nU += U[k].squaredNorm(), nF += F[k].squaredNorm();
   const double rhs = dot(u, f) * g.h * g.h * g.h;  // <u, S F> h^3
   const double rel = std::fabs(lhs - rhs) / std::sqrt(nU * nF);
   std::printf("%s %s: <Ju,F> = %.15e, <u,SF>h^3 = %.15e, relative difference %.2e\n", c.name,
@@ -174,7 +175,8 @@ TEST(Spread, PreservesTorqueAwayFromWalls) {
     FaceField f;
     f.resize(g);
     t.spread(F, f);
-    Vec force_L = Vec::Zero(), torque_L = Vec::Zero(), force_E = Vec::Zero(), torque_E = Vec::Zero();
+    Vec force_L = Vec::Zero(), torque_L = Vec::Zero(), force_E = Vec::Zero(),
+        torque_E = Vec::Zero();
     for (size_t k = 0; k < n; ++k) force_L += F[k], torque_L += X[k].cross(F[k]);
     const double h3 = g.h * g.h * g.h;
     for (int d = 0; d < 3; ++d) {
@@ -282,8 +284,9 @@ TEST(Interpolate, WideRowsGiveTheSameValuesAsNarrowOnes) {
 // The folding itself (not only its adjointness): fields that obey the ghost rules and are
 // linear along each axis are interpolated exactly right next to the walls and in corners.
 //   odd, normal component (boundary DOF):  u_ghost = 2 u_0 - u_mirror: any linear profile;
-//   odd, tangential component:             u_ghost = -u_mirror: linear profiles vanishing on the wall;
-//   even (traction, normal component):     u_ghost = u_mirror: profiles constant along the axis.
+//   odd, tangential component:             u_ghost = -u_mirror: linear profiles vanishing on the
+//   wall; even (traction, normal component):     u_ghost = u_mirror: profiles constant along the
+//   axis.
 TEST(Interpolate, GhostRulesAreExactForCompatibleFieldsAtWallsAndCorners) {
   const MacGrid g = make_grid({false, false, false});
   const GhostRules rules = make_rules(g, 1);  // y faces traction, x and z walls
@@ -385,7 +388,8 @@ TEST(Transfer, ClearLastSpreadZeroesAllItWrote) {
       std::vector<Vec> X = random_markers(g, 300, 7);
       for (size_t k = 0; k < X.size(); ++k) {
         // a band two cells thick at z_frac of the height (on the face itself for 0 and 1)
-        const double z = g.lo[2] + z_frac * (hi[2] - g.lo[2]) + (z_frac == 1.0 ? -1.0 : 1.0) * (k % 3) * g.h;
+        const double z =
+            g.lo[2] + z_frac * (hi[2] - g.lo[2]) + (z_frac == 1.0 ? -1.0 : 1.0) * (k % 3) * g.h;
         X[k][2] = std::clamp(z, g.lo[2], hi[2]);
       }
       const std::vector<Kernel> kern(X.size(), Kernel::kIB5);

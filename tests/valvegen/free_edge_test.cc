@@ -1,12 +1,12 @@
 // Free edge (valvegen-spec.md §4) and the zero-pressure relaxation (§5) at N = 96 against the
 // Octave reference numbers of §4.3 / §13: uniform free-edge strain +0.952% (1.8d), +3.465% (1.1d,
 // clamp active), 1.8d root a = 1.1761, final free edge 4.5468 / 2.8608 cm.
-#include "tests/valvegen/test_support.h"
-#include "valvegen/relaxed_stage.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "tests/valvegen/test_support.h"
+#include "valvegen/relaxed_stage.h"
 
 using namespace hv::valvegen;
 using namespace hv::valvegen::testing;
@@ -45,8 +45,9 @@ TEST_P(FreeEdge, RootUniformStrainRelaxedSymmetric) {
   } else {
     ADD_FAILURE() << "re-spacing hit the iteration cap, spread " << fe.strain_spread;
   }
-  // The final placement (§4.4) moves each target onto its ray at distance 1.54 S_j; at the re-spacing
-  // fixed point that move vanishes, so the final spread is bounded by the last update (~1e-8 seen).
+  // The final placement (§4.4) moves each target onto its ray at distance 1.54 S_j; at the
+  // re-spacing fixed point that move vanishes, so the final spread is bounded by the last update
+  // (~1e-8 seen).
   EXPECT_LT(fe.final_spread, 1e-7);
   EXPECT_LT(r.residual, 1e-3);
   double worst = 0;
@@ -63,11 +64,14 @@ TEST_P(FreeEdge, RootUniformStrainRelaxedSymmetric) {
       asym = std::max(asym, (Vec3(-a.x(), -a.y(), a.z()) - b).norm());
     }
   EXPECT_LT(asym, 1e-12);
-  std::printf("%-26s N=96 a %.4f (root %.4f%s) respacing %s %d its spread %.1e, free edge %.4f / rest %.4f cm, "
-              "uniform strain %+.3f%% (final spread %.1e), relaxed |F| %.1e\n",
-              pc.name.c_str(), fe.a, fe.a_root, fe.clamped ? " clamped" : "",
-              fe.respacing_converged ? "conv" : "CAP", fe.iterations, fe.strain_spread,
-              fe.free_edge_length_cm, fe.free_edge_rest_cm, 100 * fe.mean_strain, fe.final_spread, r.residual);
+  std::printf(
+      "%-26s N=96 a %.4f (root %.4f%s) respacing %s %d its spread %.1e, free edge %.4f / rest %.4f "
+      "cm, "
+      "uniform strain %+.3f%% (final spread %.1e), relaxed |F| %.1e\n",
+      pc.name.c_str(), fe.a, fe.a_root, fe.clamped ? " clamped" : "",
+      fe.respacing_converged ? "conv" : "CAP", fe.iterations, fe.strain_spread,
+      fe.free_edge_length_cm, fe.free_edge_rest_cm, 100 * fe.mean_strain, fe.final_spread,
+      r.residual);
   if (pc.name == "bicuspid_1.8d") {
     EXPECT_NEAR(fe.a_root, 1.1761, 1e-4);
     EXPECT_NEAR(100 * fe.mean_strain, 0.952, 1e-3);
@@ -90,10 +94,11 @@ TEST_P(FreeEdge, RootUniformStrainRelaxedSymmetric) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(PaperCases, FreeEdge, ::testing::ValuesIn(paper_cases()), [](const auto& info) {
-  std::string n = info.param.name;
-  for (char& ch : n)
-    if (ch == '.') ch = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(PaperCases, FreeEdge, ::testing::ValuesIn(paper_cases()),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           for (char& ch : n)
+                             if (ch == '.') ch = '_';
+                           return n;
+                         });
 }  // namespace

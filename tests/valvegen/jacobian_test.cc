@@ -1,12 +1,12 @@
 // Analytic Jacobians of both equilibrium problems against central finite differences, and the
 // Taylor test: ||F(X + eps V) - F(X) - eps J V|| must fall as eps^2.
-#include "tests/valvegen/test_support.h"
-#include "valvegen/reference_config.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "tests/valvegen/test_support.h"
+#include "valvegen/reference_config.h"
 
 using namespace hv::valvegen;
 
@@ -21,8 +21,8 @@ std::vector<Vec3> perturbed_state(const ValveMesh& m, double amp, unsigned seed)
   return X;
 }
 
-std::vector<Vec3> displaced(const ValveMesh& m, const std::vector<Vec3>& X, const Eigen::VectorXd& v,
-                            double eps) {
+std::vector<Vec3> displaced(const ValveMesh& m, const std::vector<Vec3>& X,
+                            const Eigen::VectorXd& v, double eps) {
   std::vector<Vec3> Y = X;
   for (size_t i = 0; i < m.interior().size(); ++i) Y[m.interior()[i]] += eps * v.segment<3>(3 * i);
   return Y;
@@ -68,7 +68,8 @@ void taylor_check(const NonlinearSystem& sys, const std::vector<Vec3>& X) {
     if (i > 0) {
       const double order = std::log2(prev / r);
       EXPECT_NEAR(order, 2.0, 0.1) << "eps " << eps;
-      std::printf("  Taylor eps %.4f: |F(X+eps V) - F - eps J V| = %.3e, order %.3f\n", eps, r, order);
+      std::printf("  Taylor eps %.4f: |F(X+eps V) - F - eps J V| = %.3e, order %.3f\n", eps, r,
+                  order);
     }
     prev = r;
   }

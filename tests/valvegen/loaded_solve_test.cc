@@ -1,11 +1,11 @@
 // Loaded design equilibrium (valvegen-spec.md §2) for all 11 paper cases at N = 96, and the
 // reference configuration of §3 built from it.
-#include "tests/valvegen/test_support.h"
-#include "valvegen/reference_config.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "tests/valvegen/test_support.h"
+#include "valvegen/reference_config.h"
 
 using namespace hv::valvegen;
 using namespace hv::valvegen::testing;
@@ -62,8 +62,8 @@ TEST_P(LoadedSolve, ConvergesSymmetricAndReferenceLawIsConsistent) {
   EXPECT_NEAR(s.free_edge_loaded_cm / s.free_edge_rest_cm, 1.15, 1e-14);
   EXPECT_NEAR(s.radial_height_loaded_cm / s.radial_height_rest_cm, 1.54, 1e-14);
   std::printf("%-26s N=96 rest free edge %.4f cm (%.4f d), radial rest height %.4f cm; its %d\n",
-              pc.name.c_str(), s.free_edge_rest_cm, s.free_edge_rest_cm / 2.5, s.radial_height_rest_cm,
-              rep.iterations);
+              pc.name.c_str(), s.free_edge_rest_cm, s.free_edge_rest_cm / 2.5,
+              s.radial_height_rest_cm, rep.iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, LoadedSolve, ::testing::ValuesIn(paper_cases()),

@@ -2,17 +2,17 @@
 // valvegen-spec.md §8 (Octave N = 96: 5718 / 6150 leaflet-file vertices), every file read back
 // through common/ with the same numbers, the .vtp loads in Debian's VTK, an exported STL
 // re-imported through assimp has the same triangle count, geometry checks in the manifest.
-#include "common/manifest.h"
-#include "common/structure_io.h"
-#include "tests/valvegen/run_exe.h"
-
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
+
+#include "common/manifest.h"
+#include "common/structure_io.h"
+#include "tests/valvegen/run_exe.h"
 
 namespace fs = std::filesystem;
 using namespace hv::valvegen::testing;
@@ -32,9 +32,9 @@ TEST_P(ValveDirectory, CompleteAndReadsBack) {
   const Expect& e = GetParam();
   const std::string dir = scratch_dir("out");
   const std::string out = dir + "/valve";
-  const ExeResult r = run_valvegen(source_root() + "/params/valves/" + e.file + " -o " + out +
-                                       " --N 96 --export stl,ply,obj",
-                                   dir + "/log.txt");
+  const ExeResult r = run_valvegen(
+      source_root() + "/params/valves/" + e.file + " -o " + out + " --N 96 --export stl,ply,obj",
+      dir + "/log.txt");
   ASSERT_EQ(r.rc, 0) << r.out;
   const hv::ValveManifest m = hv::read_manifest(out + "/valve.yaml");
   const int N = 96, jm = 96, km = 17;
@@ -80,7 +80,8 @@ TEST_P(ValveDirectory, CompleteAndReadsBack) {
   // Layers are offset by 0.022 cm along the normal: |X_1 - X_0| = 0.022 at every grid point.
   for (int k = 0; k < km; ++k)
     for (int j = 0; j < jm; ++j)
-      EXPECT_NEAR((s.vertices[m.vertex(1, j, k)] - s.vertices[m.vertex(0, j, k)]).norm(), 0.022, 1e-12);
+      EXPECT_NEAR((s.vertices[m.vertex(1, j, k)] - s.vertices[m.vertex(0, j, k)]).norm(), 0.022,
+                  1e-12);
   // The relaxed free edge: uniform strain (Octave N = 96), arc length from the written files.
   EXPECT_NEAR(m.summary.at("free_edge_relaxed_uniform_strain"), e.uniform_strain, 1e-5);
   EXPECT_NEAR(m.summary.at("check_free_edge_arc_length_leaflet0_cm"), e.free_edge_cm, 1e-4);
@@ -94,12 +95,13 @@ TEST_P(ValveDirectory, CompleteAndReadsBack) {
 
   // .vtp through Debian's VTK: number of points and cells.
   const std::string vtp = out + "/" + m.name + ".vtp";
-  const std::string py = std::string(std::getenv("HV_PYTHON") ? std::getenv("HV_PYTHON") : "/usr/bin/python3") +
-                         " -c \"import vtk; r = vtk.vtkXMLPolyDataReader(); r.SetFileName('" + vtp +
-                         "'); r.Update(); o = r.GetOutput(); "
-                         "print(o.GetNumberOfPoints(), o.GetNumberOfCells(), "
-                         "o.GetPointData().GetArray('tension_circ_dyn').GetNumberOfTuples())\" > " +
-                         dir + "/vtk.txt 2>&1";
+  const std::string py =
+      std::string(std::getenv("HV_PYTHON") ? std::getenv("HV_PYTHON") : "/usr/bin/python3") +
+      " -c \"import vtk; r = vtk.vtkXMLPolyDataReader(); r.SetFileName('" + vtp +
+      "'); r.Update(); o = r.GetOutput(); "
+      "print(o.GetNumberOfPoints(), o.GetNumberOfCells(), "
+      "o.GetPointData().GetArray('tension_circ_dyn').GetNumberOfTuples())\" > " +
+      dir + "/vtk.txt 2>&1";
   ASSERT_EQ(std::system(py.c_str()), 0);
   std::ifstream vin(dir + "/vtk.txt");
   long pts = 0, cells = 0, tuples = 0;
@@ -120,10 +122,11 @@ TEST_P(ValveDirectory, CompleteAndReadsBack) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(N96, ValveDirectory,
-                         ::testing::Values(Expect{"bicuspid_1.8d.yaml", 5718, 4.5468, 0.00952, 3 * 242},
-                                           Expect{"bicuspid_1.1d.yaml", 6150, 2.8608, 0.03465, 3 * 318}),
-                         [](const auto& info) { return info.index == 0 ? std::string("c1_8d") : std::string("c1_1d"); });
+INSTANTIATE_TEST_SUITE_P(
+    N96, ValveDirectory,
+    ::testing::Values(Expect{"bicuspid_1.8d.yaml", 5718, 4.5468, 0.00952, 3 * 242},
+                      Expect{"bicuspid_1.1d.yaml", 6150, 2.8608, 0.03465, 3 * 318}),
+    [](const auto& info) { return info.index == 0 ? std::string("c1_8d") : std::string("c1_1d"); });
 
 }  // namespace
 
@@ -137,12 +140,17 @@ TEST(ValvegenPlacement, RigidTransformAppliedAndRecorded) {
   ss << in.rdbuf();
   std::string text = ss.str();
   text.replace(text.find("solver:\n"), 8,
-               "placement:\n  translation_cm: [1.0, -2.0, 3.0]\n  rotation_axis: [0, 0, 1]\n  rotation_deg: 90\nsolver:\n");
+               "placement:\n  translation_cm: [1.0, -2.0, 3.0]\n  rotation_axis: [0, 0, 1]\n  "
+               "rotation_deg: 90\nsolver:\n");
   write_text(dir + "/placed.yaml", text);
   const std::string a = dir + "/local", b = dir + "/placed";
-  ASSERT_EQ(run_valvegen(source_root() + "/params/valves/bicuspid_1.8d.yaml -o " + a + " --N 96", dir + "/l1").rc, 0);
+  ASSERT_EQ(run_valvegen(source_root() + "/params/valves/bicuspid_1.8d.yaml -o " + a + " --N 96",
+                         dir + "/l1")
+                .rc,
+            0);
   ASSERT_EQ(run_valvegen(dir + "/placed.yaml -o " + b + " --N 96", dir + "/l2").rc, 0);
-  const hv::ValveManifest ma = hv::read_manifest(a + "/valve.yaml"), mb = hv::read_manifest(b + "/valve.yaml");
+  const hv::ValveManifest ma = hv::read_manifest(a + "/valve.yaml"),
+                          mb = hv::read_manifest(b + "/valve.yaml");
   EXPECT_NEAR((mb.frame.centre - Eigen::Vector3d(1, -2, 3)).norm(), 0.0, 1e-14);
   EXPECT_NEAR((mb.frame.normal - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-14);
   EXPECT_NEAR((mb.frame.reference - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-14);  // Rz(90) e_x
@@ -155,8 +163,9 @@ TEST(ValvegenPlacement, RigidTransformAppliedAndRecorded) {
     worst = std::max(worst, (x - vb[i]).norm());
   }
   EXPECT_LT(worst, 1e-12);  // %.14f in the files
-  for (const char* k : {"check_free_edge_arc_length_leaflet0_cm", "check_geometric_height_centre_fibre_leaflet0_cm",
-                        "check_lowest_leaflet_point_above_annulus_plane_cm"})
+  for (const char* k :
+       {"check_free_edge_arc_length_leaflet0_cm", "check_geometric_height_centre_fibre_leaflet0_cm",
+        "check_lowest_leaflet_point_above_annulus_plane_cm"})
     EXPECT_NEAR(ma.summary.at(k), mb.summary.at(k), 1e-11) << k;
   fs::remove_all(dir);
 }

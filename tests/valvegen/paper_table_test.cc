@@ -3,12 +3,12 @@
 // Where a title gives the free edge twice, in cm and as a multiple of d = 2.5 cm, and the two
 // disagree ("3.9 (1.6d)" for the less-bowl variant: 3.9 or 4.0 cm), the length must be within
 // 0.05 cm of one of them (measured: 4.004 cm = 1.60d). Prints the comparison table.
-#include "tests/valvegen/test_support.h"
-#include "valvegen/design_stage.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "tests/valvegen/test_support.h"
+#include "valvegen/design_stage.h"
 
 using namespace hv::valvegen;
 using namespace hv::valvegen::testing;
@@ -31,12 +31,16 @@ TEST(ValvegenPaperTable, RestLengthsMatchCommitTitlesAtN384) {
         << pc.title_free_edge_cm << " cm / " << pc.title_free_edge_d << "d";
     EXPECT_NEAR(s.radial_height_rest_cm, pc.title_radial_height_cm, 0.05) << pc.name;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "| %-26s | %.4f | %.4f | %.4f | %5.2f / %4.2f | %+.3f / %+.3f | %.1f s |",
-                  pc.name.c_str(), s.free_edge_rest_cm, s.free_edge_rest_cm / 2.5, s.radial_height_rest_cm,
-                  pc.title_free_edge_cm, pc.title_radial_height_cm, s.free_edge_rest_cm - pc.title_free_edge_cm,
+    std::snprintf(buf, sizeof buf,
+                  "| %-26s | %.4f | %.4f | %.4f | %5.2f / %4.2f | %+.3f / %+.3f | %.1f s |",
+                  pc.name.c_str(), s.free_edge_rest_cm, s.free_edge_rest_cm / 2.5,
+                  s.radial_height_rest_cm, pc.title_free_edge_cm, pc.title_radial_height_cm,
+                  s.free_edge_rest_cm - pc.title_free_edge_cm,
                   s.radial_height_rest_cm - pc.title_radial_height_cm, d.report.seconds);
     rows.push_back(buf);
   }
-  std::printf("| case | rest free edge cm | /d | radial rest height cm | title fe / rad | diff | loaded solve |\n");
+  std::printf(
+      "| case | rest free edge cm | /d | radial rest height cm | title fe / rad | diff | loaded "
+      "solve |\n");
   for (const auto& r : rows) std::printf("%s\n", r.c_str());
 }

@@ -1,14 +1,14 @@
 // Helpers shared by the valvegen tests: the §10 case table and a loaded design solve.
 #pragma once
 
+#include <ostream>
+#include <string>
+#include <vector>
+
 #include "valvegen/design_law.h"
 #include "valvegen/equilibrium.h"
 #include "valvegen/newton_solver.h"
 #include "valvegen/valve_mesh.h"
-
-#include <ostream>
-#include <string>
-#include <vector>
 
 namespace hv::valvegen::testing {
 

@@ -1,13 +1,13 @@
 // Recovery (issue 8): the outputs of a paper case's coefficients, given as targets to a solve
 // started from other coefficients, are reached to 0.01 cm; the warm-started loaded state of the
 // coefficients found is the one solve_design finds from scratch.
-#include "valvegen/design_stage.h"
-#include "valvegen/ipopt_target_solve.h"
-
 #include <gtest/gtest.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+
+#include "valvegen/design_stage.h"
+#include "valvegen/ipopt_target_solve.h"
 
 namespace hv::valvegen {
 namespace {
@@ -36,8 +36,9 @@ TEST(TargetsRecovery, Basic157dFrom11dCoefficientsAtN96) {
   const auto t0 = std::chrono::steady_clock::now();
   const TargetSolveResult r = design_to_targets(start, t);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::info("recovered c_circ_dec {:.6f}, c_rad_dec {:.6f} in {} its, {} solves, {:.2f} s", r.coefficients.c_circ_dec,
-               r.coefficients.c_rad_dec, r.outer_iterations, r.inner_solves, secs);
+  spdlog::info("recovered c_circ_dec {:.6f}, c_rad_dec {:.6f} in {} its, {} solves, {:.2f} s",
+               r.coefficients.c_circ_dec, r.coefficients.c_rad_dec, r.outer_iterations,
+               r.inner_solves, secs);
   ASSERT_TRUE(r.reached) << r.message;
   EXPECT_NEAR(r.best.out.summary.free_edge_rest_cm, fe, 0.01);
   EXPECT_NEAR(r.best.out.summary.radial_height_rest_cm, rh, 0.01);
@@ -79,8 +80,8 @@ TEST(TargetsRecovery, BillowBoundIsRespected) {
   t.max_loaded_billow_cm = billow0 - 0.1;
   t.free = {{TensionCoefficient::kCircDec, 0.5, 6.0}, {TensionCoefficient::kRadDec, 0.5, 6.0}};
   const TargetSolveResult r = design_to_targets(start, t);
-  spdlog::info("billow at the start {:.4f} cm, bound {:.4f} cm, achieved {:.4f} cm", billow0, *t.max_loaded_billow_cm,
-               r.best.out.loaded_billow_cm);
+  spdlog::info("billow at the start {:.4f} cm, bound {:.4f} cm, achieved {:.4f} cm", billow0,
+               *t.max_loaded_billow_cm, r.best.out.loaded_billow_cm);
   ASSERT_TRUE(r.reached) << r.message;
   EXPECT_NEAR(r.best.out.summary.free_edge_rest_cm, 4.5, 0.01);
   EXPECT_LE(r.best.out.loaded_billow_cm, *t.max_loaded_billow_cm + t.tolerance_cm);

@@ -1,15 +1,15 @@
 // The targets: block (issue 8): both spellings of the free-edge length, defaults, and every
 // bad-input path (one-line message naming file:line:col and the key; InputError = exit 2).
-#include "common/errors.h"
-#include "common/params.h"
-#include "valvegen/design_targets.h"
-#include "valvegen/valve_case.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
+
+#include "common/errors.h"
+#include "common/params.h"
+#include "valvegen/design_targets.h"
+#include "valvegen/valve_case.h"
 
 namespace hv::valvegen {
 namespace {
@@ -60,7 +60,8 @@ TEST(TargetsSchema, BothSpellingsAndDefaults) {
   EXPECT_DOUBLE_EQ(a.free[1].hi, 6.0);
 
   const DesignTargets b = read(
-      "  free_edge_rest_length_cm: 3.75\n  loaded_geometric_height_cm: 2.6\n  max_loaded_billow_cm: 0.3\n"
+      "  free_edge_rest_length_cm: 3.75\n  loaded_geometric_height_cm: 2.6\n  "
+      "max_loaded_billow_cm: 0.3\n"
       "  free:\n    c_circ_dec_annulus: [1.0, 3.0]\n    c_circ_dec: [1, 5]\n  tolerance_cm: 0.001\n"
       "  max_iterations: 12\n");
   EXPECT_DOUBLE_EQ(*b.free_edge_rest_cm, 3.75);
@@ -77,10 +78,13 @@ TEST(TargetsSchema, BothSpellingsAndDefaults) {
 
 TEST(TargetsSchema, BadInputNamesFileLineAndKey) {
   error_of("  free_edge_rest_length: 1.5x\n", "free_edge_rest_length");
-  error_of("  free_edge_rest_length: 3.75\n", "free_edge_rest_length");  // a bare number is ambiguous
-  error_of("  free_edge_rest_length: 1.5d\n  free_edge_rest_length_cm: 3.75\n", "free_edge_rest_length_cm");
+  error_of("  free_edge_rest_length: 3.75\n",
+           "free_edge_rest_length");  // a bare number is ambiguous
+  error_of("  free_edge_rest_length: 1.5d\n  free_edge_rest_length_cm: 3.75\n",
+           "free_edge_rest_length_cm");
   error_of("  free_edge_rest_length_cm: -1\n", "free_edge_rest_length_cm");
-  error_of("  radial_rest_height_cm: 1.7\n  loaded_geometric_height_cm: 2.6\n", "loaded_geometric_height_cm");
+  error_of("  radial_rest_height_cm: 1.7\n  loaded_geometric_height_cm: 2.6\n",
+           "loaded_geometric_height_cm");
   error_of("  radial_rest_height_cm: tall\n", "radial_rest_height_cm");
   error_of("  max_loaded_billow_cm: 0.3\n", "targets");  // a bound alone is no target
   error_of("  tolerance_cm: 0.01\n", "targets");
@@ -91,7 +95,8 @@ TEST(TargetsSchema, BadInputNamesFileLineAndKey) {
   error_of("  free_edge_rest_length: 1.5d\n  free: {}\n", "free");
   error_of("  free_edge_rest_length: 1.5d\n  tolerance_cm: 0\n", "tolerance_cm");
   error_of("  free_edge_rest_length: 1.5d\n  max_iterations: 0\n", "max_iterations");
-  error_of("  free_edge_rest_length: 1.5d\n  free_edge_rest_lenght_cm: 3\n", "free_edge_rest_lenght_cm");
+  error_of("  free_edge_rest_length: 1.5d\n  free_edge_rest_lenght_cm: 3\n",
+           "free_edge_rest_lenght_cm");
 }
 
 // Every shipped target file reads through the case reader; 1.57d is 1.57 x 2.5 cm.
@@ -106,10 +111,12 @@ TEST(TargetsSchema, TargetFilesLoad) {
     EXPECT_NEAR(*c.targets->free_edge_rest_cm, std::stod(m) * 2.5, 1e-12) << m;
     EXPECT_DOUBLE_EQ(*c.targets->radial_rest_height_cm, h) << m;
     EXPECT_EQ(c.N, 96);
-    EXPECT_NE(c.resolved_yaml.find("free_edge_rest_length: " + m), std::string::npos) << c.resolved_yaml;
+    EXPECT_NE(c.resolved_yaml.find("free_edge_rest_length: " + m), std::string::npos)
+        << c.resolved_yaml;
   }
   // The paper cases have no targets block.
-  EXPECT_FALSE(load_valve_case(root + "/params/valves/bicuspid_1.57d.yaml", 96).targets.has_value());
+  EXPECT_FALSE(
+      load_valve_case(root + "/params/valves/bicuspid_1.57d.yaml", 96).targets.has_value());
 }
 
 }  // namespace

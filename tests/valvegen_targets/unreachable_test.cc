@@ -2,10 +2,6 @@
 // tension coefficients in [0.5, 6] can give. The solve returns the closest valve with
 // reached = false and a message naming asked vs achieved; require_reached throws
 // ConvergenceError; the valvegen executable exits with code 3 and the message.
-#include "common/errors.h"
-#include "valvegen/ipopt_target_solve.h"
-#include "valvegen/valve_case.h"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,12 +11,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/errors.h"
+#include "valvegen/ipopt_target_solve.h"
+#include "valvegen/valve_case.h"
+
 namespace fs = std::filesystem;
 
 namespace hv::valvegen {
 namespace {
 
-std::string source_root() { return std::getenv("HV_SOURCE_ROOT") ? std::getenv("HV_SOURCE_ROOT") : "."; }
+std::string source_root() {
+  return std::getenv("HV_SOURCE_ROOT") ? std::getenv("HV_SOURCE_ROOT") : ".";
+}
 
 std::string read_text(const std::string& p) {
   std::ifstream in(p);
@@ -44,7 +46,8 @@ std::string case_text(const std::string& free_edge, const std::string& extra = "
 }
 
 std::string scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("valvegen_targets_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("valvegen_targets_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
@@ -63,7 +66,8 @@ TEST_P(Unreachable, ClosestValveAndHonestMessage) {
   EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("asked"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("achieved"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find(GetParam() == std::string("0.5d") ? "0.5000d" : "3.0000d"), std::string::npos)
+  EXPECT_NE(r.message.find(GetParam() == std::string("0.5d") ? "0.5000d" : "3.0000d"),
+            std::string::npos)
       << r.message;
   // The closest valve is a converged design whose free edge lies between the start and the target.
   EXPECT_LT(r.design.residual, c.solver.tol_dyn);
@@ -74,10 +78,13 @@ TEST_P(Unreachable, ClosestValveAndHonestMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FreeEdge, Unreachable, ::testing::Values("0.5d", "3d"),
-                         [](const auto& info) { return std::string(info.param) == "3d" ? "ThreeD" : "HalfD"; });
+                         [](const auto& info) {
+                           return std::string(info.param) == "3d" ? "ThreeD" : "HalfD";
+                         });
 
 int run(const std::string& args, const std::string& log, std::string& out) {
-  const int st = std::system((std::string(VALVEGEN_EXE) + " " + args + " > " + log + " 2>&1").c_str());
+  const int st =
+      std::system((std::string(VALVEGEN_EXE) + " " + args + " > " + log + " 2>&1").c_str());
   out = read_text(log);
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
@@ -118,8 +125,9 @@ TEST(TargetsCli, PipelineWritesTargetsIntoManifest) {
   const int rc = run(dir + "/case.yaml -o " + dir + "/valve --N 96", dir + "/log.txt", out);
   ASSERT_EQ(rc, 0) << out;
   const std::string man = read_text(dir + "/valve/valve.yaml");
-  for (const char* k : {"target_free_edge_rest_length_asked_cm", "target_free_edge_rest_length_achieved_cm",
-                        "target_c_circ_dec", "target_c_rad_dec", "target_reached"})
+  for (const char* k :
+       {"target_free_edge_rest_length_asked_cm", "target_free_edge_rest_length_achieved_cm",
+        "target_c_circ_dec", "target_c_rad_dec", "target_reached"})
     EXPECT_NE(man.find(k), std::string::npos) << k << "\n" << man;
   fs::remove_all(dir);
 }

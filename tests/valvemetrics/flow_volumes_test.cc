@@ -3,13 +3,13 @@
 // exact integrals of the knots (fsi-spec.md §5.1 windows).
 #include "tools/valvemetrics/flow_volumes.h"
 
-#include "common/errors.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <utility>
 #include <vector>
+
+#include "common/errors.h"
 
 namespace hv::metrics {
 namespace {
@@ -42,11 +42,12 @@ double integral(const Knots& k, double a, double b) {
 const double kCross = 1.5805;
 Knots ejection() {
   const double slope = 400.0 / (kCross - 1.5);
-  return {{0.0, 0.0}, {1.30, 0.0}, {1.35, 400.0}, {1.50, 400.0}, {1.62, 400.0 - slope * 0.12},
+  return {{0.0, 0.0},  {1.30, 0.0}, {1.35, 400.0}, {1.50, 400.0}, {1.62, 400.0 - slope * 0.12},
           {1.70, 0.0}, {2.0, 0.0}};
 }
 
-void sample(const Knots& k, double dt, double t_end, std::vector<double>& t, std::vector<double>& q) {
+void sample(const Knots& k, double dt, double t_end, std::vector<double>& t,
+            std::vector<double>& q) {
   for (long i = 1; i * dt <= t_end + 1e-12; ++i) {
     t.push_back(double(i) * dt);
     q.push_back(eval(k, t.back()));
@@ -84,8 +85,8 @@ TEST(FlowVolumes, SparseRowsUseActualSampleTimes) {
 TEST(FlowVolumes, TakesTheLastPositiveToNegativeCrossing) {
   // A brief backflow dip at 1.52 s followed by renewed forward flow: the end of ejection is
   // the LAST +/- crossing (the reference's loop does not stop early).
-  Knots k = {{0.0, 0.0}, {1.30, 0.0}, {1.35, 400.0}, {1.51, 400.0}, {1.52, -10.0}, {1.53, 100.0},
-             {1.55, 100.0}, {1.5615, -10.0}, {1.7, -10.0}};
+  Knots k = {{0.0, 0.0},    {1.30, 0.0},   {1.35, 400.0},   {1.51, 400.0}, {1.52, -10.0},
+             {1.53, 100.0}, {1.55, 100.0}, {1.5615, -10.0}, {1.7, -10.0}};
   std::vector<double> t, q;
   sample(k, 1e-3, 1.7, t, q);
   FlowVolumes v = flow_volumes(t, q, FlowWindows{}, "synthetic");

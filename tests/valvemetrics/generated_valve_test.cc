@@ -3,18 +3,18 @@
 // vertices, and the morphology must agree with valvegen's own independent checks of the same
 // quantities in its summary (centre-fibre arc length = G_h, free-edge arc length = F, lowest
 // leaflet point = billow), to round-off.
-#include "common/manifest.h"
-#include "common/structure_io.h"
-#include "tools/valvemetrics/annulus_local_frame.h"
-#include "tools/valvemetrics/leaflet_morphology.h"
-#include "tools/valvemetrics/orifice_area.h"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+
+#include "common/manifest.h"
+#include "common/structure_io.h"
+#include "tools/valvemetrics/annulus_local_frame.h"
+#include "tools/valvemetrics/leaflet_morphology.h"
+#include "tools/valvemetrics/orifice_area.h"
 
 namespace hv::metrics {
 namespace {
@@ -27,8 +27,9 @@ TEST(GeneratedValve, MorphologyMatchesTheGeneratorsChecks) {
   ASSERT_NE(src, nullptr);
   fs::path dir = fs::temp_directory_path() / "valvemetrics_generated_valve";
   fs::remove_all(dir);
-  std::string cmd = std::string(bin) + "/valvegen/valvegen " + src + "/params/valves/bicuspid_1.57d.yaml --N 96 -o " +
-                    dir.string() + " > " + dir.string() + ".log 2>&1";
+  std::string cmd = std::string(bin) + "/valvegen/valvegen " + src +
+                    "/params/valves/bicuspid_1.57d.yaml --N 96 -o " + dir.string() + " > " +
+                    dir.string() + ".log 2>&1";
   int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << cmd;
   ValveManifest m = read_manifest((dir / "valve.yaml").string());
@@ -46,9 +47,12 @@ TEST(GeneratedValve, MorphologyMatchesTheGeneratorsChecks) {
   double lowest = summary("check_lowest_leaflet_point_above_annulus_plane_cm");
   for (int c = 0; c < 2; ++c) {
     std::string s = std::to_string(c);
-    EXPECT_NEAR(lm[c].geometric_height_cm, summary("check_geometric_height_centre_fibre_leaflet" + s + "_cm"), 1e-9);
-    EXPECT_NEAR(lm[c].free_edge_length_cm, summary("check_free_edge_arc_length_leaflet" + s + "_cm"), 1e-9);
-    EXPECT_GE(lm[c].billow_cm, lowest - 1e-12);  // over all leaflet points vs. one layer, no commissures
+    EXPECT_NEAR(lm[c].geometric_height_cm,
+                summary("check_geometric_height_centre_fibre_leaflet" + s + "_cm"), 1e-9);
+    EXPECT_NEAR(lm[c].free_edge_length_cm,
+                summary("check_free_edge_arc_length_leaflet" + s + "_cm"), 1e-9);
+    EXPECT_GE(lm[c].billow_cm,
+              lowest - 1e-12);  // over all leaflet points vs. one layer, no commissures
     EXPECT_NEAR(lm[c].f_over_d, lm[c].free_edge_length_cm / m.annulus_diameter_cm, 1e-15);
   }
   // Orifice of the as-generated (open, zero-pressure) valve: one rim loop, inside the
@@ -57,7 +61,8 @@ TEST(GeneratedValve, MorphologyMatchesTheGeneratorsChecks) {
   for (int l = 0; l < m.layers; ++l)
     for (int k = 0; k < m.k_max; ++k)
       for (int j = 0; j < m.j_max; ++j) xy.emplace_back(X(l, j, k).x(), X(l, j, k).y());
-  for (int j = 0; j < m.j_max; ++j) edge.emplace_back(X(0, j, m.k_max - 1).x(), X(0, j, m.k_max - 1).y());
+  for (int j = 0; j < m.j_max; ++j)
+    edge.emplace_back(X(0, j, m.k_max - 1).x(), X(0, j, m.k_max - 1).y());
   OrificeArea o = orifice_area(xy);
   EXPECT_EQ(o.loops, 1u);
   EXPECT_GT(o.area_cm2, 0.5 * polygon_area_2d(edge));

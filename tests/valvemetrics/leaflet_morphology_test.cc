@@ -5,12 +5,12 @@
 // frame map is checked too.
 #include "tools/valvemetrics/leaflet_morphology.h"
 
-#include "tools/valvemetrics/annulus_local_frame.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+
+#include "tools/valvemetrics/annulus_local_frame.h"
 
 namespace hv::metrics {
 namespace {
@@ -23,10 +23,10 @@ Eigen::Vector3d local_point(int l, int j, int k) {
   double th = 2 * M_PI * (j + 1) / kJ, r = kR - k * kDr;
   Eigen::Vector3d x(r * std::cos(th), r * std::sin(th), k * kDz - l * kThick);
   if (l == kLayers - 1) {
-    if (j == 0 && k == 2) x.z() -= 0.60;                   // leaflet 0, first column: counted
-    if (j == kEach - 1 && k == 3) x.z() -= 0.90;           // leaflet 0 commissure column: excluded
-    if (j == kEach + 5 && k == 4) x.z() -= 0.90;           // leaflet 1 interior
-    if (j == kJ - 1 && k == 1) x.z() -= 2.00;              // leaflet 1 commissure column: excluded
+    if (j == 0 && k == 2) x.z() -= 0.60;          // leaflet 0, first column: counted
+    if (j == kEach - 1 && k == 3) x.z() -= 0.90;  // leaflet 0 commissure column: excluded
+    if (j == kEach + 5 && k == 4) x.z() -= 0.90;  // leaflet 1 interior
+    if (j == kJ - 1 && k == 1) x.z() -= 2.00;     // leaflet 1 commissure column: excluded
   }
   return x;
 }

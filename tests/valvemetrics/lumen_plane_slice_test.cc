@@ -70,7 +70,8 @@ TEST(LumenPlaneSlice, TiltedAxisAndObliquePlanes) {
     EXPECT_NEAR(slice.mean(p), p0 + b * s, 1e-8 * p0) << "s = " << s;
     const double h = g.h[0];
     EXPECT_GT(slice.area_cm2(), M_PI * R * R) << "s = " << s;
-    EXPECT_LT(slice.area_cm2(), M_PI * (R + std::sqrt(3.0) * h) * (R + std::sqrt(3.0) * h)) << "s = " << s;
+    EXPECT_LT(slice.area_cm2(), M_PI * (R + std::sqrt(3.0) * h) * (R + std::sqrt(3.0) * h))
+        << "s = " << s;
   }
 }
 

@@ -1,15 +1,14 @@
 #include "tests/valvemetrics/synthetic_run.h"
 
-#include "common/manifest.h"
-#include "common/units.h"
-#include "common/vtk_xml.h"
-
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include "common/manifest.h"
+#include "common/units.h"
+#include "common/vtk_xml.h"
 
 namespace hv::metrics::testing {
 namespace fs = std::filesystem;
@@ -17,8 +16,9 @@ namespace {
 
 // Outlet flow knots (t s, Q ml/s): ejection 1.30 - 1.5805 s, kinks on the 1 ms sample grid.
 double flow(double t) {
-  const double kn[][2] = {{0.0, 0.0}, {1.30, 0.0}, {1.35, 400.0}, {1.50, 400.0},
-                          {1.62, 400.0 - 0.12 * 400.0 / 0.0805}, {1.70, 0.0}, {9.0, 0.0}};
+  const double kn[][2] = {
+      {0.0, 0.0},  {1.30, 0.0}, {1.35, 400.0}, {1.50, 400.0}, {1.62, 400.0 - 0.12 * 400.0 / 0.0805},
+      {1.70, 0.0}, {9.0, 0.0}};
   for (int i = 0; i < 6; ++i)
     if (t <= kn[i + 1][0]) {
       double s = (t - kn[i][0]) / (kn[i + 1][0] - kn[i][0]);
@@ -39,7 +39,9 @@ double SyntheticRun::gradient_mmHg(double t) {
   return (kSlope0 + kSlope1 * t) * (kSlvot - kSstj) / units::kDynPerCm2PerMmHg;
 }
 
-double SyntheticRun::rim_ngon_area() { return 0.5 * kJ * kRimRadius * kRimRadius * std::sin(2 * M_PI / kJ); }
+double SyntheticRun::rim_ngon_area() {
+  return 0.5 * kJ * kRimRadius * kRimRadius * std::sin(2 * M_PI / kJ);
+}
 
 double SyntheticRun::stroke_volume_ml() {
   // From the first sample after 1.25 s (1.251) to the last positive one (1.580).
@@ -103,12 +105,16 @@ void SyntheticRun::write(const std::string& root_dir, double t_end) {
 
   {
     std::ofstream ri(run_dir + "/run_info.yaml");
-    ri << "valve:\n  dir: " << fs::absolute(valve_dir).string() << "\n  manifest: "
-       << fs::absolute(valve_dir + "/valve.yaml").string() << "\n  name: valve\n  frame:\n"
-       << "    centre: " << fmt3(centre) << "\n    normal: " << fmt3(n) << "\n    reference: " << fmt3(reference) << "\n"
-       << "vessel:\n  lvot_plane: {origin: " << fmt3(centre + kSlvot * n) << ", normal: " << fmt3(n) << "}\n"
+    ri << "valve:\n  dir: " << fs::absolute(valve_dir).string()
+       << "\n  manifest: " << fs::absolute(valve_dir + "/valve.yaml").string()
+       << "\n  name: valve\n  frame:\n"
+       << "    centre: " << fmt3(centre) << "\n    normal: " << fmt3(n)
+       << "\n    reference: " << fmt3(reference) << "\n"
+       << "vessel:\n  lvot_plane: {origin: " << fmt3(centre + kSlvot * n) << ", normal: " << fmt3(n)
+       << "}\n"
        << "  stj_plane: {origin: " << fmt3(centre + kSstj * n) << ", normal: " << fmt3(n) << "}\n"
-       << "grid: {n: [28, 28, 44], lo: [" << im.origin[0] << ", " << im.origin[1] << ", " << im.origin[2]
+       << "grid: {n: [28, 28, 44], lo: [" << im.origin[0] << ", " << im.origin[1] << ", "
+       << im.origin[2]
        << "], h: 0.1}\ndt_s: 1.0e-3\ncycle_s: 0.8\ncycles: 2\noutput_interval_steps: 10\n";
   }
   {
@@ -117,8 +123,10 @@ void SyntheticRun::write(const std::string& root_dir, double t_end) {
     sc.precision(17);
     for (long i = 1; double(i) * 1e-3 <= t_end + 1e-12; ++i) {
       double t = double(i) * 1e-3, q = flow(t);
-      double plv = 60 + 60 * std::sin(2 * M_PI * t / 0.8), pao = 80 + 10 * std::cos(2 * M_PI * t / 0.8);
-      sc << t << "," << plv << "," << pao << "," << pao - 2 << "," << q << "," << q << "," << q << "\n";
+      double plv = 60 + 60 * std::sin(2 * M_PI * t / 0.8),
+             pao = 80 + 10 * std::cos(2 * M_PI * t / 0.8);
+      sc << t << "," << plv << "," << pao << "," << pao - 2 << "," << q << "," << q << "," << q
+         << "\n";
     }
   }
 
@@ -158,7 +166,8 @@ void SyntheticRun::write(const std::string& root_dir, double t_end) {
         }
     for (int j = 0; j < kJ; ++j) {
       double th = 2 * M_PI * (j + 1) / kJ;
-      pd.points[size_t(m.ring_offset + j)] = to_box(Eigen::Vector3d(kR * std::cos(th), kR * std::sin(th), 0));
+      pd.points[size_t(m.ring_offset + j)] =
+          to_box(Eigen::Vector3d(kR * std::cos(th), kR * std::sin(th), 0));
     }
     std::string lname = "lagrangian/" + frame_name("valve", f, "vtp");
     vtk::write_vtp(run_dir + "/" + lname, pd);

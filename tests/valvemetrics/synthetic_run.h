@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <string>
 
 namespace hv::metrics::testing {
@@ -21,7 +20,8 @@ struct SyntheticRun {
   static constexpr int kJ = 24, kK = 7, kLayers = 3;
   static constexpr double kR = 1.25, kDr = 0.12, kDz = 0.2;  // diastolic fibres
   static constexpr double kRimRadius = 0.5;                  // systolic rim, innermost layer
-  static constexpr double kP0 = 1.0e5, kSlope0 = -800.0, kSlope1 = -300.0;  // p = P0 + (S0 + S1 t) s
+  static constexpr double kP0 = 1.0e5, kSlope0 = -800.0,
+                          kSlope1 = -300.0;            // p = P0 + (S0 + S1 t) s
   static constexpr double kSlvot = -0.6, kSstj = 1.4;  // plane positions along the axis (cm)
   Eigen::Vector3d centre{0.3, -0.2, 0.1};
   Eigen::Vector3d axis = Eigen::Vector3d(0.25, -0.1, 1.0).normalized();

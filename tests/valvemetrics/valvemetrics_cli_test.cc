@@ -1,9 +1,6 @@
 // valvemetrics end to end on a synthetic run directory with known answers
 // (synthetic_run.h), and its bad-input paths: one line naming the file (and key), exit 2,
 // nothing written.
-#include "tests/valvemetrics/synthetic_run.h"
-#include "common/units.h"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
@@ -13,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "common/units.h"
+#include "tests/valvemetrics/synthetic_run.h"
 
 namespace hv::metrics::testing {
 namespace {
@@ -44,7 +44,8 @@ Result run(const std::string& args, const std::string& tag) {
 int lines(const std::string& s) {
   int n = 0;
   std::istringstream in(s);
-  for (std::string l; std::getline(in, l);) n += l.find("valvemetrics: error:") != std::string::npos;
+  for (std::string l; std::getline(in, l);)
+    n += l.find("valvemetrics: error:") != std::string::npos;
   return n;
 }
 
@@ -84,7 +85,8 @@ TEST_F(ValvemetricsCli, KnownAnswersOfTheSyntheticRun) {
   for (const char* leaf : {"leaflet_1", "leaflet_2"}) {
     auto l = dia[leaf];
     EXPECT_NEAR(l["geometric_height_cm"].as<double>(), gh, 1e-9);
-    EXPECT_NEAR(l["effective_height_cm"].as<double>(), (SyntheticRun::kK - 1) * SyntheticRun::kDz, 1e-9);
+    EXPECT_NEAR(l["effective_height_cm"].as<double>(), (SyntheticRun::kK - 1) * SyntheticRun::kDz,
+                1e-9);
     EXPECT_NEAR(l["billow_cm"].as<double>(), -0.044, 1e-9);
     EXPECT_NEAR(l["free_edge_length_cm"].as<double>(), 12 * 2 * r_edge * std::sin(M_PI / 24), 1e-9);
     EXPECT_NEAR(l["f_over_d"].as<double>(), 12 * 2 * r_edge * std::sin(M_PI / 24) / 2.5, 1e-9);
@@ -102,7 +104,8 @@ TEST_F(ValvemetricsCli, StjOffsetMovesTheStjPlaneAlongItsNormal) {
   YAML::Node m = YAML::LoadFile(out);
   const double t = 1.48;
   const double expect = (SyntheticRun::kSlope0 + SyntheticRun::kSlope1 * t) *
-                        (SyntheticRun::kSlvot - SyntheticRun::kSstj - 0.3) / hv::units::kDynPerCm2PerMmHg;
+                        (SyntheticRun::kSlvot - SyntheticRun::kSstj - 0.3) /
+                        hv::units::kDynPerCm2PerMmHg;
   EXPECT_NEAR(m["systole"]["mean_gradient_mmHg"].as<double>(), expect, 1e-4);
   EXPECT_GT(std::abs(expect - SyntheticRun::gradient_mmHg(t)), 0.1);  // the offset matters
 }
@@ -118,8 +121,9 @@ TEST_F(ValvemetricsCli, ReportDrawsTheValveAtTheMetricFrames) {
   Result r = run(run_->run_dir + " -o " + run_->run_dir + "/metrics.yaml", "report");
   ASSERT_EQ(r.rc, 0) << r.err;
   const std::string out = run_->root + "/report";
-  const std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py " + run_->run_dir +
-                          " --labels synth -o " + out + " > " + run_->root + "/report.log 2>&1";
+  const std::string cmd = std::string(py) + " " + src + "/tools/report/make_report.py " +
+                          run_->run_dir + " --labels synth -o " + out + " > " + run_->root +
+                          "/report.log 2>&1";
   const int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
   std::ifstream png(out + "/valve_synth.png", std::ios::binary);
@@ -166,13 +170,15 @@ TEST_F(ValvemetricsCli, TimeBaseCycleMovesEveryWindow) {
   YAML::Node m = YAML::LoadFile(out);
   EXPECT_NEAR(m["run"]["time_scale"].as<double>(), 0.7, 1e-12);
   EXPECT_EQ(m["systole"]["mean_gradient_frames"].as<int>(), 8);
-  EXPECT_NEAR(m["systole"]["mean_gradient_mmHg"].as<double>(), SyntheticRun::gradient_mmHg(1.035), 1e-4);
+  EXPECT_NEAR(m["systole"]["mean_gradient_mmHg"].as<double>(), SyntheticRun::gradient_mmHg(1.035),
+              1e-4);
   EXPECT_NEAR(m["systole"]["frame_time_s"].as<double>(), 1.04, 1e-12);
   EXPECT_NEAR(m["diastole"]["frame_time_s"].as<double>(), 0.90, 1e-12);
   EXPECT_TRUE(m["systole"]["ejection_end_found"].as<bool>());
   EXPECT_NEAR(m["systole"]["stroke_window_s"][0].as<double>(), 0.876, 1e-9);
   EXPECT_NEAR(m["systole"]["stroke_window_s"][1].as<double>(), 1.580, 1e-9);
-  EXPECT_NEAR(m["systole"]["stroke_volume_ml"].as<double>(), SyntheticRun::stroke_volume_ml(), 1e-6);
+  EXPECT_NEAR(m["systole"]["stroke_volume_ml"].as<double>(), SyntheticRun::stroke_volume_ml(),
+              1e-6);
 }
 
 TEST_F(ValvemetricsCli, BadYamlKeyNamesFileLineAndKey) {
@@ -241,7 +247,8 @@ TEST(ValvemetricsCliInputs, DefaultConfigFileEqualsTheBuiltInDefaults) {
   std::string b = fs::temp_directory_path() / "valvemetrics_cfg_b.txt";
   int s1 = std::system((binary() + " x --print-config > " + a).c_str());
   int s2 = std::system((binary() + " x --print-config --config " + std::string(src) +
-                        "/params/metrics/default.yaml > " + b).c_str());
+                        "/params/metrics/default.yaml > " + b)
+                           .c_str());
   ASSERT_EQ(s1, 0);
   ASSERT_EQ(s2, 0);
   YAML::Node na = YAML::LoadFile(a), nb = YAML::LoadFile(b);

@@ -2,14 +2,14 @@
 // (appended raw with UInt64 headers, and ASCII), plus .pvd collections.
 #include "tools/valvemetrics/vtk_reader.h"
 
-#include "common/errors.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "common/errors.h"
 
 namespace hv::metrics {
 namespace {
@@ -42,14 +42,19 @@ TEST(VtkReader, ImageDataAppendedRaw) {
   size_t o_l = app.size();
   block(app, lumen);
   std::ofstream f(d + "/f.vti", std::ios::binary);
-  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" "
+       "byte_order=\"LittleEndian\" "
        "header_type=\"UInt64\">\n  <ImageData WholeExtent=\"0 3 0 2 0 1\" Origin=\"-1 0.5 2\" "
        "Spacing=\"0.1 0.2 0.3\">\n    <Piece Extent=\"0 3 0 2 0 1\">\n      <CellData>\n"
-    << "        <DataArray type=\"Float32\" Name=\"p\" format=\"appended\" offset=\"" << o_p << "\"/>\n"
-    << "        <DataArray type=\"Float64\" Name=\"u\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" << o_u << "\"/>\n"
-    << "        <DataArray type=\"UInt8\" Name=\"lumen\" format=\"appended\" offset=\"" << o_l << "\"/>\n"
-    << "      </CellData>\n    </Piece>\n  </ImageData>\n  <AppendedData encoding=\"raw\">\n   _" << app
-    << "\n  </AppendedData>\n</VTKFile>\n";
+    << "        <DataArray type=\"Float32\" Name=\"p\" format=\"appended\" offset=\"" << o_p
+    << "\"/>\n"
+    << "        <DataArray type=\"Float64\" Name=\"u\" NumberOfComponents=\"3\" "
+       "format=\"appended\" offset=\""
+    << o_u << "\"/>\n"
+    << "        <DataArray type=\"UInt8\" Name=\"lumen\" format=\"appended\" offset=\"" << o_l
+    << "\"/>\n"
+    << "      </CellData>\n    </Piece>\n  </ImageData>\n  <AppendedData encoding=\"raw\">\n   _"
+    << app << "\n  </AppendedData>\n</VTKFile>\n";
   f.close();
   VtkXmlFile v(d + "/f.vti");
   EXPECT_EQ(v.type(), "ImageData");
@@ -73,17 +78,22 @@ TEST(VtkReader, PolyDataAsciiAndPvd) {
   std::string d = tmpdir("vtp");
   std::filesystem::create_directories(d + "/lagrangian");
   std::ofstream f(d + "/lagrangian/valve_000003.vtp");
-  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-       "<PolyData><Piece NumberOfPoints=\"2\" NumberOfVerts=\"0\" NumberOfLines=\"1\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-       "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n 0 1 2\n 3.5 -4 5e-1\n</DataArray></Points>\n"
+  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" "
+       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+       "<PolyData><Piece NumberOfPoints=\"2\" NumberOfVerts=\"0\" NumberOfLines=\"1\" "
+       "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+       "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n 0 1 2\n "
+       "3.5 -4 5e-1\n</DataArray></Points>\n"
        "<Lines><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1</DataArray>"
        "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">2</DataArray></Lines>\n"
        "</Piece></PolyData></VTKFile>\n";
   f.close();
   std::ofstream c(d + "/lagrangian.pvd");
   c << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
-       "  <DataSet timestep=\"0.005\" group=\"valve\" part=\"0\" file=\"lagrangian/valve_000003.vtp\"/>\n"
-       "  <DataSet timestep=\"0.005\" group=\"scaffold\" part=\"1\" file=\"lagrangian/scaffold_000003.vtp\"/>\n"
+       "  <DataSet timestep=\"0.005\" group=\"valve\" part=\"0\" "
+       "file=\"lagrangian/valve_000003.vtp\"/>\n"
+       "  <DataSet timestep=\"0.005\" group=\"scaffold\" part=\"1\" "
+       "file=\"lagrangian/scaffold_000003.vtp\"/>\n"
        "</Collection>\n</VTKFile>\n";
   c.close();
   auto e = read_pvd(d + "/lagrangian.pvd");
@@ -103,9 +113,12 @@ TEST(VtkReader, PolyDataAsciiAndPvd) {
 TEST(VtkReader, TruncatedAppendedDataIsAnInputError) {
   std::string d = tmpdir("trunc");
   std::ofstream f(d + "/t.vti", std::ios::binary);
-  f << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">"
-       "<ImageData WholeExtent=\"0 2 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 2 0 1 0 1\">"
-       "<CellData><DataArray type=\"Float32\" Name=\"p\" format=\"appended\" offset=\"0\"/></CellData>"
+  f << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt64\">"
+       "<ImageData WholeExtent=\"0 2 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece "
+       "Extent=\"0 2 0 1 0 1\">"
+       "<CellData><DataArray type=\"Float32\" Name=\"p\" format=\"appended\" "
+       "offset=\"0\"/></CellData>"
        "</Piece></ImageData><AppendedData encoding=\"raw\">_";
   uint64_t n = 8;
   f.write(reinterpret_cast<const char*>(&n), 8);

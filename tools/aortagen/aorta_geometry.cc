@@ -1,12 +1,12 @@
 #include "tools/aortagen/aorta_geometry.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/errors.h"
 #include "common/geometry.h"
 #include "common/params.h"
 #include "common/units.h"
-
-#include <algorithm>
-#include <cmath>
 
 namespace hv::aortagen {
 
@@ -57,9 +57,11 @@ AortaParams AortaParams::from_params(hv::ParamMap& m) {
 
 void AortaParams::validate(const std::string& label) const {
   auto bad = [&](const std::string& what) { throw InputError(label + ": aorta: " + what); };
-  if (sinus_lobes != 0 && sinus_lobes != 2 && sinus_lobes != 3) bad("sinus_lobes must be 0, 2 or 3");
+  if (sinus_lobes != 0 && sinus_lobes != 2 && sinus_lobes != 3)
+    bad("sinus_lobes must be 0, 2 or 3");
   if (inlet_taper_cm > inlet_extender_cm) bad("inlet_taper_cm exceeds inlet_extender_cm");
-  if (bend_angle_deg > 0 && bend_radius_cm <= 0.5 * ascending_diameter_cm) bad("bend_radius_cm too small");
+  if (bend_angle_deg > 0 && bend_radius_cm <= 0.5 * ascending_diameter_cm)
+    bad("bend_radius_cm too small");
   if (!(spacing_cm > 0)) bad("spacing_cm must be > 0");
   if (axis.norm() == 0 || axis.normalized().cross(reference).norm() < 1e-6)
     bad("placement axis and reference must be independent");
@@ -68,7 +70,9 @@ void AortaParams::validate(const std::string& label) const {
 namespace {
 double bend_angle(const AortaParams& p) { return p.bend_angle_deg * kPi / 180.0; }
 double s_bend_start(const AortaParams& p) { return p.stj_height_cm + p.ascending_length_cm; }
-double s_bend_end(const AortaParams& p) { return s_bend_start(p) + p.bend_radius_cm * bend_angle(p); }
+double s_bend_end(const AortaParams& p) {
+  return s_bend_start(p) + p.bend_radius_cm * bend_angle(p);
+}
 double s_outlet(const AortaParams& p) {
   return s_bend_end(p) + p.distal_length_cm + p.outlet_extender_cm;
 }
@@ -115,10 +119,12 @@ Aorta build_aorta(const AortaParams& p) {
   const double s_in = -p.inlet_extender_cm, s_out = s_outlet(p);
   // Rows of vertices: uniform inside each piece between the breakpoints, so the annulus,
   // STJ, taper start and bend ends are rows.
-  std::vector<double> br = {s_in, s_in + p.inlet_taper_cm, 0.0, p.stj_height_cm, s_bend_start(p),
-                            s_bend_end(p), s_out - p.outlet_extender_cm, s_out};
+  std::vector<double> br = {
+      s_in,          s_in + p.inlet_taper_cm,      0.0,  p.stj_height_cm, s_bend_start(p),
+      s_bend_end(p), s_out - p.outlet_extender_cm, s_out};
   std::sort(br.begin(), br.end());
-  br.erase(std::unique(br.begin(), br.end(), [](double a, double b) { return b - a < 1e-9; }), br.end());
+  br.erase(std::unique(br.begin(), br.end(), [](double a, double b) { return b - a < 1e-9; }),
+           br.end());
   Aorta a;
   for (size_t i = 0; i + 1 < br.size(); ++i) {
     const int n = std::max(1, int(std::ceil((br[i + 1] - br[i]) / p.spacing_cm - 1e-9)));

@@ -1,9 +1,9 @@
 #include "tools/valvemetrics/flow_volumes.h"
 
-#include "common/errors.h"
-
 #include <algorithm>
 #include <sstream>
+
+#include "common/errors.h"
 
 namespace hv::metrics {
 namespace {

@@ -1,11 +1,11 @@
 #include "tools/valvemetrics/frame_windows.h"
 
-#include "common/errors.h"
-#include "tools/valvemetrics/flow_volumes.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "common/errors.h"
+#include "tools/valvemetrics/flow_volumes.h"
 
 namespace hv::metrics {
 namespace {

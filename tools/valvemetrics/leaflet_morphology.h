@@ -13,18 +13,17 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <functional>
 #include <vector>
 
 namespace hv::metrics {
 
 struct LeafletMorphology {
-  double geometric_height_cm = 0;     // G_h
-  double effective_height_cm = 0;     // E_h
-  double billow_cm = 0;               // min_height_center
-  double effective_height_min_cm = 0; // E_h,min
-  double free_edge_length_cm = 0;     // F
+  double geometric_height_cm = 0;      // G_h
+  double effective_height_cm = 0;      // E_h
+  double billow_cm = 0;                // min_height_center
+  double effective_height_min_cm = 0;  // E_h,min
+  double free_edge_length_cm = 0;      // F
   double gh_over_r = 0, eh_over_gh = 0, ehmin_over_gh = 0, f_over_d = 0;
 };
 
@@ -32,6 +31,7 @@ struct LeafletMorphology {
 using LocalVertex = std::function<Eigen::Vector3d(int layer, int j, int k)>;
 
 std::vector<LeafletMorphology> leaflet_morphology(const LocalVertex& local, int layers, int j_max,
-                                                  int k_max, int n_leaflets, double annulus_diameter_cm);
+                                                  int k_max, int n_leaflets,
+                                                  double annulus_diameter_cm);
 
 }  // namespace hv::metrics

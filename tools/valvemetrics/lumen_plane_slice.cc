@@ -64,7 +64,8 @@ LumenPlaneSlice::LumenPlaneSlice(const CellGrid& g, const std::vector<double>& l
       if (!inside) continue;
       int n_lumen = 0;
       for (int c = 0; c < 8; ++c)
-        n_lumen += lumen[g.index(i0[0] + (c & 1), i0[1] + ((c >> 1) & 1), i0[2] + ((c >> 2) & 1))] > 0.5;
+        n_lumen +=
+            lumen[g.index(i0[0] + (c & 1), i0[1] + ((c >> 1) & 1), i0[2] + ((c >> 2) & 1))] > 0.5;
       bool keep = rule == LumenRule::kAny ? n_lumen > 0 : n_lumen == 8;
       if (keep) weights_.push_back({g.index(i0[0], i0[1], i0[2]), f});
     }

@@ -16,7 +16,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -52,8 +51,8 @@ class LumenPlaneSlice {
 
  private:
   struct Sample {
-    long corner;                // index of the (i0, j0, k0) node of the hexahedron
-    std::array<double, 3> f;    // fractional position inside it
+    long corner;              // index of the (i0, j0, k0) node of the hexahedron
+    std::array<double, 3> f;  // fractional position inside it
   };
   CellGrid grid_;
   std::vector<Sample> weights_;

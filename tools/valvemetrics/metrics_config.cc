@@ -1,8 +1,8 @@
 #include "tools/valvemetrics/metrics_config.h"
 
-#include "common/params.h"
-
 #include <yaml-cpp/yaml.h>
+
+#include "common/params.h"
 
 namespace hv::metrics {
 namespace {
@@ -21,7 +21,8 @@ Plane read_plane(ParamMap m) {
 
 void read_window(ParamMap& m, const std::string& key, double& a, double& b) {
   auto w = m.numbers(key, {a, b}, Range::non_negative());
-  if (w.size() != 2 || !(w[1] > w[0])) m.fail(key, "must be [start, end] with end > start", "two times in s");
+  if (w.size() != 2 || !(w[1] > w[0]))
+    m.fail(key, "must be [start, end] with end > start", "two times in s");
   a = w[0];
   b = w[1];
 }
@@ -34,7 +35,8 @@ MetricsConfig from_map(ParamMap root) {
     c.flow_column = f->string("column", c.flow_column);
     c.flow.cycle_start_s = f->number("cycle_start_s", c.flow.cycle_start_s, Range::non_negative());
     c.flow.cycle_end_s = f->number("cycle_end_s", c.flow.cycle_end_s, Range::positive());
-    c.flow.systole_start_s = f->number("systole_start_s", c.flow.systole_start_s, Range::non_negative());
+    c.flow.systole_start_s =
+        f->number("systole_start_s", c.flow.systole_start_s, Range::non_negative());
     c.flow.systole_search_from_s =
         f->number("systole_search_from_s", c.flow.systole_search_from_s, Range::non_negative());
     c.flow.window_end_without_crossing =
@@ -43,15 +45,18 @@ MetricsConfig from_map(ParamMap root) {
         f->number("closure_lookback_s", c.flow.closure_lookback_s, Range::closed(0.0, 10.0));
     c.flow.closed_below_ml_per_s =
         f->number("closed_below_ml_per_s", c.flow.closed_below_ml_per_s, Range::positive());
-    if (!(c.flow.cycle_end_s > c.flow.cycle_start_s)) f->fail("cycle_end_s", "must exceed cycle_start_s");
+    if (!(c.flow.cycle_end_s > c.flow.cycle_start_s))
+      f->fail("cycle_end_s", "must exceed cycle_start_s");
     f->done();
   }
   if (auto g = root.optional_map("gradient")) {
     read_window(*g, "mean_window_s", c.mean_gradient_start_s, c.mean_gradient_end_s);
     read_window(*g, "peak_window_s", c.peak_gradient_start_s, c.peak_gradient_end_s);
     c.drop_last_field_frame = g->boolean("drop_last_frame", c.drop_last_field_frame);
-    c.slice_spacing_h = g->number("slice_spacing_h", c.slice_spacing_h, Range{0.0, 2.0, true, false});
-    c.lumen_rule = g->choice("lumen_rule", "any", {"any", "all"}) == "all" ? LumenRule::kAll : LumenRule::kAny;
+    c.slice_spacing_h =
+        g->number("slice_spacing_h", c.slice_spacing_h, Range{0.0, 2.0, true, false});
+    c.lumen_rule =
+        g->choice("lumen_rule", "any", {"any", "all"}) == "all" ? LumenRule::kAll : LumenRule::kAny;
     c.pressure_array = g->string("pressure_array", c.pressure_array);
     c.lumen_array = g->string("lumen_array", c.lumen_array);
     if (auto p = g->optional_map("lvot_plane")) c.lvot_plane = read_plane(*p);
@@ -91,7 +96,8 @@ std::string describe(const MetricsConfig& c) {
   e << YAML::Key << "cycle_end_s" << YAML::Value << c.flow.cycle_end_s;
   e << YAML::Key << "systole_start_s" << YAML::Value << c.flow.systole_start_s;
   e << YAML::Key << "systole_search_from_s" << YAML::Value << c.flow.systole_search_from_s;
-  e << YAML::Key << "no_crossing" << YAML::Value << (c.flow.window_end_without_crossing ? "window_end" : "error");
+  e << YAML::Key << "no_crossing" << YAML::Value
+    << (c.flow.window_end_without_crossing ? "window_end" : "error");
   e << YAML::Key << "closure_lookback_s" << YAML::Value << c.flow.closure_lookback_s;
   e << YAML::Key << "closed_below_ml_per_s" << YAML::Value << c.flow.closed_below_ml_per_s;
   e << YAML::EndMap;
@@ -102,7 +108,8 @@ std::string describe(const MetricsConfig& c) {
     << std::vector<double>{c.peak_gradient_start_s, c.peak_gradient_end_s};
   e << YAML::Key << "drop_last_frame" << YAML::Value << c.drop_last_field_frame;
   e << YAML::Key << "slice_spacing_h" << YAML::Value << c.slice_spacing_h;
-  e << YAML::Key << "lumen_rule" << YAML::Value << (c.lumen_rule == LumenRule::kAll ? "all" : "any");
+  e << YAML::Key << "lumen_rule" << YAML::Value
+    << (c.lumen_rule == LumenRule::kAll ? "all" : "any");
   e << YAML::Key << "pressure_array" << YAML::Value << c.pressure_array;
   e << YAML::Key << "lumen_array" << YAML::Value << c.lumen_array;
   plane("lvot_plane", c.lvot_plane);

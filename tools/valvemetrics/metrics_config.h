@@ -5,11 +5,11 @@
 // shortened demo cycle.
 #pragma once
 
-#include "tools/valvemetrics/flow_volumes.h"
-#include "tools/valvemetrics/lumen_plane_slice.h"
-
 #include <optional>
 #include <string>
+
+#include "tools/valvemetrics/flow_volumes.h"
+#include "tools/valvemetrics/lumen_plane_slice.h"
 
 namespace hv::metrics {
 

@@ -10,9 +10,9 @@
 //   gradient_series: t_s [...], dp_mmHg [...]   (every field frame read)
 #pragma once
 
-#include "tools/valvemetrics/run_metrics.h"
-
 #include <string>
+
+#include "tools/valvemetrics/run_metrics.h"
 
 namespace hv::metrics {
 

@@ -60,7 +60,8 @@ double critical_alpha(AlphaShape& A, size_t n_vertices) {
     face_alpha[i] = std::isnan(a) ? std::numeric_limits<double>::infinity() : a;
   }
   auto alpha_of = [&](size_t i) { return face_alpha[i]; };
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return alpha_of(a) < alpha_of(b); });
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return alpha_of(a) < alpha_of(b); });
   UnionFind uf(faces.size());
   std::vector<char> active(faces.size(), 0);
   std::unordered_map<long, int> covered;  // vertex info -> covered flag
@@ -70,7 +71,8 @@ double critical_alpha(AlphaShape& A, size_t n_vertices) {
     // quadrilateral have one circumradius, up to the last bits.
     double a = alpha_of(order[r]);
     const double a_group = a * (1 + 1e-9);
-    for (bool first = true; r < order.size() && (first || alpha_of(order[r]) <= a_group); ++r, first = false) {
+    for (bool first = true; r < order.size() && (first || alpha_of(order[r]) <= a_group);
+         ++r, first = false) {
       a = alpha_of(order[r]);
       size_t i = order[r];
       active[i] = 1;
@@ -137,7 +139,7 @@ OrificeArea orifice_area(const std::vector<Eigen::Vector2d>& xy) {
   Delaunay dt;
   dt.insert(inverted.begin(), inverted.end());
   AlphaShape A(dt, 0, AlphaShape::REGULARIZED);  // takes over dt's triangulation
-  size_t n_vertices = A.number_of_vertices();  // duplicates are merged by the triangulation
+  size_t n_vertices = A.number_of_vertices();    // duplicates are merged by the triangulation
   out.alpha = critical_alpha(A, n_vertices);
   A.set_alpha(AlphaShape::FT(out.alpha));
 

@@ -15,7 +15,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace hv::metrics {
@@ -26,7 +25,7 @@ struct OrificeArea {
   std::vector<long> boundary_points;  // indices into the input, loop order
   size_t loops = 0;                   // outer loops found (1 unless the rim pinches)
   size_t skipped_on_axis = 0;
-  size_t merged_duplicates = 0;       // points within 1e-10 of the extent of another one
+  size_t merged_duplicates = 0;  // points within 1e-10 of the extent of another one
 };
 
 // xy: projected points (local frame, cm). Throws std::runtime_error with fewer than 3 usable

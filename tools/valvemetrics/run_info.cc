@@ -1,8 +1,8 @@
 #include "tools/valvemetrics/run_info.h"
 
-#include "common/params.h"
-
 #include <filesystem>
+
+#include "common/params.h"
 
 namespace hv::metrics {
 namespace {
@@ -37,7 +37,8 @@ RunInfo read_run_info(const std::string& path, const std::string& run_dir) {
   ParamMap valve = root.map("valve");
   r.valve_dir = resolve(valve.string("dir", ""), run_dir);
   std::string manifest = valve.string("manifest", "");
-  if (manifest.empty() && !r.valve_dir.empty()) manifest = (std::filesystem::path(r.valve_dir) / "valve.yaml").string();
+  if (manifest.empty() && !r.valve_dir.empty())
+    manifest = (std::filesystem::path(r.valve_dir) / "valve.yaml").string();
   if (manifest.empty()) valve.fail("manifest", "required key is missing", "path to valve.yaml");
   r.manifest_path = resolve(manifest, run_dir);
   r.valve_name = valve.string("name", "");

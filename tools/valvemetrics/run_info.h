@@ -3,12 +3,12 @@
 // solver's own output, so keys valvemetrics does not use are allowed.
 #pragma once
 
-#include "tools/valvemetrics/annulus_local_frame.h"
-#include "tools/valvemetrics/lumen_plane_slice.h"
-
 #include <array>
 #include <optional>
 #include <string>
+
+#include "tools/valvemetrics/annulus_local_frame.h"
+#include "tools/valvemetrics/lumen_plane_slice.h"
 
 namespace hv::metrics {
 

@@ -1,5 +1,10 @@
 #include "tools/valvemetrics/run_metrics.h"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+
 #include "common/errors.h"
 #include "common/manifest.h"
 #include "common/progress.h"
@@ -8,11 +13,6 @@
 #include "tools/valvemetrics/orifice_area.h"
 #include "tools/valvemetrics/series_csv.h"
 #include "tools/valvemetrics/vtk_reader.h"
-
-#include <spdlog/spdlog.h>
-
-#include <algorithm>
-#include <filesystem>
 
 namespace hv::metrics {
 namespace {
@@ -102,7 +102,8 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
   for (int l = 0; l < m.layers; ++l)
     if (m.vertex(l, m.j_max - 1, m.k_max - 1) >= m.n_vertices || m.layer_offset[l] < 0)
       throw InputError(r.info.manifest_path + ": layer " + std::to_string(l) +
-                       " of the index map lies outside the " + std::to_string(m.n_vertices) + " vertices");
+                       " of the index map lies outside the " + std::to_string(m.n_vertices) +
+                       " vertices");
 
   const std::string series_path = (fs::path(run_dir) / "series.csv").string();
   const Series series = read_series_csv(series_path);
@@ -114,21 +115,24 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
   require_file(fields_pvd, "fields.pvd");
   require_file(lag_pvd, "lagrangian.pvd");
   Frames fields = frames_of(read_pvd(fields_pvd), "");
-  if (cfg.drop_last_field_frame && fields.t.size() > 1) {  // the reference never reads the last dump
+  if (cfg.drop_last_field_frame &&
+      fields.t.size() > 1) {  // the reference never reads the last dump
     fields.t.pop_back();
     fields.file.pop_back();
   }
   const Frames valve = frames_of(read_pvd(lag_pvd), r.valve_name);
-  if (valve.t.empty()) throw InputError(lag_pvd + ": no frames of structure '" + r.valve_name + "'");
+  if (valve.t.empty())
+    throw InputError(lag_pvd + ": no frames of structure '" + r.valve_name + "'");
 
   const size_t i_sys = nearest_frame(valve.t, cfg.systole_frame_s, lag_pvd, "mid-systole");
   const size_t i_dia = nearest_frame(valve.t, cfg.diastole_frame_s, lag_pvd, "mid-diastole");
-  const FrameRange mean_w = frame_window(fields.t, cfg.mean_gradient_start_s, cfg.mean_gradient_end_s,
-                                         fields_pvd, "mean-gradient");
-  const FrameRange peak_w = frame_window(fields.t, cfg.peak_gradient_start_s, cfg.peak_gradient_end_s,
-                                         fields_pvd, "peak-gradient");
+  const FrameRange mean_w = frame_window(fields.t, cfg.mean_gradient_start_s,
+                                         cfg.mean_gradient_end_s, fields_pvd, "mean-gradient");
+  const FrameRange peak_w = frame_window(fields.t, cfg.peak_gradient_start_s,
+                                         cfg.peak_gradient_end_s, fields_pvd, "peak-gradient");
   const size_t f0 = std::min(mean_w.first, peak_w.first), f1 = std::max(mean_w.last, peak_w.last);
-  for (size_t i = f0; i <= f1; ++i) require_file(fields.file[i], "field frame listed in " + fields_pvd);
+  for (size_t i = f0; i <= f1; ++i)
+    require_file(fields.file[i], "field frame listed in " + fields_pvd);
   require_file(valve.file[i_sys], "valve frame listed in " + lag_pvd);
   require_file(valve.file[i_dia], "valve frame listed in " + lag_pvd);
   r.flow = flow_volumes(t_series, q, cfg.flow, series_path);
@@ -152,8 +156,9 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
     r.orifice_alpha = o.alpha;
     r.orifice_boundary_points = o.boundary_points.size();
     r.orifice_loops = o.loops;
-    spdlog::info("orifice: t = {:.6f} s, {} points, boundary {} points in {} loop(s), area {:.4f} cm^2",
-                 r.systole_frame_time_s, xy.size(), r.orifice_boundary_points, o.loops, o.area_cm2);
+    spdlog::info(
+        "orifice: t = {:.6f} s, {} points, boundary {} points in {} loop(s), area {:.4f} cm^2",
+        r.systole_frame_time_s, xy.size(), r.orifice_boundary_points, o.loops, o.area_cm2);
   }
 
   // 3. Diastolic morphology.
@@ -162,21 +167,30 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
     r.diastole_frame_file = valve.file[i_dia];
     auto x = valve_points(valve.file[i_dia], m.n_vertices);
     auto X = [&](int l, int j, int k) { return frame.to_local(x[size_t(m.vertex(l, j, k))]); };
-    r.leaflets = leaflet_morphology(X, m.layers, m.j_max, m.k_max, m.n_leaflets, m.annulus_diameter_cm);
+    r.leaflets =
+        leaflet_morphology(X, m.layers, m.j_max, m.k_max, m.n_leaflets, m.annulus_diameter_cm);
     for (size_t c = 0; c < r.leaflets.size(); ++c)
-      spdlog::info("leaflet {}: G_h {:.3f} cm, E_h {:.3f} cm, billow {:.3f} cm, F {:.3f} cm (F/d {:.3f})",
-                   c + 1, r.leaflets[c].geometric_height_cm, r.leaflets[c].effective_height_cm,
-                   r.leaflets[c].billow_cm, r.leaflets[c].free_edge_length_cm, r.leaflets[c].f_over_d);
+      spdlog::info(
+          "leaflet {}: G_h {:.3f} cm, E_h {:.3f} cm, billow {:.3f} cm, F {:.3f} cm (F/d {:.3f})",
+          c + 1, r.leaflets[c].geometric_height_cm, r.leaflets[c].effective_height_cm,
+          r.leaflets[c].billow_cm, r.leaflets[c].free_edge_length_cm, r.leaflets[c].f_over_d);
   }
 
   // 4. Transvalvular gradient: dp(t) = pbar_LVOT - pbar_STJ over the lumen plane slices.
   {
-    const Plane lvot = cfg.lvot_plane ? *cfg.lvot_plane
-                       : r.info.lvot_plane ? *r.info.lvot_plane
-                                           : throw InputError(run_info + ": vessel.lvot_plane missing (and no gradient.lvot_plane in the config)");
+    const Plane lvot =
+        cfg.lvot_plane ? *cfg.lvot_plane
+        : r.info.lvot_plane
+            ? *r.info.lvot_plane
+            : throw InputError(
+                  run_info +
+                  ": vessel.lvot_plane missing (and no gradient.lvot_plane in the config)");
     Plane stj = cfg.stj_plane ? *cfg.stj_plane
-                : r.info.stj_plane ? *r.info.stj_plane
-                                   : throw InputError(run_info + ": vessel.stj_plane missing (and no gradient.stj_plane in the config)");
+                : r.info.stj_plane
+                    ? *r.info.stj_plane
+                    : throw InputError(
+                          run_info +
+                          ": vessel.stj_plane missing (and no gradient.stj_plane in the config)");
     stj.origin += cfg.stj_offset_cm * stj.normal.normalized();
     r.lvot_plane_used = lvot;
     r.stj_plane_used = stj;
@@ -185,7 +199,8 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
     Progress progress("gradient frames", double(f1 - f0 + 1), "frames");
     for (size_t i = f0; i <= f1; ++i) {
       if (!r.gradient_mmHg.empty())
-        progress.update(double(i - f0), fmt::format("t {:.4f} s, dp {:.2f} mmHg", fields.t[i], r.gradient_mmHg.back()));
+        progress.update(double(i - f0), fmt::format("t {:.4f} s, dp {:.2f} mmHg", fields.t[i],
+                                                    r.gradient_mmHg.back()));
       VtkXmlFile v(fields.file[i]);
       if (v.type() != "ImageData") throw InputError(fields.file[i] + ": not an ImageData file");
       if (!s_lvot) {
@@ -196,8 +211,10 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
         auto lumen = v.array("CellData", cfg.lumen_array);
         s_lvot.emplace(g, lumen, lvot, cfg.slice_spacing_h, cfg.lumen_rule);
         s_stj.emplace(g, lumen, stj, cfg.slice_spacing_h, cfg.lumen_rule);
-        if (s_lvot->samples() == 0) throw InputError(fields.file[i] + ": the LVOT plane does not cut the lumen");
-        if (s_stj->samples() == 0) throw InputError(fields.file[i] + ": the STJ plane does not cut the lumen");
+        if (s_lvot->samples() == 0)
+          throw InputError(fields.file[i] + ": the LVOT plane does not cut the lumen");
+        if (s_stj->samples() == 0)
+          throw InputError(fields.file[i] + ": the STJ plane does not cut the lumen");
         r.lvot_area_cm2 = s_lvot->area_cm2();
         r.stj_area_cm2 = s_stj->area_cm2();
       } else if (v.cells() != g.n) {
@@ -223,9 +240,11 @@ RunMetrics compute_run_metrics(const std::string& run_dir, MetricsConfig cfg) {
     r.peak_window_frames = peak_w.last - peak_w.first + 1;
     r.peak_window_first_s = fields.t[peak_w.first];
     r.peak_window_last_s = fields.t[peak_w.last];
-    spdlog::info("gradient: mean {:.2f} mmHg over {} frames ({:.4f}..{:.4f} s), peak {:.2f} mmHg at {:.4f} s",
-                 r.mean_gradient_mmHg, r.mean_window_frames, r.mean_window_first_s, r.mean_window_last_s,
-                 r.peak_gradient_mmHg, r.peak_gradient_time_s);
+    spdlog::info(
+        "gradient: mean {:.2f} mmHg over {} frames ({:.4f}..{:.4f} s), peak {:.2f} mmHg at {:.4f} "
+        "s",
+        r.mean_gradient_mmHg, r.mean_window_frames, r.mean_window_first_s, r.mean_window_last_s,
+        r.peak_gradient_mmHg, r.peak_gradient_time_s);
   }
   spdlog::info("flow: stroke volume {:.2f} ml, net {:.2f} ml, regurgitant {:.2f} ml",
                r.flow.stroke_volume_ml, r.flow.net_flow_ml, r.flow.regurgitant_volume_ml);

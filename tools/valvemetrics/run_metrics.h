@@ -3,13 +3,13 @@
 // needs), so a bad or too-short run fails with exit 2 before any work and nothing is written.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "tools/valvemetrics/flow_volumes.h"
 #include "tools/valvemetrics/leaflet_morphology.h"
 #include "tools/valvemetrics/metrics_config.h"
 #include "tools/valvemetrics/run_info.h"
-
-#include <string>
-#include <vector>
 
 namespace hv::metrics {
 
@@ -32,7 +32,7 @@ struct RunMetrics {
   double peak_window_first_s = 0, peak_window_last_s = 0;
   size_t mean_window_frames = 0, peak_window_frames = 0;
   double lvot_area_cm2 = 0, stj_area_cm2 = 0;
-  Plane lvot_plane_used, stj_plane_used;  // after overrides and stj_offset_cm
+  Plane lvot_plane_used, stj_plane_used;                // after overrides and stj_offset_cm
   std::vector<double> gradient_times_s, gradient_mmHg;  // every field frame read
   FlowVolumes flow;
   Regurgitation regurgitation;  // closing and leakage volume of the diastole before systole

@@ -1,12 +1,12 @@
 #include "tools/valvemetrics/series_csv.h"
 
-#include "common/errors.h"
-
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include "common/errors.h"
 
 namespace hv::metrics {
 namespace {
@@ -62,16 +62,17 @@ Series read_series_csv(const std::string& path) {
       continue;
     }
     if (f.size() != s.names.size())
-      throw InputError(at_line(path, lineno, std::to_string(f.size()) + " fields, the header has " +
-                                                 std::to_string(s.names.size())));
+      throw InputError(at_line(
+          path, lineno,
+          std::to_string(f.size()) + " fields, the header has " + std::to_string(s.names.size())));
     for (size_t c = 0; c < f.size(); ++c) {
       const char* b = f[c].c_str();
       char* e = nullptr;
       errno = 0;
       double v = std::strtod(b, &e);
       if (f[c].empty() || *e != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw InputError(at_line(path, lineno, "column '" + s.names[c] + "': '" + f[c] +
-                                                   "' is not a finite number"));
+        throw InputError(at_line(
+            path, lineno, "column '" + s.names[c] + "': '" + f[c] + "' is not a finite number"));
       s.columns[c].push_back(v);
     }
     size_t r = s.columns[0].size();
