@@ -15,6 +15,16 @@ cases:
     legs: 1
     wall_time_s: 4028.1
     steps_per_s: 19.86
+  bicuspid_1.1d:
+    fsirun: heartvalve 0.1.0+9ddee49dae45-dirty
+    run_file: out/runs/bicuspid_1.1d-coarse.run.yaml
+    resolved_config_sha256: 40986359f3240a7773d8e3b645f00e2d4c3b5147e394e3ec0efde3235804e3d2
+    valve_parameter_file: /work/sweep/params/valves/bicuspid_1.1d.yaml
+    valve_parameter_sha256: 9eceb4fca9639d0a0d48a0bd923957a607f02fac56bac2f50ee60a046c07f177
+    steps: 80000
+    legs: 1
+    wall_time_s: 4341.8
+    steps_per_s: 18.43
   bicuspid_1.8d:
     fsirun: heartvalve 0.1.0+aef6a0789df5
     run_file: out/runs/bicuspid_1.8d-coarse.run.yaml
@@ -27,7 +37,6 @@ cases:
     steps_per_s: 11.13
     kept_from_earlier_collection: true
 missing:
-- bicuspid_1.1d
 - bicuspid_1.3d
 - bicuspid_1.4d
 - bicuspid_1.7d
